@@ -1,0 +1,52 @@
+cmake_minimum_required(VERSION 3.25)
+project(swarmbench VERSION 0.1.0 DESCRIPTION "Swarm metaheuristics benchmarked on team-robot motion planning" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(SWARMBENCH_WERROR "Treat compiler warnings as errors" OFF)
+option(SWARMBENCH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SWARMBENCH_BUILD_TESTS "Build the test suite" ON)
+
+# Every dependency comes from Debian's packages (see scripts/install-deps).
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(TBB REQUIRED)
+find_package(SQLite3 REQUIRED)
+
+add_library(swarmbench_options INTERFACE)
+target_compile_options(swarmbench_options INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Woverloaded-virtual -Wcast-align)
+if(SWARMBENCH_WERROR)
+  target_compile_options(swarmbench_options INTERFACE -Werror)
+endif()
+if(SWARMBENCH_SANITIZE)
+  target_compile_options(swarmbench_options INTERFACE
+    -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_link_options(swarmbench_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+# Provenance stamped into every run record: version, commit, compiler, build type.
+execute_process(COMMAND git describe --always --dirty --tags
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE SWARMBENCH_GIT_DESCRIBE
+  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT SWARMBENCH_GIT_DESCRIBE)
+  set(SWARMBENCH_GIT_DESCRIBE "unknown")
+endif()
+configure_file(core/version.hpp.in ${CMAKE_BINARY_DIR}/generated/swarmbench/version.hpp @ONLY)
+
+add_subdirectory(core)
+add_subdirectory(scenarios)
+add_subdirectory(algorithms)
+add_subdirectory(analysis)
+add_subdirectory(experiments)
+add_subdirectory(cli)
+
+if(SWARMBENCH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

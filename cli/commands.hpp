@@ -1,0 +1,11 @@
+#pragma once
+// Each subcommand registers its options and its callback on the app; a callback
+// throws swarmbench::Error for bad input, which main() prints as one line.
+#include <CLI/CLI.hpp>
+
+namespace swarmbench::cli {
+
+void add_simulate(CLI::App& app);
+void add_listings(CLI::App& app);  // `algorithms`, `problems`
+
+}  // namespace swarmbench::cli

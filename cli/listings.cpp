@@ -1,0 +1,24 @@
+#include <fmt/format.h>
+
+#include "algorithms/registry.hpp"
+#include "cli/commands.hpp"
+#include "scenarios/paper_problems.hpp"
+
+namespace swarmbench::cli {
+
+void add_listings(CLI::App& app) {
+  CLI::App* algos = app.add_subcommand("algorithms", "List the registered algorithms");
+  algos->callback([] {
+    for (const auto& a : algorithms()) fmt::print("{:<10} {}\n", a.name, a.description);
+  });
+  CLI::App* problems = app.add_subcommand("problems", "List the paper's 25 problems (Table 1)");
+  problems->callback([] {
+    fmt::print("problem  robots  obstacles  speed\n");
+    for (int p = 1; p <= paper_problem_count; ++p) {
+      const ScenarioParams s = paper_problem(p);
+      fmt::print("{:>7}  {:>6}  {:>9}  {:>5}\n", p, s.robots, s.obstacles, s.world.robot_speed);
+    }
+  });
+}
+
+}  // namespace swarmbench::cli

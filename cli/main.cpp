@@ -1,0 +1,45 @@
+// swarmbench: the command-line entry point. Sits above experiments/ and analysis/.
+#include <cstdio>
+#include <exception>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "cli/commands.hpp"
+#include "core/error.hpp"
+#include "swarmbench/version.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "swarmbench: swarm metaheuristics (HBMO-tabu, ACO, PSO, baselines) benchmarked on\n"
+      "team-robot motion planning among moving obstacles and moving goals.\n"
+      "Protocol: docs/protocol.md. Each command has its own --help."};
+  app.set_version_flag("--version", fmt::format("swarmbench {} ({}, {}, {})",
+                                                swarmbench::build_info::version,
+                                                swarmbench::build_info::git_describe,
+                                                swarmbench::build_info::compiler,
+                                                swarmbench::build_info::build_type));
+  app.require_subcommand(1);
+  swarmbench::cli::add_simulate(app);
+  swarmbench::cli::add_listings(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "swarmbench: error: " << e.what() << " (see --help)\n";
+    return 2;
+  } catch (const swarmbench::Error& e) {
+    std::cerr << "swarmbench: error: " << e.what() << '\n';
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "swarmbench: internal error: " << e.what() << '\n';
+    return 3;
+  }
+  return 0;
+}

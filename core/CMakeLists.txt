@@ -1,0 +1,16 @@
+# core/: the world, perception, tabu memory, the step problem, the Optimizer contract,
+# episodes and metrics. Knows nothing of the folders above it.
+add_library(swarmbench_core
+  atomic_file.cpp
+  episode.cpp
+  error.cpp
+  evaluator.cpp
+  geometry.cpp
+  metrics.cpp
+  perception.cpp
+  random.cpp
+  step_problem.cpp
+  tabu.cpp
+  world.cpp)
+target_include_directories(swarmbench_core PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
+target_link_libraries(swarmbench_core PUBLIC Eigen3::Eigen fmt::fmt PRIVATE swarmbench_options)

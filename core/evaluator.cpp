@@ -1,0 +1,48 @@
+#include "core/evaluator.hpp"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace swarmbench {
+
+Evaluator::Evaluator(const Objective& objective, std::size_t budget)
+    : objective_(objective),
+      dimension_(objective.dimension()),
+      lower_(objective.lower_bounds()),
+      upper_(objective.upper_bounds()),
+      budget_(budget),
+      best_f_(std::numeric_limits<double>::infinity()) {}
+
+std::size_t Evaluator::evaluate(const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::VectorXd& f) {
+  if (X.rows() != dimension_) throw std::logic_error("Evaluator: candidate of wrong dimension");
+  const auto count = std::min<std::size_t>(static_cast<std::size_t>(X.cols()), remaining());
+  const auto k = static_cast<Eigen::Index>(count);
+  for (Eigen::Index j = 0; j < k; ++j) {
+    const auto x = X.col(j);
+    if (!x.allFinite() || (x.array() < lower_.array()).any() ||
+        (x.array() > upper_.array()).any()) {
+      throw std::logic_error("Evaluator: candidate outside the bounds or not finite");
+    }
+  }
+  f.resize(k);
+  if (k == 0) return 0;
+  objective_.evaluate(X.leftCols(k), f);
+  used_ += count;
+  for (Eigen::Index j = 0; j < k; ++j) {
+    if (f(j) < best_f_ || best_x_.size() == 0) {
+      best_f_ = f(j);
+      best_x_ = X.col(j);
+    }
+  }
+  return count;
+}
+
+bool Evaluator::evaluate(const Eigen::VectorXd& x, double& value) {
+  Eigen::VectorXd f;
+  if (evaluate(Eigen::Ref<const Eigen::MatrixXd>(x), f) == 0) return false;
+  value = f(0);
+  return true;
+}
+
+}  // namespace swarmbench

@@ -1,0 +1,100 @@
+#include "core/geometry.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+namespace swarmbench {
+
+Box Box::square(const Vec2& center, double side) {
+  const Vec2 half = Vec2::Constant(0.5 * side);
+  return {center - half, center + half};
+}
+
+bool Box::contains(const Vec2& p) const {
+  return p.x() >= lo.x() && p.x() <= hi.x() && p.y() >= lo.y() && p.y() <= hi.y();
+}
+
+double point_box_distance(const Vec2& p, const Box& box) {
+  const Vec2 nearest = p.cwiseMax(box.lo).cwiseMin(box.hi);
+  return (p - nearest).norm();
+}
+
+double signed_point_box_distance(const Vec2& p, const Box& box) {
+  if (!box.contains(p)) return point_box_distance(p, box);
+  const double depth = std::min({p.x() - box.lo.x(), box.hi.x() - p.x(), p.y() - box.lo.y(),
+                                 box.hi.y() - p.y()});
+  return -depth;
+}
+
+double point_segment_distance(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const Vec2 ab = b - a;
+  const double len2 = ab.squaredNorm();
+  if (len2 == 0.0) return (p - a).norm();
+  const double s = std::clamp((p - a).dot(ab) / len2, 0.0, 1.0);
+  return (p - (a + s * ab)).norm();
+}
+
+bool segment_intersects_box(const Vec2& a, const Vec2& b, const Box& box) {
+  double t0 = 0.0;
+  double t1 = 1.0;
+  const Vec2 d = b - a;
+  for (int axis = 0; axis < 2; ++axis) {
+    if (d[axis] == 0.0) {
+      if (a[axis] < box.lo[axis] || a[axis] > box.hi[axis]) return false;
+      continue;
+    }
+    double enter = (box.lo[axis] - a[axis]) / d[axis];
+    double leave = (box.hi[axis] - a[axis]) / d[axis];
+    if (enter > leave) std::swap(enter, leave);
+    t0 = std::max(t0, enter);
+    t1 = std::min(t1, leave);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
+double segment_box_distance(const Vec2& a, const Vec2& b, const Box& box) {
+  if (segment_intersects_box(a, b, box)) return 0.0;
+  // Disjoint convex sets in the plane: the closest pair has a vertex of one of them.
+  double best = std::min(point_box_distance(a, box), point_box_distance(b, box));
+  const std::array<Vec2, 4> corners{box.lo, Vec2(box.hi.x(), box.lo.y()), box.hi,
+                                    Vec2(box.lo.x(), box.hi.y())};
+  for (const Vec2& c : corners) best = std::min(best, point_segment_distance(c, a, b));
+  return best;
+}
+
+double segment_disc_distance(const Vec2& a, const Vec2& b, const Disc& disc) {
+  return std::max(0.0, point_segment_distance(disc.center, a, b) - disc.radius);
+}
+
+double bearing(const Vec2& from, const Vec2& to) {
+  const Vec2 d = to - from;
+  if (d.x() == 0.0 && d.y() == 0.0) return 0.0;
+  return std::atan2(d.y(), d.x());
+}
+
+Vec2 step_along(const Vec2& p, double heading, double speed) {
+  return p + speed * Vec2(std::cos(heading), std::sin(heading));
+}
+
+void reflect_step(Vec2& position, Vec2& velocity, double lo, double hi) {
+  position += velocity;
+  for (int axis = 0; axis < 2; ++axis) {
+    // A loop, not an if: a speed above the corridor's width can cross both walls.
+    for (int bounce = 0; bounce < 64; ++bounce) {
+      if (position[axis] < lo) {
+        position[axis] = 2.0 * lo - position[axis];
+      } else if (position[axis] > hi) {
+        position[axis] = 2.0 * hi - position[axis];
+      } else {
+        break;
+      }
+      velocity[axis] = -velocity[axis];
+    }
+    position[axis] = std::clamp(position[axis], lo, hi);
+  }
+}
+
+}  // namespace swarmbench

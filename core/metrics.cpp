@@ -1,0 +1,118 @@
+#include "core/metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace swarmbench {
+
+std::vector<double> ideal_path_lengths(const World& initial) {
+  const WorldConfig& c = initial.config();
+  WorldState s = initial.state();
+  const auto n = s.robots.size();
+  std::vector<double> length(n, 0.0);
+  for (int t = s.t; t < c.horizon; ++t) {
+    bool any = false;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (s.captured[i] != 0) continue;
+      any = true;
+      MovingGoal& goal = s.goals[i];
+      advance_goal(goal, c.width);
+      const Vec2 p = s.robots[i];
+      const double speed = std::min(c.robot_speed, (p - goal.position).norm());
+      s.robots[i] = step_along(p, bearing(p, goal.position), speed);
+      length[i] += (s.robots[i] - p).norm();
+      if ((s.robots[i] - goal.position).norm() <= c.robot_radius) s.captured[i] = 1;
+    }
+    if (!any) break;
+  }
+  return length;
+}
+
+EpisodeMetrics compute_metrics(const Recording& rec, std::span<const double> ideal) {
+  if (rec.frames.empty()) throw std::invalid_argument("compute_metrics: empty recording");
+  const WorldConfig& c = rec.config;
+  const double r = c.robot_radius;
+  const int n = static_cast<int>(rec.frames.front().robots.size());
+  if (static_cast<int>(ideal.size()) != n) {
+    throw std::invalid_argument("compute_metrics: one ideal path length per robot expected");
+  }
+  EpisodeMetrics m;
+  m.robots = n;
+  m.steps = rec.steps();
+  m.path_length.assign(n, 0.0);
+  m.ideal_path_length.assign(ideal.begin(), ideal.end());
+  m.capture_step.assign(n, -1);
+  m.utd.assign(static_cast<std::size_t>(c.horizon) + 1, 0.0);
+  m.min_clearance_obstacle = std::numeric_limits<double>::infinity();
+  m.min_clearance_robot = std::numeric_limits<double>::infinity();
+
+  for (std::size_t t = 0; t < rec.frames.size(); ++t) {
+    const Frame& f = rec.frames[t];
+    for (int i = 0; i < n; ++i) {
+      const bool was_active = t == 0 || rec.frames[t - 1].captured[i] == 0;
+      if (t > 0 && was_active) {
+        m.path_length[i] += (f.robots[i] - rec.frames[t - 1].robots[i]).norm();
+        if (f.captured[i] != 0) m.capture_step[i] = static_cast<int>(t);
+      }
+      if (f.captured[i] != 0) continue;
+      if (t <= static_cast<std::size_t>(c.horizon)) m.utd[t] += (f.goals[i] - f.robots[i]).norm();
+      for (std::size_t b = 0; b < f.boxes.size(); ++b) {
+        const Box box = Box::square(f.boxes[b], rec.box_sides[b]);
+        m.min_clearance_obstacle =
+            std::min(m.min_clearance_obstacle, signed_point_box_distance(f.robots[i], box) - r);
+      }
+      for (int j = i + 1; j < n; ++j) {
+        if (f.captured[j] != 0) continue;
+        m.min_clearance_robot =
+            std::min(m.min_clearance_robot, (f.robots[i] - f.robots[j]).norm() - 2.0 * r);
+      }
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    m.tpd += std::abs(m.path_length[i] - m.ideal_path_length[i]);
+    m.captured += m.capture_step[i] >= 0 ? 1 : 0;
+  }
+  m.success = m.captured == n;
+  double sum = 0.0;
+  for (int t = 1; t <= c.horizon; ++t) sum += m.utd[t];
+  m.autd = sum / c.horizon;
+  for (const Collision& col : rec.collisions) {
+    (col.kind == CollisionKind::obstacle ? m.collisions_obstacle : m.collisions_robot) += 1;
+  }
+  for (const auto e : rec.evaluations) m.evaluations += e;
+  for (const double s : rec.planning_seconds) m.planning_seconds += s;
+  return m;
+}
+
+namespace {
+template <typename Get>
+double mean_of(std::span<const EpisodeMetrics> runs, Get get) {
+  if (runs.empty()) throw std::invalid_argument("mean over runs: no runs");
+  double sum = 0.0;
+  for (const auto& run : runs) sum += get(run);
+  return sum / static_cast<double>(runs.size());
+}
+}  // namespace
+
+double atpd(std::span<const EpisodeMetrics> runs) {
+  return mean_of(runs, [](const EpisodeMetrics& m) { return m.tpd; });
+}
+
+double autd(std::span<const EpisodeMetrics> runs) {
+  return mean_of(runs, [](const EpisodeMetrics& m) { return m.autd; });
+}
+
+std::vector<double> autd_curve(std::span<const EpisodeMetrics> runs) {
+  if (runs.empty()) throw std::invalid_argument("autd_curve: no runs");
+  std::vector<double> curve(runs.front().utd.size(), 0.0);
+  for (const auto& run : runs) {
+    if (run.utd.size() != curve.size()) throw std::invalid_argument("autd_curve: horizons differ");
+    for (std::size_t t = 0; t < curve.size(); ++t) curve[t] += run.utd[t];
+  }
+  for (double& v : curve) v /= static_cast<double>(runs.size());
+  return curve;
+}
+
+}  // namespace swarmbench

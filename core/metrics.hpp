@@ -1,0 +1,48 @@
+#pragma once
+// The metrics of protocol §5, computed from a finished episode's Recording.
+//
+//   L_i        path length of robot i, sum of its step lengths until captured or H;
+//   P_ideal_i  the same for the ideal pursuer (straight at the true goal at t+1, at
+//              speed min(v, distance), obstacles and teammates ignored);
+//   TPD        sum_i |L_i - P_ideal_i| for one run; ATPD is its mean over runs;
+//   UTD(t)     sum_i ||G_i(t) - C_i(t)||, captured robots adding 0, for t = 0..H
+//              (after an early end every later UTD is 0);
+//   AUTD       (1/H) sum_{t=1..H} UTD(t) for one run, averaged over runs.
+#include <span>
+#include <vector>
+
+#include "core/recording.hpp"
+#include "core/world.hpp"
+
+namespace swarmbench {
+
+struct EpisodeMetrics {
+  int robots = 0;
+  int steps = 0;  // T, the step at which the episode ended
+  bool success = false;
+  int captured = 0;
+  std::vector<double> path_length;
+  std::vector<double> ideal_path_length;
+  std::vector<int> capture_step;  // -1: not captured by H
+  double tpd = 0.0;
+  std::vector<double> utd;  // index t = 0..H
+  double autd = 0.0;
+  int collisions_obstacle = 0;
+  int collisions_robot = 0;
+  double min_clearance_obstacle = 0.0;  // min over steps, robots, boxes of (distance - r)
+  double min_clearance_robot = 0.0;     // min over steps, robot pairs of (distance - 2r)
+  std::size_t evaluations = 0;
+  double planning_seconds = 0.0;
+};
+
+// The ideal pursuer's path length per robot, in the world as it starts.
+std::vector<double> ideal_path_lengths(const World& initial);
+
+EpisodeMetrics compute_metrics(const Recording& recording, std::span<const double> ideal);
+
+// Means over runs (protocol §5): ATPD, AUTD, and the AUTD(t) curve.
+double atpd(std::span<const EpisodeMetrics> runs);
+double autd(std::span<const EpisodeMetrics> runs);
+std::vector<double> autd_curve(std::span<const EpisodeMetrics> runs);
+
+}  // namespace swarmbench

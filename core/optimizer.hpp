@@ -1,0 +1,34 @@
+#pragma once
+// The Optimizer contract: the only thing algorithms/ knows of core/.
+//
+// minimize() searches the Evaluator's box for a low value of its objective. It may
+// assume nothing of the objective but determinism and the bounds; it must evaluate
+// only through the Evaluator, whose budget is a hard limit enforced outside the
+// algorithm; and its answer is the Evaluator's best point, never a value of its own.
+// warm_start holds candidates (columns) that a searching algorithm evaluates first,
+// identical for every algorithm on the same step (protocol §3): x = 0, then the
+// previous step's choice. All randomness comes from `rng`, so a result is a pure
+// function of (objective, budget, warm start, rng state).
+//
+// Thread-safety: an Optimizer instance may keep state between calls and must not be
+// shared between threads; distinct instances are independent.
+#include <memory>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "core/evaluator.hpp"
+#include "core/random.hpp"
+
+namespace swarmbench {
+
+class Optimizer {
+ public:
+  virtual ~Optimizer() = default;
+  virtual std::string name() const = 0;
+  virtual void minimize(Evaluator& evaluator, const Eigen::MatrixXd& warm_start, Rng& rng) = 0;
+};
+
+using OptimizerPtr = std::unique_ptr<Optimizer>;
+
+}  // namespace swarmbench

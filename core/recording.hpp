@@ -1,0 +1,35 @@
+#pragma once
+// Everything an episode leaves behind: one frame per time step (t = 0 .. T), the
+// collisions, and per-step planning cost. Metrics, trajectory files and figures are
+// all computed from a Recording alone.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "core/geometry.hpp"
+#include "core/world.hpp"
+
+namespace swarmbench {
+
+struct Frame {
+  int t = 0;
+  std::vector<Vec2> robots;
+  std::vector<Vec2> goals;
+  std::vector<Vec2> boxes;  // centres
+  std::vector<std::uint8_t> captured;
+};
+
+struct Recording {
+  WorldConfig config;
+  std::vector<double> box_sides;
+  std::vector<Frame> frames;                // frames[t] is the state at time t
+  std::vector<Collision> collisions;
+  std::vector<std::size_t> evaluations;     // per step t -> t+1
+  std::vector<double> planning_seconds;     // per step t -> t+1, wall clock
+
+  int steps() const { return static_cast<int>(frames.size()) - 1; }
+};
+
+Frame snapshot(const WorldState& state);
+
+}  // namespace swarmbench

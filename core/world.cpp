@@ -1,0 +1,165 @@
+#include "core/world.hpp"
+
+#include <cmath>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+
+namespace swarmbench {
+namespace {
+
+void require_finite_point(const std::string& field, const Vec2& p, double lo, double hi) {
+  if (!(std::isfinite(p.x()) && std::isfinite(p.y()) && p.x() >= lo && p.x() <= hi &&
+        p.y() >= lo && p.y() <= hi)) {
+    throw Error(fmt::format("{}: ({}, {}) is out of range; allowed finite in [{}, {}]^2", field,
+                            p.x(), p.y(), lo, hi));
+  }
+}
+
+void require_finite_vector(const std::string& field, const Vec2& v, double max_norm) {
+  if (!(std::isfinite(v.x()) && std::isfinite(v.y()) && v.norm() <= max_norm)) {
+    throw Error(fmt::format("{}: ({}, {}) is out of range; allowed finite with norm <= {}",
+                            field, v.x(), v.y(), max_norm));
+  }
+}
+
+}  // namespace
+
+void WorldConfig::validate() const {
+  require_in_open_closed("world.width", width, 0.0, 1e6);
+  require_in_open_closed("world.robot_radius", robot_radius, 0.0, 0.25 * width);
+  require_in_open_closed("world.robot_speed", robot_speed, 0.0, width);
+  require_in_range("world.horizon", horizon, 1, 1'000'000);
+  require_in_range("world.sensing_range", sensing_range, 0.0, 2.0 * width);
+}
+
+void advance_box(MovingBox& box, double width) {
+  const double half = 0.5 * box.side;
+  reflect_step(box.center, box.velocity, half, width - half);
+}
+
+void advance_goal(MovingGoal& goal, double width) {
+  reflect_step(goal.position, goal.velocity, 0.0, width);
+}
+
+World::World(WorldConfig config, WorldState initial)
+    : config_(config), state_(std::move(initial)) {
+  config_.validate();
+  const auto n = state_.robots.size();
+  if (state_.goals.size() != n || state_.captured.size() != n) {
+    throw Error(fmt::format("world.goals: {} goals and {} capture flags for {} robots; allowed "
+                            "exactly one goal per robot",
+                            state_.goals.size(), state_.captured.size(), n));
+  }
+  const double w = config_.width;
+  const double r = config_.robot_radius;
+  // A box may move at most as fast as a robot's workspace allows; so may a goal.
+  const double max_speed = w;
+  for (std::size_t i = 0; i < n; ++i) {
+    require_finite_point(fmt::format("robots[{}].start", i), state_.robots[i], r, w - r);
+    require_finite_point(fmt::format("robots[{}].goal", i), state_.goals[i].position, 0.0, w);
+    require_finite_vector(fmt::format("robots[{}].goal_velocity", i), state_.goals[i].velocity,
+                          max_speed);
+    for (std::size_t j = 0; j < i; ++j) {
+      if ((state_.robots[i] - state_.robots[j]).norm() < 2.0 * r) {
+        throw Error(fmt::format("robots[{}].start: closer than 2r = {} to robots[{}]", i, 2.0 * r,
+                                j));
+      }
+    }
+  }
+  for (std::size_t b = 0; b < state_.boxes.size(); ++b) {
+    const MovingBox& box = state_.boxes[b];
+    require_in_open_closed(fmt::format("boxes[{}].side", b), box.side, 0.0, w);
+    const double half = 0.5 * box.side;
+    require_finite_point(fmt::format("boxes[{}].center", b), box.center, half, w - half);
+    require_finite_vector(fmt::format("boxes[{}].velocity", b), box.velocity, max_speed);
+  }
+}
+
+int World::active_count() const {
+  int active = 0;
+  for (const auto c : state_.captured) active += c == 0 ? 1 : 0;
+  return active;
+}
+
+bool World::finished() const { return active_count() == 0 || state_.t >= config_.horizon; }
+
+std::vector<Collision> World::advance(std::span<const Vec2> proposed, bool blocking) {
+  const int n = robot_count();
+  if (static_cast<int>(proposed.size()) != n) {
+    throw Error(fmt::format("advance: {} proposed moves for {} robots", proposed.size(), n));
+  }
+  const double w = config_.width;
+  const double r = config_.robot_radius;
+  const int next_t = state_.t + 1;
+  for (auto& box : state_.boxes) advance_box(box, w);
+  for (int i = 0; i < n; ++i) {
+    if (state_.captured[i] == 0) advance_goal(state_.goals[i], w);
+  }
+
+  std::vector<Collision> collisions;
+  std::vector<std::uint8_t> hit_obstacle(n, 0);
+  std::vector<Vec2> next = state_.robots;
+  for (int i = 0; i < n; ++i) {
+    if (state_.captured[i] != 0) continue;
+    const Vec2& from = state_.robots[i];
+    for (int b = 0; b < static_cast<int>(state_.boxes.size()); ++b) {
+      const Box shape = state_.boxes[b].shape();
+      if (point_box_distance(from, shape) < r) continue;  // already inside: may leave
+      if (segment_box_distance(from, proposed[i], shape) < r) {
+        collisions.push_back({next_t, i, b, CollisionKind::obstacle, blocking});
+        hit_obstacle[i] = 1;
+        break;
+      }
+    }
+    if (hit_obstacle[i] == 0 || !blocking) next[i] = proposed[i];
+  }
+
+  // Undo moves that bring robots within 2r, until none is left; counts each pair once.
+  std::vector<std::uint8_t> pair_counted(static_cast<std::size_t>(n) * n, 0);
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (int i = 0; i < n; ++i) {
+      if (state_.captured[i] != 0) continue;
+      for (int j = i + 1; j < n; ++j) {
+        if (state_.captured[j] != 0 || (next[i] - next[j]).norm() >= 2.0 * r) continue;
+        const bool i_moved = next[i] != state_.robots[i];
+        const bool j_moved = next[j] != state_.robots[j];
+        if (!i_moved && !j_moved) continue;
+        auto& counted = pair_counted[static_cast<std::size_t>(i) * n + j];
+        if (counted == 0) {
+          collisions.push_back({next_t, i, j, CollisionKind::robot, blocking});
+          counted = 1;
+        }
+        if (blocking) {
+          next[i] = state_.robots[i];
+          next[j] = state_.robots[j];
+          changed = true;
+        }
+      }
+    }
+  }
+
+  for (int i = 0; i < n; ++i) {
+    if (state_.captured[i] != 0 || hit_obstacle[i] != 0) continue;
+    for (int b = 0; b < static_cast<int>(state_.boxes.size()); ++b) {
+      if (point_box_distance(next[i], state_.boxes[b].shape()) < r) {
+        collisions.push_back({next_t, i, b, CollisionKind::obstacle, false});
+        break;
+      }
+    }
+  }
+
+  state_.robots = std::move(next);
+  state_.t = next_t;
+  for (int i = 0; i < n; ++i) {
+    if (state_.captured[i] == 0 && (state_.robots[i] - state_.goals[i].position).norm() <= r) {
+      state_.captured[i] = 1;
+    }
+  }
+  return collisions;
+}
+
+}  // namespace swarmbench

@@ -1,0 +1,39 @@
+#pragma once
+// One episode, from request to metrics: build (or load) the world, make the optimizer,
+// run the episode, run the ideal pursuer on the same world, compute the metrics.
+// The engine under `swarmbench simulate`; the experiment runner will call it per task.
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "core/episode.hpp"
+#include "core/metrics.hpp"
+#include "scenarios/generator.hpp"
+#include "scenarios/scenario_file.hpp"
+
+namespace swarmbench {
+
+struct SimulateRequest {
+  int problem = 1;
+  int run = 1;
+  std::uint64_t master_seed = 1;
+  std::string algorithm = "greedy";
+  ScenarioParams scenario;  // used unless scenario_file is set
+  std::optional<std::filesystem::path> scenario_file;
+  EpisodeOptions episode;
+};
+
+struct SimulateResult {
+  World initial;
+  std::optional<ScenarioProvenance> provenance;  // empty for a loaded scenario
+  std::uint64_t optimizer_seed = 0;
+  Recording recording;
+  EpisodeMetrics metrics;
+};
+
+// The request's world (generated from its seeds, or loaded).
+World request_world(const SimulateRequest& request);
+SimulateResult simulate(const SimulateRequest& request);
+
+}  // namespace swarmbench

@@ -1,0 +1,209 @@
+#include "scenarios/scenario_file.hpp"
+
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <toml++/toml.h>
+
+#include "core/atomic_file.hpp"
+#include "core/error.hpp"
+
+namespace swarmbench {
+namespace {
+
+constexpr const char* format_name = "swarmbench-scenario";
+constexpr int format_version = 1;
+
+// Shortest round-trip text, always with a '.' or exponent so TOML reads a float.
+std::string real(double x) {
+  std::string s = fmt::format("{}", x);
+  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
+  return s;
+}
+
+std::string pair(const Vec2& v) { return fmt::format("[{}, {}]", real(v.x()), real(v.y())); }
+
+class Reader {
+ public:
+  explicit Reader(std::string source) : source_(std::move(source)) {}
+
+  [[noreturn]] void fail(const std::string& field, const std::string& what) const {
+    throw Error(fmt::format("scenario {}: {}: {}", source_, field, what));
+  }
+
+  const toml::table& table(const toml::table& parent, const std::string& key,
+                           const std::string& field) const {
+    const toml::table* t = parent[key].as_table();
+    if (t == nullptr) fail(field, "missing table");
+    return *t;
+  }
+
+  void only_keys(const toml::table& t, std::initializer_list<std::string_view> allowed,
+                 const std::string& field) const {
+    for (const auto& [key, node] : t) {
+      bool known = false;
+      for (const auto a : allowed) known = known || key.str() == a;
+      if (!known) fail(field.empty() ? std::string(key.str()) : field + "." + std::string(key.str()),
+                       "unknown key");
+    }
+  }
+
+  double number(const toml::table& t, const std::string& key, const std::string& field) const {
+    const toml::node* n = t.get(key);
+    if (n == nullptr) fail(field, "missing");
+    if (const auto* f = n->as_floating_point()) return f->get();
+    if (const auto* i = n->as_integer()) return static_cast<double>(i->get());
+    fail(field, "expected a number");
+  }
+
+  std::int64_t integer(const toml::table& t, const std::string& key, const std::string& field) const {
+    const toml::node* n = t.get(key);
+    if (n == nullptr) fail(field, "missing");
+    if (const auto* i = n->as_integer()) return i->get();
+    fail(field, "expected an integer");
+  }
+
+  Vec2 point(const toml::table& t, const std::string& key, const std::string& field) const {
+    const toml::array* a = t[key].as_array();
+    if (a == nullptr || a->size() != 2) fail(field, "expected an array of 2 numbers");
+    Vec2 v;
+    for (std::size_t k = 0; k < 2; ++k) {
+      const toml::node& n = *a->get(k);
+      if (const auto* f = n.as_floating_point()) {
+        v[static_cast<Eigen::Index>(k)] = f->get();
+      } else if (const auto* i = n.as_integer()) {
+        v[static_cast<Eigen::Index>(k)] = static_cast<double>(i->get());
+      } else {
+        fail(field, "expected an array of 2 numbers");
+      }
+    }
+    return v;
+  }
+
+  const toml::array& tables(const toml::table& t, const std::string& key, std::int64_t expected,
+                            const std::string& count_field) const {
+    static const toml::array empty;
+    const toml::array* a = &empty;
+    if (const toml::node* n = t.get(key)) {
+      a = n->as_array();
+      if (a == nullptr || (!a->empty() && !a->is_array_of_tables())) {
+        fail(key, "expected an array of tables [[" + key + "]]");
+      }
+    }
+    if (static_cast<std::int64_t>(a->size()) != expected) {
+      fail(key, fmt::format("{} entries but {} = {} (truncated file?)", a->size(), count_field,
+                            expected));
+    }
+    return *a;
+  }
+
+ private:
+  std::string source_;
+};
+
+}  // namespace
+
+std::string scenario_to_toml(const World& world, const std::optional<ScenarioProvenance>& from) {
+  const WorldConfig& c = world.config();
+  const WorldState& s = world.state();
+  std::ostringstream out;
+  out << "# swarmbench scenario: one world at t = 0 (docs/scenario-format.md)\n";
+  out << fmt::format("format = \"{}\"\nversion = {}\n", format_name, format_version);
+  if (from) {
+    out << fmt::format(
+        "\n[provenance]  # how the world was generated; not needed to replay it\n"
+        "problem = {}\nrun = {}\nmaster_seed = \"{}\"\nworld_seed = \"{}\"\n",
+        from->problem, from->run, from->master_seed, from->world_seed);
+  }
+  out << fmt::format(
+      "\n[world]\nrobots = {}\nobstacles = {}\nwidth = {}\nrobot_radius = {}\nrobot_speed = {}\n"
+      "horizon = {}\nsensing_range = {}\n",
+      s.robots.size(), s.boxes.size(), real(c.width), real(c.robot_radius), real(c.robot_speed),
+      c.horizon, real(c.sensing_range));
+  for (std::size_t i = 0; i < s.robots.size(); ++i) {
+    out << fmt::format("\n[[robots]]\nstart = {}\ngoal = {}\ngoal_velocity = {}\n",
+                       pair(s.robots[i]), pair(s.goals[i].position), pair(s.goals[i].velocity));
+  }
+  for (const MovingBox& b : s.boxes) {
+    out << fmt::format("\n[[boxes]]\ncenter = {}\nside = {}\nvelocity = {}\n", pair(b.center),
+                       real(b.side), pair(b.velocity));
+  }
+  return out.str();
+}
+
+void save_scenario(const World& world, const std::optional<ScenarioProvenance>& from,
+                   const std::filesystem::path& path) {
+  AtomicFile file(path, "--save-scenario");
+  file.stream() << scenario_to_toml(world, from);
+  file.commit();
+}
+
+World scenario_from_toml(const std::string& text, const std::string& source_name) {
+  toml::table root;
+  try {
+    root = toml::parse(text, source_name);
+  } catch (const toml::parse_error& e) {
+    throw Error(fmt::format("scenario {}:{}:{}: {}", source_name, e.source().begin.line,
+                            e.source().begin.column, e.description()));
+  }
+  const Reader in(source_name);
+  in.only_keys(root, {"format", "version", "provenance", "world", "robots", "boxes"}, "");
+  if (root["format"].value<std::string>() != format_name) {
+    in.fail("format", fmt::format("expected \"{}\"", format_name));
+  }
+  if (in.integer(root, "version", "version") != format_version) {
+    in.fail("version", fmt::format("unsupported; this build reads version {}", format_version));
+  }
+  const toml::table& w = in.table(root, "world", "world");
+  in.only_keys(w, {"robots", "obstacles", "width", "robot_radius", "robot_speed", "horizon",
+                   "sensing_range"},
+               "world");
+  WorldConfig config;
+  config.width = in.number(w, "width", "world.width");
+  config.robot_radius = in.number(w, "robot_radius", "world.robot_radius");
+  config.robot_speed = in.number(w, "robot_speed", "world.robot_speed");
+  const auto horizon = in.integer(w, "horizon", "world.horizon");
+  if (horizon < 1 || horizon > 1'000'000) in.fail("world.horizon", "out of range; allowed [1, 1000000]");
+  config.horizon = static_cast<int>(horizon);
+  config.sensing_range = in.number(w, "sensing_range", "world.sensing_range");
+  const auto n = in.integer(w, "robots", "world.robots");
+  const auto m = in.integer(w, "obstacles", "world.obstacles");
+  if (n < 1 || n > 1000) in.fail("world.robots", "out of range; allowed [1, 1000]");
+  if (m < 0 || m > 100000) in.fail("world.obstacles", "out of range; allowed [0, 100000]");
+
+  WorldState s;
+  const toml::array& robots = in.tables(root, "robots", n, "world.robots");
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    const toml::table& t = *robots.get(i)->as_table();
+    const std::string f = fmt::format("robots[{}]", i);
+    in.only_keys(t, {"start", "goal", "goal_velocity"}, f);
+    s.robots.push_back(in.point(t, "start", f + ".start"));
+    s.goals.push_back({in.point(t, "goal", f + ".goal"),
+                       in.point(t, "goal_velocity", f + ".goal_velocity")});
+  }
+  const toml::array& boxes = in.tables(root, "boxes", m, "world.obstacles");
+  for (std::size_t b = 0; b < boxes.size(); ++b) {
+    const toml::table& t = *boxes.get(b)->as_table();
+    const std::string f = fmt::format("boxes[{}]", b);
+    in.only_keys(t, {"center", "side", "velocity"}, f);
+    s.boxes.push_back({in.point(t, "center", f + ".center"), in.number(t, "side", f + ".side"),
+                       in.point(t, "velocity", f + ".velocity")});
+  }
+  s.captured.assign(s.robots.size(), 0);
+  try {
+    return World(config, std::move(s));
+  } catch (const Error& e) {
+    throw Error(fmt::format("scenario {}: {}", source_name, e.what()));
+  }
+}
+
+World load_scenario(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(fmt::format("--scenario: cannot read {}", path.string()));
+  std::ostringstream text;
+  text << in.rdbuf();
+  return scenario_from_toml(text.str(), path.string());
+}
+
+}  // namespace swarmbench
