@@ -121,14 +121,22 @@ void write_episode_svg(const Recording& rec, const EpisodeMetrics& m, const std:
                plot.x(g.x()), plot.y(g.y()), color);
   }
   for (const Collision& c : rec.collisions) {
+    const Frame& at = rec.frames[static_cast<std::size_t>(c.step)];
+    if (c.kind == CollisionKind::obstacle) {
+      plot.box(at.boxes[c.other], rec.box_sides[c.other],
+               R"(fill="none" stroke="#e00000" stroke-width="0.8" stroke-opacity="0.6")");
+    }
     plot.cross(rec.frames[static_cast<std::size_t>(c.step)].robots[c.robot], 1.2 * r, "#e00000");
   }
-  const double ly = header + canvas + 30.0;
+  const double ly = header + canvas + 24.0;
   fmt::print(out,
-             R"(<text x="{}" y="{}">&#9632; start   &#9679; end   &#9733; goal at end   )"
-             R"(dashed: goal track / box at t=0   grey: box at end   )"
-             R"(<tspan fill="#e00000">&#10006; collision</tspan></text>)" "\n",
+             R"(<text x="{}" y="{}" xml:space="preserve">&#9632; start   &#9679; end   )"
+             R"(&#9733; goal at end   dotted: goal track   <tspan fill="#e00000">&#10006; collision</tspan></text>)" "\n",
              pad, ly);
+  fmt::print(out,
+             R"(<text x="{}" y="{}" xml:space="preserve">boxes: dashed at t = 0, grey at the end, )"
+             R"(thin line their track, red outline where one was hit</text>)" "\n",
+             pad, ly + 20.0);
   out << "</svg>\n";
 }
 
