@@ -24,7 +24,8 @@ Knowledge Perception::observe(const World& world) {
   if (box_seen_at_.size() != s.boxes.size()) box_seen_at_.assign(s.boxes.size(), -1);
   box_seen_center_.resize(s.boxes.size());
 
-  const bool have_previous_goals = previous_t_ == s.t - 1 && previous_goals_.size() == k.goals.size();
+  const bool have_previous_goals =
+      previous_t_ >= 0 && previous_t_ == s.t - 1 && previous_goals_.size() == k.goals.size();
   k.goals_next = k.goals;
   if (have_previous_goals) {
     for (std::size_t i = 0; i < k.goals.size(); ++i) {
@@ -39,7 +40,7 @@ Knowledge Perception::observe(const World& world) {
       const Box now = s.boxes[b].shape();
       if (point_box_distance(s.robots[i], now) > range) continue;
       seen_now[b] = 1;
-      const bool tracked = box_seen_at_[b] == s.t - 1;
+      const bool tracked = box_seen_at_[b] >= 0 && box_seen_at_[b] == s.t - 1;
       const Vec2 velocity = tracked ? Vec2(s.boxes[b].center - box_seen_center_[b]) : Vec2::Zero();
       k.visible[i].push_back({static_cast<int>(b), now, now.translated(velocity)});
     }

@@ -1,2 +1,28 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+
+# Unit tests: one file per class or module, one executable (links once per build).
+add_executable(swarmbench_tests
+  test_atomic_file.cpp
+  test_episode.cpp
+  test_evaluator.cpp
+  test_generator.cpp
+  test_geometry.cpp
+  test_metrics.cpp
+  test_outputs.cpp
+  test_perception.cpp
+  test_random.cpp
+  test_registry.cpp
+  test_scenario_file.cpp
+  test_step_problem.cpp
+  test_tabu.cpp
+  test_world.cpp)
+target_link_libraries(swarmbench_tests PRIVATE swarmbench_experiments swarmbench_analysis GTest::gtest_main swarmbench_options)
+gtest_discover_tests(swarmbench_tests DISCOVERY_TIMEOUT 120)
+
+# The command line as a user meets it: exit codes, one-line errors, files left behind.
+add_executable(swarmbench_cli_tests test_cli.cpp)
+target_link_libraries(swarmbench_cli_tests PRIVATE GTest::gtest_main swarmbench_options)
+target_compile_definitions(swarmbench_cli_tests PRIVATE SWARMBENCH_BIN="$<TARGET_FILE:swarmbench>")
+add_dependencies(swarmbench_cli_tests swarmbench)
+gtest_discover_tests(swarmbench_cli_tests DISCOVERY_TIMEOUT 120)

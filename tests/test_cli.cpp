@@ -1,0 +1,188 @@
+// The swarmbench executable as a user meets it: exit codes, one-line errors naming the
+// field, no partial output, and byte-identical files for identical runs.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int code = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() /
+           (std::string("swarmbench-cli-") + info->name() + "-" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  fs::path path(const std::string& name) const { return dir_ / name; }
+
+  Result run(const std::string& args) const {
+    const std::string cmd = std::string(SWARMBENCH_BIN) + " " + args + " >" +
+                            path("stdout").string() + " 2>" + path("stderr").string() + " </dev/null";
+    const int status = std::system(cmd.c_str());
+    Result r;
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+    r.out = slurp(path("stdout"));
+    r.err = slurp(path("stderr"));
+    fs::remove(path("stdout"));
+    fs::remove(path("stderr"));
+    return r;
+  }
+
+  // A bad input: non-zero exit, one line on stderr naming `field`, no files left.
+  void expect_refused(const std::string& args, const std::string& field) const {
+    const Result r = run(args);
+    EXPECT_NE(r.code, 0) << args;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << "\n" << r.err;
+    EXPECT_EQ(r.err.rfind("swarmbench: error: ", 0), 0U) << r.err;
+    EXPECT_NE(r.err.find(field), std::string::npos) << args << " -> " << r.err;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+    for (const auto& entry : fs::directory_iterator(dir_)) {
+      ADD_FAILURE() << args << " left " << entry.path();
+    }
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(Cli, HelpExplainsEveryFlag) {
+  const Result top = run("--help");
+  EXPECT_EQ(top.code, 0);
+  EXPECT_NE(top.out.find("simulate"), std::string::npos);
+  const Result sim = run("simulate --help");
+  EXPECT_EQ(sim.code, 0);
+  for (const char* flag : {"--problem", "--run", "--algorithm", "--seed", "--mode", "--trajectory",
+                           "--svg", "--scenario", "--save-scenario", "--robots", "--obstacles",
+                           "--speed", "--horizon", "--budget-per-robot"}) {
+    EXPECT_NE(sim.out.find(flag), std::string::npos) << flag;
+  }
+}
+
+TEST_F(Cli, SimulatePrintsItsMetrics) {
+  const Result r = run("simulate --problem 7 --run 2 --algorithm greedy");
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* what : {"problem 7, run 2, algorithm greedy", "n = 10 robots, m = 20 boxes",
+                           "TPD", "AUTD", "collisions", "evaluations"}) {
+    EXPECT_NE(r.out.find(what), std::string::npos) << what << "\n" << r.out;
+  }
+}
+
+TEST_F(Cli, SameSeedSameTrajectoryBytes) {
+  const std::string common = "simulate --problem 4 --run 3 --algorithm random --seed 17 --trajectory ";
+  ASSERT_EQ(run(common + path("a.csv").string()).code, 0);
+  ASSERT_EQ(run(common + path("b.csv").string()).code, 0);
+  const std::string a = slurp(path("a.csv"));
+  EXPECT_GT(a.size(), 1000U);
+  EXPECT_EQ(a, slurp(path("b.csv")));
+  ASSERT_EQ(run("simulate --problem 4 --run 3 --algorithm random --seed 18 --trajectory " +
+                path("c.csv").string()).code, 0);
+  EXPECT_NE(a, slurp(path("c.csv")));
+}
+
+TEST_F(Cli, SavedScenarioReplaysTheIdenticalEpisode) {
+  ASSERT_EQ(run("simulate --problem 9 --run 1 --algorithm random --save-scenario " +
+                path("w.toml").string() + " --trajectory " + path("a.csv").string()).code, 0);
+  // Same optimizer seed: --problem/--run/--seed still derive it when --scenario is given.
+  const Result replay = run("simulate --problem 9 --run 1 --algorithm random --scenario " +
+                            path("w.toml").string() + " --trajectory " + path("b.csv").string());
+  ASSERT_EQ(replay.code, 0) << replay.err;
+  EXPECT_EQ(slurp(path("a.csv")), slurp(path("b.csv")));
+}
+
+TEST_F(Cli, WritesAReadableSvg) {
+  ASSERT_EQ(run("simulate --problem 1 --svg " + path("e.svg").string()).code, 0);
+  const std::string svg = slurp(path("e.svg"));
+  EXPECT_EQ(svg.rfind("<svg ", 0), 0U);
+  EXPECT_NE(svg.find("problem 1, run 1, greedy"), std::string::npos);
+}
+
+TEST_F(Cli, BadNumbersAreRefused) {
+  expect_refused("simulate --speed -1", "world.robot_speed");
+  expect_refused("simulate --speed nan", "world.robot_speed");
+  expect_refused("simulate --speed inf", "world.robot_speed");
+  expect_refused("simulate --robots -3", "scenario.robots");
+  expect_refused("simulate --robots 0", "scenario.robots");
+  expect_refused("simulate --obstacles -1", "scenario.obstacles");
+  expect_refused("simulate --horizon 0", "world.horizon");
+  expect_refused("simulate --problem 26", "--problem");
+  expect_refused("simulate --run 0", "--run");
+  expect_refused("simulate --budget-per-robot 0", "problem.budget_per_robot");
+  expect_refused("simulate --robots abc", "--robots");
+  expect_refused("simulate --mode sideways", "--mode");
+}
+
+TEST_F(Cli, ImpossiblePlacementIsRefused) {
+  expect_refused("simulate --robots 1000 --trajectory " + path("t.csv").string(), "scenario.placement");
+}
+
+TEST_F(Cli, UnknownAlgorithmSuggestsTheClosest) {
+  expect_refused("simulate --algorithm gredy", "did you mean 'greedy'");
+}
+
+TEST_F(Cli, BadScenarioFilesAreRefused) {
+  { std::ofstream(path("bad.toml")) << "format = \"swarmbench-scenario\"\nversion = = 1\n"; }
+  {
+    std::ofstream(path("cut.toml")) << "format = \"swarmbench-scenario\"\nversion = 1\n[world]\n"
+                                       "robots = 2\nobstacles = 0\nwidth = 500.0\nrobot_radius = 5.0\n"
+                                       "robot_speed = 16.0\nhorizon = 150\nsensing_range = 80.0\n"
+                                       "[[robots]]\nstart = [100.0, 100.0]\ngoal = [400.0, 400.0]\n"
+                                       "goal_velocity = [0.0, 0.0]\n";
+  }
+  const std::string bad = path("bad.toml").string();
+  const std::string cut = path("cut.toml").string();
+  auto expect_refused_keeping = [&](const std::string& args, const std::string& field) {
+    const Result r = run(args);
+    EXPECT_NE(r.code, 0);
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find(field), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(path("t.csv")));
+  };
+  expect_refused_keeping("simulate --scenario " + bad + " --trajectory " + path("t.csv").string(), "bad.toml:2:");
+  expect_refused_keeping("simulate --scenario " + cut + " --trajectory " + path("t.csv").string(), "truncated");
+  expect_refused_keeping("simulate --scenario " + path("none.toml").string(), "--scenario: cannot read");
+  expect_refused_keeping("simulate --scenario " + cut + " --robots 3", "--robots: cannot be combined");
+}
+
+TEST_F(Cli, UnwritableOutputLeavesNoPartialFile) {
+  expect_refused("simulate --svg " + path("ok.svg").string() + " --trajectory /nonexistent-dir/t.csv",
+                 "--trajectory: cannot write /nonexistent-dir/t.csv");
+  expect_refused("simulate --trajectory " + dir_.string(), "--trajectory");
+  expect_refused("simulate --svg " + path("same").string() + " --trajectory " + path("same").string(),
+                 "already another output");
+}
+
+TEST_F(Cli, ListsAlgorithmsAndProblems) {
+  const Result a = run("algorithms");
+  EXPECT_EQ(a.code, 0);
+  for (const char* name : {"greedy", "random", "oracle"}) EXPECT_NE(a.out.find(name), std::string::npos);
+  const Result p = run("problems");
+  EXPECT_EQ(p.code, 0);
+  EXPECT_NE(p.out.find("     25      25         50"), std::string::npos) << p.out;
+}
+
+}  // namespace

@@ -1,0 +1,98 @@
+#include "core/episode.hpp"
+
+#include <gtest/gtest.h>
+
+#include "algorithms/baselines.hpp"
+#include "core/metrics.hpp"
+#include "scenarios/paper_problems.hpp"
+#include "world_fixtures.hpp"
+
+namespace swarmbench {
+namespace {
+
+using testing::box_at;
+using testing::make_world;
+
+bool same_frames(const Recording& a, const Recording& b) {
+  if (a.frames.size() != b.frames.size()) return false;
+  for (std::size_t t = 0; t < a.frames.size(); ++t) {
+    if (a.frames[t].robots != b.frames[t].robots || a.frames[t].goals != b.frames[t].goals ||
+        a.frames[t].boxes != b.frames[t].boxes || a.frames[t].captured != b.frames[t].captured) {
+      return false;
+    }
+  }
+  return true;
+}
+
+TEST(Episode, GreedyReachesStaticGoalsInAnEmptyWorld) {
+  const World w = make_world({{Vec2(100, 100), Vec2(148, 100)}, {Vec2(400, 400), Vec2(400, 300)}});
+  GreedyOptimizer greedy;
+  Rng rng(1);
+  const Recording rec = run_episode(w, greedy, {}, rng);
+  // Robot 0 needs 3 steps (48 / 16); robot 1 is 4 <= r short after 6 (100 - 96).
+  EXPECT_EQ(rec.steps(), 6);
+  EXPECT_EQ(rec.frames.back().captured, (std::vector<std::uint8_t>{1, 1}));
+  EXPECT_EQ(rec.frames[3].captured[0], 1);
+  for (const auto e : rec.evaluations) EXPECT_EQ(e, 1U);
+}
+
+TEST(Episode, RandomSearchSpendsExactlyTheBudget) {
+  const World w = seeded_world(paper_problem(6), 1, 6, 1);
+  for (const PlanningMode mode : {PlanningMode::centralized, PlanningMode::decentralized}) {
+    RandomSearch random;
+    Rng rng(3);
+    EpisodeOptions options;
+    options.mode = mode;
+    const Recording rec = run_episode(w, random, options, rng);
+    ASSERT_GT(rec.steps(), 0);
+    for (int t = 0; t < rec.steps(); ++t) {
+      int active = 0;
+      for (const auto c : rec.frames[t].captured) active += c == 0 ? 1 : 0;
+      EXPECT_EQ(rec.evaluations[t], 80U * static_cast<unsigned>(active)) << "step " << t;
+    }
+  }
+}
+
+TEST(Episode, SameSeedSameEpisode) {
+  const World w = seeded_world(paper_problem(8), 5, 8, 2);
+  RandomSearch a;
+  RandomSearch b;
+  Rng ra(11);
+  Rng rb(11);
+  const Recording x = run_episode(w, a, {}, ra);
+  const Recording y = run_episode(w, b, {}, rb);
+  EXPECT_TRUE(same_frames(x, y));
+  Rng rc(12);
+  RandomSearch c;
+  EXPECT_FALSE(same_frames(x, run_episode(w, c, {}, rc)));
+}
+
+TEST(Episode, SearchAvoidsABoxThatGreedyHits) {
+  // A wide static box stands between robot and goal; greedy is blocked, search is not.
+  const World w = make_world({{Vec2(100, 250), Vec2(400, 250)}}, {box_at(Vec2(200, 250), 60)});
+  GreedyOptimizer greedy;
+  RandomSearch random;
+  Rng rng(2);
+  const EpisodeMetrics g = compute_metrics(run_episode(w, greedy, {}, rng), ideal_path_lengths(w));
+  const EpisodeMetrics r = compute_metrics(run_episode(w, random, {}, rng), ideal_path_lengths(w));
+  EXPECT_GT(g.collisions_obstacle, 0);
+  EXPECT_FALSE(g.success);
+  EXPECT_EQ(r.collisions_obstacle, 0);
+  EXPECT_TRUE(r.success);
+}
+
+TEST(Episode, DecentralizedRobotsSeeDecidedTeammates) {
+  // Two robots that would meet head-on at the same point: decentralized search plans
+  // robot 1 around robot 0's decided move, so no robot-robot collision happens.
+  const World w = make_world({{Vec2(200, 250), Vec2(300, 250)}, {Vec2(232, 250), Vec2(100, 250)}});
+  RandomSearch random;
+  Rng rng(4);
+  EpisodeOptions options;
+  options.mode = PlanningMode::decentralized;
+  const EpisodeMetrics m = compute_metrics(run_episode(w, random, options, rng), ideal_path_lengths(w));
+  EXPECT_EQ(m.collisions_robot, 0);
+  EXPECT_TRUE(m.success);
+}
+
+}  // namespace
+}  // namespace swarmbench

@@ -1,0 +1,152 @@
+#include "core/step_problem.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include "core/error.hpp"
+
+namespace swarmbench {
+namespace {
+
+// A hand-built step: robots and predicted goals, boxes per robot, visited points.
+struct Step {
+  WorldConfig world;
+  StepProblemParams params;
+  Knowledge knowledge;
+  std::vector<LocalTabuList> local;
+  GlobalTabuList global{0, 8};
+
+  Step(std::vector<Vec2> robots, std::vector<Vec2> goals_next) {
+    knowledge.robots = robots;
+    knowledge.goals = goals_next;
+    knowledge.goals_next = std::move(goals_next);
+    knowledge.active.assign(robots.size(), 1);
+    knowledge.visible.resize(robots.size());
+    local.resize(robots.size());
+    global = GlobalTabuList(static_cast<int>(robots.size()), params.memory);
+  }
+
+  StepProblem problem(std::vector<int> decision) const {
+    return StepProblem({&world, &params, &knowledge, &local, &global, std::move(decision),
+                        knowledge.robots});
+  }
+};
+
+Eigen::VectorXd vec(std::initializer_list<double> v) {
+  Eigen::VectorXd x(static_cast<Eigen::Index>(v.size()));
+  Eigen::Index i = 0;
+  for (const double d : v) x(i++) = d;
+  return x;
+}
+
+TEST(StepProblem, StraightAtTheGoalIsEquationFour) {
+  const Step s({Vec2(100, 100)}, {Vec2(200, 100)});
+  const StepProblem p = s.problem({0});
+  const FitnessTerms t = p.terms(vec({0.0}));
+  EXPECT_DOUBLE_EQ(t.distance, 16.0 + 84.0);  // v_i + ||p'_i - g_i||
+  EXPECT_EQ(t.hard_count, 0);
+  EXPECT_EQ(t.soft_hits, 0);
+  EXPECT_DOUBLE_EQ(t.fitness, 100.0);
+  EXPECT_NEAR(p.next_positions(vec({0.0}))[0].x(), 116.0, 1e-12);
+}
+
+TEST(StepProblem, HeadingOffsetTurnsTheMove) {
+  const Step s({Vec2(100, 100)}, {Vec2(200, 100)});
+  const StepProblem p = s.problem({0});
+  const Vec2 q = p.next_positions(vec({std::numbers::pi / 2}))[0];  // eq. (3)
+  EXPECT_NEAR(q.x(), 100.0, 1e-12);
+  EXPECT_NEAR(q.y(), 116.0, 1e-12);
+  EXPECT_NEAR(p.terms(vec({std::numbers::pi / 2})).distance, 16.0 + std::hypot(100.0, 16.0), 1e-9);
+}
+
+TEST(StepProblem, SpeedIsCappedByTheDistanceToTheGoal) {
+  const Step s({Vec2(100, 100)}, {Vec2(106, 108)});  // 10 away
+  const StepProblem p = s.problem({0});
+  EXPECT_NEAR(p.terms(vec({0.0})).distance, 10.0, 1e-12);
+  EXPECT_NEAR((p.next_positions(vec({0.0}))[0] - Vec2(106, 108)).norm(), 0.0, 1e-12);
+}
+
+TEST(StepProblem, CentralizedSumsOverRobots) {
+  const Step s({Vec2(100, 100), Vec2(300, 300)}, {Vec2(200, 100), Vec2(300, 200)});
+  const StepProblem p = s.problem({0, 1});
+  EXPECT_EQ(p.dimension(), 2);
+  EXPECT_DOUBLE_EQ(p.terms(vec({0.0, 0.0})).distance, (16.0 + 84.0) + (16.0 + 84.0));
+  EXPECT_EQ(p.lower_bounds(), Eigen::VectorXd::Constant(2, -std::numbers::pi));
+  EXPECT_EQ(p.upper_bounds(), Eigen::VectorXd::Constant(2, std::numbers::pi));
+}
+
+TEST(StepProblem, LocalTabuIsAHardConstraintWithDepth) {
+  Step s({Vec2(100, 100)}, {Vec2(200, 100)});
+  s.local[0].regions.push_back(Box{Vec2(110, 95), Vec2(130, 105)});  // on the straight path
+  const StepProblem p = s.problem({0});
+  const FitnessTerms t = p.terms(vec({0.0}));
+  EXPECT_EQ(t.hard_count, 1);
+  EXPECT_DOUBLE_EQ(t.hard_depth, 5.0 + 1.0);  // distance 0, clearance r + margin
+  EXPECT_DOUBLE_EQ(t.fitness, 100.0 + 1e4 * (1 + 6.0));
+  // Heading straight away from the box: free.
+  EXPECT_EQ(p.terms(vec({std::numbers::pi})).hard_count, 0);
+}
+
+TEST(StepProblem, TeammatesTooCloseViolate) {
+  // Both head for (150, 100) from 30 apart: p' are 8 apart (< 2r + margin = 11).
+  const Step s({Vec2(130, 100), Vec2(170, 100)}, {Vec2(300, 100), Vec2(0, 100)});
+  const StepProblem both = s.problem({0, 1});
+  Eigen::VectorXd x = vec({0.0, 0.0});
+  const FitnessTerms t = both.terms(x);
+  EXPECT_EQ(t.hard_count, 1);
+  EXPECT_NEAR(t.hard_depth, 11.0 - 8.0, 1e-12);
+  // Decentralized: robot 1 alone, robot 0 fixed at its current position 40 away.
+  const StepProblem one = s.problem({1});
+  EXPECT_EQ(one.terms(vec({0.0})).hard_count, 0);  // p'_1 = 154: 24 from 130
+}
+
+TEST(StepProblem, LeavingTheWorkspaceViolates) {
+  const Step s({Vec2(8, 100)}, {Vec2(200, 100)});
+  const StepProblem p = s.problem({0});
+  const FitnessTerms t = p.terms(vec({std::numbers::pi}));  // to x = -8: 13 below r
+  EXPECT_EQ(t.hard_count, 1);
+  EXPECT_NEAR(t.hard_depth, 13.0, 1e-9);
+}
+
+TEST(StepProblem, RevisitingIsASoftPenalty) {
+  Step s({Vec2(100, 100)}, {Vec2(200, 100)});
+  s.global.visit(0, Vec2(117, 101));  // within rho = 4 of p' = (116, 100)
+  s.global.visit(0, Vec2(100, 100));  // the current position: 16 away
+  const StepProblem p = s.problem({0});
+  const FitnessTerms t = p.terms(vec({0.0}));
+  EXPECT_EQ(t.soft_hits, 1);
+  EXPECT_DOUBLE_EQ(t.fitness, 100.0 + 16.0);  // mu = v
+}
+
+TEST(StepProblem, BatchEvaluationMatchesAndIsCounted) {
+  Step s({Vec2(100, 100), Vec2(300, 300)}, {Vec2(200, 100), Vec2(300, 200)});
+  s.local[1].regions.push_back(Box{Vec2(290, 280), Vec2(310, 290)});
+  const StepProblem p = s.problem({0, 1});
+  Eigen::MatrixXd X(2, 3);
+  X << 0.0, 1.0, -2.0, 0.0, 0.5, 3.0;
+  Eigen::VectorXd f(3);
+  p.evaluate(X, f);
+  for (Eigen::Index j = 0; j < 3; ++j) EXPECT_EQ(f(j), p.terms(X.col(j)).fitness);
+  EXPECT_EQ(p.evaluations(), 3U);
+  p.evaluate(X.leftCols(2), f.head(2));
+  EXPECT_EQ(p.evaluations(), 5U);
+}
+
+TEST(StepProblemParams, ValidationNamesTheField) {
+  StepProblemParams bad;
+  bad.budget_per_robot = 0;
+  try {
+    bad.validate();
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("problem.budget_per_robot"), std::string::npos);
+  }
+  bad = {};
+  bad.margin = std::nan("");
+  EXPECT_THROW(bad.validate(), Error);
+}
+
+}  // namespace
+}  // namespace swarmbench

@@ -1,0 +1,160 @@
+#include "core/world.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include <gtest/gtest.h>
+
+#include "core/error.hpp"
+#include "world_fixtures.hpp"
+
+namespace swarmbench {
+namespace {
+
+using testing::box_at;
+using testing::make_world;
+
+TEST(World, BoxesAndGoalsReflectOffTheWalls) {
+  World w = make_world({{Vec2(100, 100), Vec2(300, 495), Vec2(0, 4)}},
+                       {box_at(Vec2(485, 250), 20, Vec2(8, 0))});
+  const Vec2 stay[] = {Vec2(100, 100)};
+  w.advance(stay);
+  // Box centre is kept in [10, 490]: 493 -> 487, heading back.
+  EXPECT_EQ(w.state().boxes[0].center, Vec2(487, 250));
+  EXPECT_EQ(w.state().boxes[0].velocity, Vec2(-8, 0));
+  // Goal in [0, 500]: 499 after one step, then 503 -> 497.
+  EXPECT_EQ(w.state().goals[0].position, Vec2(300, 499));
+  w.advance(stay);
+  EXPECT_EQ(w.state().goals[0].position, Vec2(300, 497));
+  EXPECT_EQ(w.state().goals[0].velocity, Vec2(0, -4));
+}
+
+TEST(World, CaptureStopsRobotAndGoal) {
+  World w = make_world({{Vec2(100, 100), Vec2(120, 100), Vec2(1, 0)},
+                        {Vec2(300, 300), Vec2(300, 100)}});
+  const Vec2 move[] = {Vec2(116, 100), Vec2(300, 284)};
+  w.advance(move);  // goal 0 at 121: 5 from the robot = r, captured
+  EXPECT_EQ(w.state().captured[0], 1);
+  EXPECT_EQ(w.state().captured[1], 0);
+  EXPECT_EQ(w.active_count(), 1);
+  const Vec2 again[] = {Vec2(200, 200), Vec2(300, 268)};
+  w.advance(again);
+  EXPECT_EQ(w.state().robots[0], Vec2(116, 100));        // a captured robot stays put
+  EXPECT_EQ(w.state().goals[0].position, Vec2(121, 100));  // and so does its goal
+  EXPECT_FALSE(w.finished());
+}
+
+TEST(World, EpisodeEndsAtTheHorizon) {
+  WorldConfig c;
+  c.horizon = 3;
+  World w = make_world({{Vec2(100, 100), Vec2(400, 400)}}, {}, c);
+  const Vec2 stay[] = {Vec2(100, 100)};
+  for (int t = 0; t < 3; ++t) {
+    EXPECT_FALSE(w.finished());
+    w.advance(stay);
+  }
+  EXPECT_TRUE(w.finished());
+  EXPECT_EQ(w.state().t, 3);
+}
+
+TEST(World, MoveThroughABoxIsBlockedAndCounted) {
+  World w = make_world({{Vec2(100, 100), Vec2(400, 100)}}, {box_at(Vec2(120, 100), 10)});
+  const Vec2 through[] = {Vec2(116, 100)};
+  const auto c = w.advance(through);
+  ASSERT_EQ(c.size(), 1U);
+  EXPECT_EQ(c[0].kind, CollisionKind::obstacle);
+  EXPECT_TRUE(c[0].blocked);
+  EXPECT_EQ(c[0].step, 1);
+  EXPECT_EQ(w.state().robots[0], Vec2(100, 100));
+}
+
+TEST(World, BlockingUsesTheInflatedBoxAtTPlusOne) {
+  // Box face at y = 110; a segment along y = 104 is 6 > r away: free.
+  World free_world = make_world({{Vec2(100, 104), Vec2(400, 104)}}, {box_at(Vec2(120, 120), 20)});
+  const Vec2 pass[] = {Vec2(116, 104)};
+  EXPECT_TRUE(free_world.advance(pass).empty());
+  EXPECT_EQ(free_world.state().robots[0], Vec2(116, 104));
+  // Same box moving down by 2: at t+1 the face is at y = 108, 4 < r away: blocked.
+  World moving = make_world({{Vec2(100, 104), Vec2(400, 104)}},
+                            {box_at(Vec2(120, 120), 20, Vec2(0, -2))});
+  const auto c = moving.advance(pass);
+  ASSERT_EQ(c.size(), 1U);
+  EXPECT_EQ(moving.state().robots[0], Vec2(100, 104));
+}
+
+TEST(World, BoxSweepingOverARobotCountsACollision) {
+  World w = make_world({{Vec2(100, 100), Vec2(400, 400)}}, {box_at(Vec2(100, 120), 20, Vec2(0, -8))});
+  const Vec2 stay[] = {Vec2(100, 100)};
+  const auto c = w.advance(stay);  // face moves from 110 to 102: within r
+  ASSERT_EQ(c.size(), 1U);
+  EXPECT_EQ(c[0].kind, CollisionKind::obstacle);
+  EXPECT_FALSE(c[0].blocked);
+}
+
+TEST(World, RobotInsideABoxMayLeaveIt) {
+  World w = make_world({{Vec2(100, 100), Vec2(400, 100)}}, {box_at(Vec2(100, 100), 20)});
+  const Vec2 out[] = {Vec2(116, 100)};
+  const auto c = w.advance(out);
+  EXPECT_TRUE(c.empty());  // ends 6 from the face: no longer in contact
+  EXPECT_EQ(w.state().robots[0], Vec2(116, 100));
+}
+
+TEST(World, RobotsMovingIntoEachOtherBothStay) {
+  World w = make_world({{Vec2(100, 100), Vec2(400, 100)}, {Vec2(130, 100), Vec2(10, 100)}});
+  const Vec2 meet[] = {Vec2(113, 100), Vec2(117, 100)};  // 4 apart < 2r
+  const auto c = w.advance(meet);
+  ASSERT_EQ(c.size(), 1U);
+  EXPECT_EQ(c[0].kind, CollisionKind::robot);
+  EXPECT_EQ(c[0].robot, 0);
+  EXPECT_EQ(c[0].other, 1);
+  EXPECT_EQ(w.state().robots[0], Vec2(100, 100));
+  EXPECT_EQ(w.state().robots[1], Vec2(130, 100));
+}
+
+TEST(World, UndoingOneMoveCanUndoAnother) {
+  // 0 and 1 collide and stay; 2 moves into 1's current spot and must stay too.
+  World w = make_world({{Vec2(100, 100), Vec2(400, 100)},
+                        {Vec2(130, 100), Vec2(10, 100)},
+                        {Vec2(130, 120), Vec2(130, 10)}});
+  const Vec2 moves[] = {Vec2(113, 100), Vec2(117, 100), Vec2(130, 104)};
+  const auto c = w.advance(moves);
+  EXPECT_EQ(c.size(), 2U);
+  EXPECT_EQ(w.state().robots[2], Vec2(130, 120));
+  for (int i = 0; i < 3; ++i) {
+    for (int j = i + 1; j < 3; ++j) {
+      EXPECT_GE((w.state().robots[i] - w.state().robots[j]).norm(), 10.0);
+    }
+  }
+}
+
+TEST(World, GhostWorldCountsContactsWithoutBlocking) {
+  World w = make_world({{Vec2(100, 100), Vec2(400, 100)}}, {box_at(Vec2(120, 100), 10)});
+  const Vec2 through[] = {Vec2(116, 100)};
+  const auto c = w.advance(through, /*blocking=*/false);
+  ASSERT_EQ(c.size(), 1U);
+  EXPECT_FALSE(c[0].blocked);
+  EXPECT_EQ(w.state().robots[0], Vec2(116, 100));
+}
+
+TEST(World, RejectsBadStates) {
+  EXPECT_THROW(make_world({{Vec2(100, 100), Vec2(400, 100)}, {Vec2(105, 100), Vec2(1, 1)}}), Error);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  try {
+    make_world({{Vec2(nan, 100), Vec2(400, 100)}});
+    FAIL() << "NaN start accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("robots[0].start"), std::string::npos) << e.what();
+  }
+  WorldConfig bad;
+  bad.robot_speed = -1;
+  try {
+    make_world({{Vec2(100, 100), Vec2(400, 100)}}, {}, bad);
+    FAIL() << "negative speed accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("world.robot_speed"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(make_world({{Vec2(100, 100), Vec2(400, 100)}}, {box_at(Vec2(5, 100), 20)}), Error);
+}
+
+}  // namespace
+}  // namespace swarmbench
