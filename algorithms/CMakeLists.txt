@@ -1,3 +1,3 @@
-# algorithms/: optimizers behind core's Optimizer contract, and their registry.
-add_library(swarmbench_algorithms baselines.cpp registry.cpp)
+# algorithms/: optimizers behind core's Optimizer contract, their parameters and registry.
+add_library(swarmbench_algorithms aco.cpp baselines.cpp hbmo.cpp params.cpp pso.cpp registry.cpp sampling.cpp)
 target_link_libraries(swarmbench_algorithms PUBLIC swarmbench_core PRIVATE swarmbench_options)

@@ -1,5 +1,7 @@
 #include "algorithms/baselines.hpp"
 
+#include "algorithms/sampling.hpp"
+
 namespace swarmbench {
 
 void GreedyOptimizer::minimize(Evaluator& evaluator, const Eigen::MatrixXd& /*warm_start*/,
@@ -11,16 +13,28 @@ void GreedyOptimizer::minimize(Evaluator& evaluator, const Eigen::MatrixXd& /*wa
 void RandomSearch::minimize(Evaluator& evaluator, const Eigen::MatrixXd& warm_start, Rng& rng) {
   Eigen::VectorXd f;
   evaluator.evaluate(warm_start, f);
-  const Eigen::Index d = evaluator.dimension();
   constexpr Eigen::Index batch = 32;
-  Eigen::MatrixXd X(d, batch);
+  Eigen::MatrixXd X(evaluator.dimension(), batch);
   while (evaluator.remaining() > 0) {
     const auto k = std::min<Eigen::Index>(batch, static_cast<Eigen::Index>(evaluator.remaining()));
-    for (Eigen::Index j = 0; j < k; ++j) {
-      for (Eigen::Index i = 0; i < d; ++i) X(i, j) = rng.uniform(evaluator.lower()(i), evaluator.upper()(i));
-    }
+    for (Eigen::Index j = 0; j < k; ++j) uniform_in_box(rng, evaluator.lower(), evaluator.upper(), X.col(j));
     evaluator.evaluate(X.leftCols(k), f);
   }
+}
+
+AlgorithmInfo greedy_info() {
+  return {"greedy", "heads straight at the predicted goal (x = 0); no search", {},
+          [](const Params&) { return std::make_unique<GreedyOptimizer>(); }, false};
+}
+
+AlgorithmInfo random_info() {
+  return {"random", "uniform random search in the box at the full budget", {},
+          [](const Params&) { return std::make_unique<RandomSearch>(); }, false};
+}
+
+AlgorithmInfo oracle_info() {
+  return {"oracle", "ideal pursuer: straight at the true goal, obstacles and teammates ignored", {},
+          [](const Params&) { return std::make_unique<GreedyOptimizer>(); }, true};
 }
 
 }  // namespace swarmbench

@@ -1,5 +1,6 @@
 #pragma once
-// The baselines of protocol §4.
+// The baselines of protocol §4: greedy, random and the oracle.
+#include "algorithms/registry.hpp"
 #include "core/optimizer.hpp"
 
 namespace swarmbench {
@@ -17,5 +18,9 @@ class RandomSearch final : public Optimizer {
   std::string name() const override { return "random"; }
   void minimize(Evaluator& evaluator, const Eigen::MatrixXd& warm_start, Rng& rng) override;
 };
+
+AlgorithmInfo greedy_info();
+AlgorithmInfo random_info();
+AlgorithmInfo oracle_info();
 
 }  // namespace swarmbench

@@ -1,56 +1,44 @@
 #include "algorithms/registry.hpp"
 
-#include <algorithm>
-
 #include <fmt/format.h>
 
+#include "algorithms/aco.hpp"
 #include "algorithms/baselines.hpp"
+#include "algorithms/hbmo.hpp"
+#include "algorithms/pso.hpp"
 #include "core/error.hpp"
 
 namespace swarmbench {
-namespace {
-
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = up;
-    }
-  }
-  return row[b.size()];
-}
-
-}  // namespace
 
 const std::vector<AlgorithmInfo>& algorithms() {
+  // One line per algorithm.
   static const std::vector<AlgorithmInfo> all{
-      {"greedy", "heads straight at the predicted goal (x = 0); no search",
-       [] { return std::make_unique<GreedyOptimizer>(); }, false},
-      {"random", "uniform random search in the box at the full budget",
-       [] { return std::make_unique<RandomSearch>(); }, false},
-      {"oracle", "ideal pursuer: straight at the true goal, obstacles and teammates ignored",
-       [] { return std::make_unique<GreedyOptimizer>(); }, true},
+      hbmo_info(/*tabu=*/true),
+      hbmo_info(/*tabu=*/false),
+      aco_info(),
+      pso_info(),
+      greedy_info(),
+      random_info(),
+      oracle_info(),
   };
   return all;
 }
 
 const AlgorithmInfo& find_algorithm(const std::string& name) {
-  const auto& all = algorithms();
-  for (const auto& a : all) {
+  std::vector<std::string> names;
+  for (const auto& a : algorithms()) {
     if (a.name == name) return a;
+    names.push_back(a.name);
   }
-  const auto closest = std::min_element(all.begin(), all.end(), [&](const auto& x, const auto& y) {
-    return edit_distance(name, x.name) < edit_distance(name, y.name);
-  });
   std::string known;
-  for (const auto& a : all) known += (known.empty() ? "" : ", ") + a.name;
+  for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
   throw Error(fmt::format("--algorithm: unknown '{}'; did you mean '{}'? known: {}", name,
-                          closest->name, known));
+                          closest_name(name, names), known));
+}
+
+OptimizerPtr make_optimizer(const std::string& name, const ParamValues& params) {
+  const AlgorithmInfo& info = find_algorithm(name);
+  return info.make(Params(info.name, info.params, params));
 }
 
 }  // namespace swarmbench

@@ -9,7 +9,13 @@ namespace swarmbench::cli {
 void add_listings(CLI::App& app) {
   CLI::App* algos = app.add_subcommand("algorithms", "List the registered algorithms");
   algos->callback([] {
-    for (const auto& a : algorithms()) fmt::print("{:<10} {}\n", a.name, a.description);
+    for (const auto& a : algorithms()) {
+      fmt::print("{}\n  {}\n", a.name, a.description);
+      for (const auto& p : a.params) {
+        fmt::print("    {:<17} {:<9} {:<24} {}\n", p.name, fmt::format("{}", p.default_value),
+                   p.range_text(), p.description);
+      }
+    }
   });
   CLI::App* problems = app.add_subcommand("problems", "List the paper's 25 problems (Table 1)");
   problems->callback([] {

@@ -24,6 +24,7 @@ struct SimulateFlags {
   int run = 1;
   std::uint64_t seed = 1;
   std::string algorithm = "greedy";
+  std::vector<std::string> params;
   std::string mode = "centralized";
   std::optional<int> robots;
   std::optional<int> obstacles;
@@ -42,10 +43,15 @@ SimulateRequest make_request(const SimulateFlags& f) {
   rq.run = static_cast<int>(require_in_range("--run", f.run, 1, 1'000'000));
   rq.master_seed = f.seed;
   rq.algorithm = f.algorithm;
-  find_algorithm(rq.algorithm);  // fail before any work
+  for (const std::string& text : f.params) {
+    const auto [name, value] = parse_param_assignment(text);
+    if (!rq.algorithm_params.emplace(name, value).second) {
+      throw Error(fmt::format("--param: {} is given twice", name));
+    }
+  }
   rq.episode.mode = f.mode == "decentralized" ? PlanningMode::decentralized : PlanningMode::centralized;
   if (f.budget_per_robot) rq.episode.problem.budget_per_robot = *f.budget_per_robot;
-  rq.episode.problem.validate();
+  request_optimizer(rq);  // fail on a bad algorithm or parameter before any work
   if (!f.scenario.empty()) {
     for (const auto& [set, flag] : {std::pair{f.robots.has_value(), "--robots"},
                                     {f.obstacles.has_value(), "--obstacles"},
@@ -70,6 +76,11 @@ void print_metrics(const SimulateRequest& rq, const SimulateResult& r) {
   const WorldConfig& c = r.initial.config();
   fmt::print("swarmbench simulate: problem {}, run {}, algorithm {} ({})\n", rq.problem, rq.run,
              rq.algorithm, rq.episode.mode == PlanningMode::centralized ? "centralized" : "decentralized");
+  if (!rq.algorithm_params.empty()) {
+    std::string given;
+    for (const auto& [name, value] : rq.algorithm_params) given += fmt::format(" {}={}", name, value);
+    fmt::print("  parameters  {}\n", given);
+  }
   fmt::print("  world        n = {} robots, m = {} boxes, v = {}, W = {}, H = {}\n", m.robots,
              r.initial.state().boxes.size(), c.robot_speed, c.width, c.horizon);
   if (r.provenance) {
@@ -151,6 +162,8 @@ void add_simulate(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--algorithm", flags->algorithm, "Optimizer (see `swarmbench algorithms`)")
       ->capture_default_str();
+  sub->add_option("--param", flags->params,
+                  "Algorithm parameter as name=value, repeatable (see `swarmbench algorithms`)");
   sub->add_option("--mode", flags->mode, "Planning mode")
       ->check(CLI::IsMember({"centralized", "decentralized"}))
       ->capture_default_str();

@@ -4,6 +4,7 @@
 // as is and exits non-zero.
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace swarmbench {
 
@@ -20,5 +21,8 @@ double require_in_range(const std::string& field, double value, double lo, doubl
 
 // Throws unless value is finite and lo < value <= hi.
 double require_in_open_closed(const std::string& field, double value, double lo, double hi);
+
+// The candidate nearest to `name` by edit distance, for "did you mean" hints.
+std::string closest_name(const std::string& name, const std::vector<std::string>& candidates);
 
 }  // namespace swarmbench

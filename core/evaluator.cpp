@@ -38,6 +38,12 @@ std::size_t Evaluator::evaluate(const Eigen::Ref<const Eigen::MatrixXd>& X, Eige
   return count;
 }
 
+bool Evaluator::is_tabu(const Eigen::Ref<const Eigen::VectorXd>& x,
+                        std::vector<std::uint8_t>* culprits) {
+  ++screened_;
+  return objective_.is_tabu(x, culprits);
+}
+
 bool Evaluator::evaluate(const Eigen::VectorXd& x, double& value) {
   Eigen::VectorXd f;
   if (evaluate(Eigen::Ref<const Eigen::MatrixXd>(x), f) == 0) return false;

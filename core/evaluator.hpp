@@ -32,6 +32,11 @@ class Evaluator {
   // One candidate; returns false (and leaves value alone) when the budget is spent.
   bool evaluate(const Eigen::VectorXd& x, double& value);
 
+  // The objective's tabu screen; costs no evaluation, but is counted in screened().
+  bool is_tabu(const Eigen::Ref<const Eigen::VectorXd>& x,
+               std::vector<std::uint8_t>* culprits = nullptr);
+  std::size_t screened() const { return screened_; }
+
   bool has_best() const { return used_ > 0; }
   const Eigen::VectorXd& best_x() const { return best_x_; }
   double best_f() const { return best_f_; }
@@ -43,6 +48,7 @@ class Evaluator {
   Eigen::VectorXd upper_;
   std::size_t budget_;
   std::size_t used_ = 0;
+  std::size_t screened_ = 0;
   Eigen::VectorXd best_x_;
   double best_f_;
 };

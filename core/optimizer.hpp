@@ -12,6 +12,7 @@
 //
 // Thread-safety: an Optimizer instance may keep state between calls and must not be
 // shared between threads; distinct instances are independent.
+#include <cstddef>
 #include <memory>
 #include <string>
 
@@ -27,6 +28,11 @@ class Optimizer {
   virtual ~Optimizer() = default;
   virtual std::string name() const = 0;
   virtual void minimize(Evaluator& evaluator, const Eigen::MatrixXd& warm_start, Rng& rng) = 0;
+
+  // Throws Error, naming the parameter and its allowed range, when the algorithm's
+  // settings cannot work within `budget` evaluations per call (say, a population larger
+  // than the budget). Called before a run with the smallest budget it will be given.
+  virtual void check_budget(std::size_t /*budget*/) const {}
 };
 
 using OptimizerPtr = std::unique_ptr<Optimizer>;

@@ -96,6 +96,35 @@ FitnessTerms StepProblem::terms(const Eigen::Ref<const Eigen::VectorXd>& x) cons
   return t;
 }
 
+bool StepProblem::is_tabu(const Eigen::Ref<const Eigen::VectorXd>& x,
+                          std::vector<std::uint8_t>* culprits) const {
+  const Knowledge& k = *input_.knowledge;
+  const double clearance = input_.world->robot_radius + input_.params->margin;
+  const double rho = input_.params->revisit_radius_per_v * input_.world->robot_speed;
+  const std::vector<Vec2> next = next_positions(x);
+  if (culprits != nullptr) culprits->assign(next.size(), 0);
+  bool any = false;
+  for (std::size_t s = 0; s < next.size(); ++s) {
+    const int i = input_.decision[s];
+    const Vec2& p = k.robots[i];
+    bool tabu = false;
+    for (const Box& region : (*input_.local_tabu)[i].regions) {
+      // A region the robot already stands in cannot be tabu for it: no heading avoids
+      // it, and F's violation depth guides the robot out.
+      if (point_box_distance(p, region) < clearance) continue;
+      tabu = tabu || segment_box_distance(p, next[s], region) < clearance;
+    }
+    for (const Vec2& seen : input_.global_tabu->visited(i)) {
+      tabu = tabu || (seen != p && (next[s] - seen).norm() < rho);
+    }
+    if (!tabu) continue;
+    any = true;
+    if (culprits == nullptr) return true;  // the caller only asks whether
+    (*culprits)[s] = 1;
+  }
+  return any;
+}
+
 void StepProblem::evaluate(const Eigen::Ref<const Eigen::MatrixXd>& X,
                            Eigen::Ref<Eigen::VectorXd> f) const {
   for (Eigen::Index j = 0; j < X.cols(); ++j) f(j) = terms(X.col(j)).fitness;

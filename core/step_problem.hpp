@@ -71,6 +71,12 @@ class StepProblem final : public Objective {
   Eigen::VectorXd upper_bounds() const override;
   void evaluate(const Eigen::Ref<const Eigen::MatrixXd>& X,
                 Eigen::Ref<Eigen::VectorXd> f) const override;
+  // The tabu screen (costs no evaluation): some robot's move violates its local list
+  // (constraint a) for a region it does not already stand in, or lands within rho of
+  // one of its global-list positions other than its current one. Both exceptions are
+  // situations no heading can avoid; F still penalizes them.
+  bool is_tabu(const Eigen::Ref<const Eigen::VectorXd>& x,
+               std::vector<std::uint8_t>* culprits = nullptr) const override;
 
   // Next positions of the decision's robots, in decision order.
   std::vector<Vec2> next_positions(const Eigen::Ref<const Eigen::VectorXd>& x) const;

@@ -11,9 +11,16 @@ World request_world(const SimulateRequest& rq) {
   return seeded_world(rq.scenario, rq.master_seed, rq.problem, rq.run);
 }
 
+OptimizerPtr request_optimizer(const SimulateRequest& rq) {
+  rq.episode.problem.validate();
+  OptimizerPtr optimizer = make_optimizer(rq.algorithm, rq.algorithm_params);
+  optimizer->check_budget(static_cast<std::size_t>(rq.episode.problem.budget_per_robot));
+  return optimizer;
+}
+
 SimulateResult simulate(const SimulateRequest& rq) {
   const AlgorithmInfo& algorithm = find_algorithm(rq.algorithm);
-  rq.episode.problem.validate();
+  OptimizerPtr optimizer = request_optimizer(rq);
   World world = request_world(rq);
   std::optional<ScenarioProvenance> provenance;
   if (!rq.scenario_file) {
@@ -25,7 +32,6 @@ SimulateResult simulate(const SimulateRequest& rq) {
                                             static_cast<std::uint64_t>(rq.run), algorithm.name);
   EpisodeOptions options = rq.episode;
   options.oracle = algorithm.oracle_episode;
-  OptimizerPtr optimizer = algorithm.make();
   Rng rng(seed);
   Recording recording = run_episode(world, *optimizer, options, rng);
   const std::vector<double> ideal = ideal_path_lengths(world);

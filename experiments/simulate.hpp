@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "algorithms/params.hpp"
 #include "core/episode.hpp"
 #include "core/metrics.hpp"
 #include "scenarios/generator.hpp"
@@ -19,6 +20,7 @@ struct SimulateRequest {
   int run = 1;
   std::uint64_t master_seed = 1;
   std::string algorithm = "greedy";
+  ParamValues algorithm_params;  // by name; validated against the algorithm's specs
   ScenarioParams scenario;  // used unless scenario_file is set
   std::optional<std::filesystem::path> scenario_file;
   EpisodeOptions episode;
@@ -34,6 +36,9 @@ struct SimulateResult {
 
 // The request's world (generated from its seeds, or loaded).
 World request_world(const SimulateRequest& request);
+// The request's optimizer, its parameters validated, checked against the smallest
+// per-decision budget it will get (budget_per_robot, one robot).
+OptimizerPtr request_optimizer(const SimulateRequest& request);
 SimulateResult simulate(const SimulateRequest& request);
 
 }  // namespace swarmbench

@@ -12,7 +12,7 @@ TEST(Registry, ListsTheBaselines) {
     const AlgorithmInfo& a = find_algorithm(name);
     EXPECT_EQ(a.name, name);
     EXPECT_FALSE(a.description.empty());
-    ASSERT_NE(a.make(), nullptr);
+    ASSERT_NE(make_optimizer(name), nullptr);
   }
   EXPECT_TRUE(find_algorithm("oracle").oracle_episode);
   EXPECT_FALSE(find_algorithm("random").oracle_episode);

@@ -1,0 +1,98 @@
+#include "algorithms/aco.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include <fmt/format.h>
+
+#include "algorithms/sampling.hpp"
+#include "core/error.hpp"
+
+namespace swarmbench {
+
+void AcoOptimizer::check_budget(std::size_t budget) const {
+  if (static_cast<std::size_t>(settings_.archive) > budget) {
+    throw Error(fmt::format("aco.archive: {} is out of range for a budget of {} evaluations; allowed [2, {}]",
+                            settings_.archive, budget, budget));
+  }
+}
+
+void AcoOptimizer::minimize(Evaluator& ev, const Eigen::MatrixXd& warm_start, Rng& rng) {
+  const Eigen::Index d = ev.dimension();
+  const auto k = static_cast<Eigen::Index>(settings_.archive);
+  // The archive: columns of X ranked by f (after the first sort).
+  Eigen::MatrixXd X(d, k);
+  Eigen::VectorXd f;
+  const Eigen::Index warm = std::min<Eigen::Index>(warm_start.cols(), k);
+  X.leftCols(warm) = warm_start.leftCols(warm);
+  for (Eigen::Index j = warm; j < k; ++j) uniform_in_box(rng, ev.lower(), ev.upper(), X.col(j));
+  const auto filled = static_cast<Eigen::Index>(ev.evaluate(X, f));
+  if (filled < 2) return;
+  X.conservativeResize(d, filled);
+
+  std::vector<double> cumulative(static_cast<std::size_t>(filled));
+  double total = 0.0;
+  const double qk = settings_.q * static_cast<double>(filled);
+  for (Eigen::Index l = 0; l < filled; ++l) {
+    total += std::exp(-static_cast<double>(l * l) / (2.0 * qk * qk));
+    cumulative[static_cast<std::size_t>(l)] = total;
+  }
+
+  std::vector<Eigen::Index> order(static_cast<std::size_t>(filled));
+  auto rank = [&](Eigen::MatrixXd& pool, Eigen::VectorXd& pool_f) {
+    order.resize(static_cast<std::size_t>(pool.cols()));
+    std::iota(order.begin(), order.end(), Eigen::Index{0});
+    std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return pool_f(a) < pool_f(b); });
+    for (Eigen::Index l = 0; l < filled; ++l) {
+      X.col(l) = pool.col(order[static_cast<std::size_t>(l)]);
+      f(l) = pool_f(order[static_cast<std::size_t>(l)]);
+    }
+  };
+  Eigen::MatrixXd pool = X;
+  Eigen::VectorXd pool_f = f;
+  f.resize(filled);
+  rank(pool, pool_f);
+
+  const Eigen::Index m = settings_.ants;
+  Eigen::MatrixXd ants(d, m);
+  Eigen::VectorXd ant_f;
+  while (ev.remaining() > 0) {
+    for (Eigen::Index a = 0; a < m; ++a) {
+      const double pick = rng.uniform() * total;
+      const auto guide = static_cast<Eigen::Index>(
+          std::upper_bound(cumulative.begin(), cumulative.end() - 1, pick) - cumulative.begin());
+      for (Eigen::Index i = 0; i < d; ++i) {
+        const double sigma = settings_.xi * (X.row(i).array() - X(i, guide)).abs().sum() /
+                             static_cast<double>(filled - 1);
+        ants(i, a) = X(i, guide) + sigma * rng.normal();
+      }
+      reflect_into_box(ants.col(a), ev.lower(), ev.upper());
+    }
+    const auto got = static_cast<Eigen::Index>(ev.evaluate(ants, ant_f));
+    pool.resize(d, filled + got);
+    pool << X, ants.leftCols(got);
+    pool_f.resize(filled + got);
+    pool_f << f, ant_f;
+    rank(pool, pool_f);
+  }
+}
+
+AlgorithmInfo aco_info() {
+  AlgorithmInfo info;
+  info.name = "aco";
+  info.description = "ACO_R: Gaussian-kernel ant colony over a ranked solution archive (Socha & Dorigo 2008)";
+  info.params = {
+      {"archive", 30, 2, 10000, false, false, true, "archive size k (<= the per-call budget)"},
+      {"ants", 10, 1, 10000, false, false, true, "ants sampled (and evaluated as one batch) per iteration"},
+      {"q", 0.1, 0, 10, true, false, false, "locality of the rank weights; small q favours the best"},
+      {"xi", 0.85, 0, 10, true, false, false, "spread: sd as a multiple of the mean distance to the guide"},
+  };
+  info.make = [](const Params& p) -> OptimizerPtr {
+    return std::make_unique<AcoOptimizer>(
+        AcoSettings{p.integer("archive"), p.integer("ants"), p["q"], p["xi"]});
+  };
+  return info;
+}
+
+}  // namespace swarmbench

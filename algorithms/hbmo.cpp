@@ -1,0 +1,285 @@
+#include "algorithms/hbmo.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "algorithms/sampling.hpp"
+#include "core/error.hpp"
+
+namespace swarmbench {
+namespace hbmo {
+
+double mating_probability(double drone_fitness, double queen_fitness, double speed) {
+  return std::exp(-std::abs(drone_fitness - queen_fitness) / speed);
+}
+
+bool Spermatheca::store(const Eigen::VectorXd& x) {
+  if (full()) return false;
+  sperm_.push_back(x);
+  return true;
+}
+
+bool offer_to_queen(Member& queen, const Member& brood) {
+  if (!(brood.f < queen.f)) return false;
+  queen = brood;
+  return true;
+}
+
+}  // namespace hbmo
+
+namespace {
+
+using hbmo::Member;
+
+bool by_fitness(const Member& a, const Member& b) { return a.f < b.f; }
+
+// One run of the colony over one Evaluator.
+class Colony {
+ public:
+  Colony(const hbmo::Settings& s, Evaluator& ev, Rng& rng, std::size_t& rejections)
+      : s_(s), ev_(ev), rng_(rng), rejections_(rejections), width_(ev.upper() - ev.lower()) {}
+
+  // Evaluates the columns of X that fit the budget and appends them to `out`.
+  void evaluate_into(const Eigen::MatrixXd& X, std::vector<Member>& out) {
+    Eigen::VectorXd f;
+    const std::size_t n = ev_.evaluate(X, f);
+    for (std::size_t j = 0; j < n; ++j) out.push_back({X.col(static_cast<Eigen::Index>(j)), f(static_cast<Eigen::Index>(j))});
+  }
+
+  // Makes a candidate, then redraws (uniformly) just the coordinates the tabu screen
+  // blames, up to tabu_redraws times; false (drop it) if it is still tabu.
+  template <typename Make>
+  bool draw(Eigen::VectorXd& x, Make make) {
+    make(x);
+    if (!s_.tabu) return true;
+    for (int attempt = 0; attempt < s_.tabu_redraws; ++attempt) {
+      if (!ev_.is_tabu(x, &culprits_)) return true;
+      for (Eigen::Index i = 0; i < x.size(); ++i) {
+        if (culprits_[static_cast<std::size_t>(i)] != 0) x(i) = rng_.uniform(ev_.lower()(i), ev_.upper()(i));
+      }
+    }
+    if (!ev_.is_tabu(x)) return true;
+    ++rejections_;
+    return false;
+  }
+
+  void add_random_drones(int count, std::vector<Member>& out) {
+    Eigen::MatrixXd X(ev_.dimension(), count);
+    Eigen::Index k = 0;
+    Eigen::VectorXd x(ev_.dimension());
+    for (int i = 0; i < count; ++i) {
+      if (draw(x, [&](Eigen::VectorXd& y) { uniform_in_box(rng_, ev_.lower(), ev_.upper(), y); })) X.col(k++) = x;
+    }
+    evaluate_into(X.leftCols(k), out);
+  }
+
+  // Eq. (5) and (6): the queen's flight fills the spermatheca.
+  hbmo::Spermatheca fly(const std::vector<Member>& drones, const Member& queen) {
+    double lo = std::numeric_limits<double>::infinity();
+    double hi = -lo;
+    for (const Member& d : drones) {
+      lo = std::min(lo, d.f);
+      hi = std::max(hi, d.f);
+    }
+    const double spread = std::isfinite(hi - lo) && hi > lo ? hi - lo : 1.0;
+    hbmo::Flight flight{rng_.uniform(s_.speed_min, s_.speed_max) * spread,
+                        rng_.uniform(s_.energy_min, s_.energy_max)};
+    hbmo::Spermatheca sperm(static_cast<std::size_t>(s_.spermatheca));
+    std::vector<int> order(drones.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+    shuffle(order, rng_);
+    for (std::size_t k = 0; flight.energy >= s_.energy_threshold && !sperm.full() && !order.empty(); ++k) {
+      const Member& drone = drones[static_cast<std::size_t>(order[k % order.size()])];
+      if (rng_.uniform() < hbmo::mating_probability(drone.f, queen.f, flight.speed)) sperm.store(drone.x);
+      flight.transition(s_.alpha, s_.gamma);
+    }
+    if (sperm.sperm().empty() && !drones.empty()) {
+      // A flight that met no acceptable drone still mates with the closest in fitness.
+      sperm.store(std::min_element(drones.begin(), drones.end(), [&](const Member& a, const Member& b) {
+                    return std::abs(a.f - queen.f) < std::abs(b.f - queen.f);
+                  })->x);
+    }
+    return sperm;
+  }
+
+  // Blend crossover with the queen, then mutation scaled by the sperm-queen distance.
+  void breed(const Eigen::VectorXd& queen, const Eigen::VectorXd& sperm, Eigen::VectorXd& brood) {
+    for (Eigen::Index i = 0; i < brood.size(); ++i) {
+      const double gap = sperm(i) - queen(i);
+      brood(i) = queen(i) + rng_.uniform() * gap;
+      if (rng_.uniform() < s_.mutation_rate) {
+        const double scale = std::max(std::abs(gap), 1e-9 * width_(i));
+        brood(i) += s_.mutation_scale * scale * rng_.normal();
+      }
+    }
+    reflect_into_box(brood, ev_.lower(), ev_.upper());
+  }
+
+  // Workers: a Gaussian local search whose step grows on success and shrinks on failure.
+  void care(Member& brood, std::size_t evaluations) {
+    Eigen::VectorXd y(brood.x.size());
+    Eigen::VectorXd f;
+    for (std::size_t k = 0; k < evaluations && ev_.remaining() > 0; ++k) {
+      const bool ok = draw(y, [&](Eigen::VectorXd& z) {
+        for (Eigen::Index i = 0; i < z.size(); ++i) z(i) = brood.x(i) + worker_step_ * width_(i) * rng_.normal();
+        reflect_into_box(z, ev_.lower(), ev_.upper());
+      });
+      if (!ok) continue;
+      double fy = 0.0;
+      if (!ev_.evaluate(y, fy)) return;
+      if (fy < brood.f) {
+        brood = {y, fy};
+        worker_step_ = std::min(1.0, worker_step_ * 1.5);
+      } else {
+        worker_step_ = std::max(1e-12, worker_step_ * 0.9);
+      }
+    }
+  }
+
+  void run(const Eigen::MatrixXd& warm_start, Member& queen) {
+    const Eigen::Index d = ev_.dimension();
+    worker_step_ = s_.worker_step;
+    std::vector<Member> drones;
+    evaluate_into(warm_start, drones);
+    add_random_drones(s_.drones - static_cast<int>(drones.size()), drones);
+    if (drones.empty()) return;
+    queen = *std::min_element(drones.begin(), drones.end(), by_fitness);
+    for (int idle = 0; ev_.remaining() > 0 && idle < 3;) {
+      const std::size_t used = ev_.used();
+      const hbmo::Spermatheca sperm = fly(drones, queen);
+      Eigen::MatrixXd B(d, static_cast<Eigen::Index>(sperm.sperm().size()));
+      Eigen::Index k = 0;
+      Eigen::VectorXd brood(d);
+      for (const Eigen::VectorXd& s : sperm.sperm()) {
+        if (draw(brood, [&](Eigen::VectorXd& b) { breed(queen.x, s, b); })) B.col(k++) = brood;
+      }
+      std::vector<Member> broods;
+      evaluate_into(B.leftCols(k), broods);
+      std::sort(broods.begin(), broods.end(), by_fitness);
+      if (!broods.empty() && s_.worker_share > 0.0) {
+        const auto share = s_.worker_share / (1.0 - s_.worker_share);
+        care(broods.front(), std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(share * broods.size()))));
+      }
+      std::vector<Member> next;
+      const Member old_queen = queen;
+      if (!broods.empty() && hbmo::offer_to_queen(queen, broods.front())) {
+        next.push_back(old_queen);
+        next.insert(next.end(), broods.begin() + 1, broods.end());
+      } else {
+        next = broods;
+      }
+      add_random_drones(s_.random_drones, next);
+      std::sort(drones.begin(), drones.end(), by_fitness);
+      for (std::size_t i = 0; i < drones.size() && next.size() < static_cast<std::size_t>(s_.drones); ++i) {
+        next.push_back(drones[i]);
+      }
+      drones = std::move(next);
+      idle = ev_.used() == used ? idle + 1 : 0;
+    }
+  }
+
+ private:
+  const hbmo::Settings& s_;
+  Evaluator& ev_;
+  Rng& rng_;
+  std::size_t& rejections_;
+  Eigen::VectorXd width_;
+  double worker_step_ = 0.0;
+  std::vector<std::uint8_t> culprits_;
+};
+
+std::vector<ParamSpec> hbmo_params(bool tabu) {
+  std::vector<ParamSpec> p{
+      {"alpha", 0.9, 0, 1, true, true, false, "queen's speed decay per transition, eq. (6)"},
+      {"gamma", 0.9, 0, 1, true, true, false, "queen's energy decay per transition, eq. (6)"},
+      {"speed_min", 0.5, 0, 100, true, false, false, "S(0) lower end, as a fraction of the drones' fitness spread"},
+      {"speed_max", 1.0, 0, 100, true, false, false, "S(0) upper end (>= speed_min)"},
+      {"energy_min", 0.5, 0, 1, true, false, false, "E(0) lower end"},
+      {"energy_max", 1.0, 0, 1, true, false, false, "E(0) upper end (>= energy_min)"},
+      {"energy_threshold", 0.05, 0, 1, true, true, false, "a flight ends when energy falls below this (< energy_min)"},
+      {"drones", 20, 2, 10000, false, false, true, "drones the queen can meet per flight"},
+      {"spermatheca", 10, 1, 10000, false, false, true, "spermatheca capacity M: broods per flight"},
+      {"random_drones", 4, 0, 10000, false, false, true, "fresh random drones per flight (<= drones)"},
+      {"mutation_rate", 0.2, 0, 1, false, false, false, "probability that a brood coordinate mutates"},
+      {"mutation_scale", 0.5, 0, 10, false, false, false, "mutation sd as a multiple of the sperm-queen gap"},
+      {"worker_share", 0.25, 0, 0.9, false, false, false, "share of evaluations spent by workers on the best brood"},
+      {"worker_step", 0.05, 0, 1, true, false, false, "workers' initial step, as a fraction of the box width"},
+  };
+  if (tabu) {
+    p.push_back({"tabu_redraws", 10, 0, 1000, false, false, true,
+                 "redraws of a tabu candidate before it is dropped unevaluated"});
+  }
+  return p;
+}
+
+void require_order(const Params& p, const char* low, const char* high) {
+  if (p[high] < p[low]) {
+    throw Error(fmt::format("{}.{}: {} is out of range; allowed [{} = {}, ...]", p.algorithm(), high,
+                            p[high], low, p[low]));
+  }
+}
+
+}  // namespace
+
+HbmoOptimizer::HbmoOptimizer(hbmo::Settings settings) : settings_(settings) {}
+
+void HbmoOptimizer::check_budget(std::size_t budget) const {
+  // One flight needs the initial drones and at least one brood per sperm.
+  const auto need = static_cast<std::size_t>(settings_.drones + settings_.spermatheca);
+  if (need > budget) {
+    const long most = static_cast<long>(budget) - settings_.drones;
+    throw Error(fmt::format("{}.spermatheca: {} is out of range for a budget of {} evaluations with {} "
+                            "drones; allowed [1, {}] (or fewer drones)",
+                            name(), settings_.spermatheca, budget, settings_.drones, std::max(0L, most)));
+  }
+}
+
+void HbmoOptimizer::minimize(Evaluator& evaluator, const Eigen::MatrixXd& warm_start, Rng& rng) {
+  tabu_rejections_ = 0;
+  queen_ = {};
+  Colony(settings_, evaluator, rng, tabu_rejections_).run(warm_start, queen_);
+}
+
+AlgorithmInfo hbmo_info(bool tabu) {
+  AlgorithmInfo info;
+  info.name = tabu ? "hbmo-tabu" : "hbmo";
+  info.description = tabu ? "Honey Bee Mating Optimization with the paper's tabu lists (the hybrid)"
+                          : "Honey Bee Mating Optimization without tabu lists (ablation)";
+  info.params = hbmo_params(tabu);
+  info.make = [tabu](const Params& p) -> OptimizerPtr {
+    require_order(p, "speed_min", "speed_max");
+    require_order(p, "energy_min", "energy_max");
+    if (p["energy_threshold"] >= p["energy_min"]) {
+      throw Error(fmt::format("{}.energy_threshold: {} is out of range; allowed (0, energy_min = {})",
+                              p.algorithm(), p["energy_threshold"], p["energy_min"]));
+    }
+    if (p["random_drones"] > p["drones"]) {
+      throw Error(fmt::format("{}.random_drones: {} is out of range; allowed [0, drones = {}]",
+                              p.algorithm(), p["random_drones"], p["drones"]));
+    }
+    hbmo::Settings s;
+    s.tabu = tabu;
+    s.alpha = p["alpha"];
+    s.gamma = p["gamma"];
+    s.speed_min = p["speed_min"];
+    s.speed_max = p["speed_max"];
+    s.energy_min = p["energy_min"];
+    s.energy_max = p["energy_max"];
+    s.energy_threshold = p["energy_threshold"];
+    s.drones = p.integer("drones");
+    s.spermatheca = p.integer("spermatheca");
+    s.random_drones = p.integer("random_drones");
+    s.mutation_rate = p["mutation_rate"];
+    s.mutation_scale = p["mutation_scale"];
+    s.worker_share = p["worker_share"];
+    s.worker_step = p["worker_step"];
+    s.tabu_redraws = tabu ? p.integer("tabu_redraws") : 0;
+    return std::make_unique<HbmoOptimizer>(s);
+  };
+  return info;
+}
+
+}  // namespace swarmbench

@@ -1,0 +1,105 @@
+#include "algorithms/pso.hpp"
+
+#include <algorithm>
+
+#include <fmt/format.h>
+
+#include "algorithms/sampling.hpp"
+#include "core/error.hpp"
+
+namespace swarmbench {
+
+void PsoOptimizer::check_budget(std::size_t budget) const {
+  if (static_cast<std::size_t>(settings_.particles) > budget) {
+    throw Error(fmt::format("pso.particles: {} is out of range for a budget of {} evaluations; allowed [2, {}]",
+                            settings_.particles, budget, budget));
+  }
+}
+
+void PsoOptimizer::minimize(Evaluator& ev, const Eigen::MatrixXd& warm_start, Rng& rng) {
+  const Eigen::Index d = ev.dimension();
+  const Eigen::Index n = settings_.particles;
+  const Eigen::VectorXd& lo = ev.lower();
+  const Eigen::VectorXd& hi = ev.upper();
+  const Eigen::VectorXd vmax = settings_.vmax * (hi - lo);
+  Eigen::MatrixXd X(d, n);
+  Eigen::MatrixXd V(d, n);
+  const Eigen::Index warm = std::min<Eigen::Index>(warm_start.cols(), n);
+  X.leftCols(warm) = warm_start.leftCols(warm);
+  for (Eigen::Index j = warm; j < n; ++j) uniform_in_box(rng, lo, hi, X.col(j));
+  Eigen::VectorXd target(d);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    uniform_in_box(rng, lo, hi, target);
+    V.col(j) = (0.5 * (target - X.col(j))).cwiseMax(-vmax).cwiseMin(vmax);
+  }
+  Eigen::VectorXd f;
+  const auto evaluated = static_cast<Eigen::Index>(ev.evaluate(X, f));
+  if (evaluated < n) return;
+  Eigen::MatrixXd P = X;
+  Eigen::VectorXd pf = f;
+
+  const Eigen::Index k = settings_.neighbours;
+  auto neighbourhood_best = [&](Eigen::Index i) {
+    if (k == 0 || 2 * k + 1 >= n) {
+      Eigen::Index best = 0;
+      pf.minCoeff(&best);
+      return best;
+    }
+    Eigen::Index best = i;
+    for (Eigen::Index o = -k; o <= k; ++o) {
+      const Eigen::Index j = ((i + o) % n + n) % n;
+      if (pf(j) < pf(best)) best = j;
+    }
+    return best;
+  };
+
+  std::vector<Eigen::Index> guide(static_cast<std::size_t>(n));
+  while (ev.remaining() > 0) {
+    for (Eigen::Index i = 0; i < n; ++i) guide[static_cast<std::size_t>(i)] = neighbourhood_best(i);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const Eigen::Index g = guide[static_cast<std::size_t>(i)];
+      for (Eigen::Index c = 0; c < d; ++c) {
+        const double r1 = rng.uniform();
+        const double r2 = rng.uniform();
+        double v = settings_.chi * V(c, i) + settings_.c1 * r1 * (P(c, i) - X(c, i)) +
+                   settings_.c2 * r2 * (P(c, g) - X(c, i));
+        v = std::clamp(v, -vmax(c), vmax(c));
+        double x = X(c, i) + v;
+        if (x < lo(c) || x > hi(c)) {
+          x = std::clamp(x, lo(c), hi(c));
+          v = 0.0;
+        }
+        X(c, i) = x;
+        V(c, i) = v;
+      }
+    }
+    const auto got = static_cast<Eigen::Index>(ev.evaluate(X, f));
+    for (Eigen::Index i = 0; i < got; ++i) {
+      if (f(i) < pf(i)) {
+        pf(i) = f(i);
+        P.col(i) = X.col(i);
+      }
+    }
+  }
+}
+
+AlgorithmInfo pso_info() {
+  AlgorithmInfo info;
+  info.name = "pso";
+  info.description = "constriction PSO (Clerc-Kennedy), ring topology, absorbing bounds";
+  info.params = {
+      {"particles", 20, 2, 10000, false, false, true, "swarm size (<= the per-call budget)"},
+      {"chi", 0.7298, 0, 1, true, false, false, "constriction factor, multiplies the velocity"},
+      {"c1", 1.49618, 0, 10, false, false, false, "cognitive coefficient (toward the particle's best)"},
+      {"c2", 1.49618, 0, 10, false, false, false, "social coefficient (toward the neighbourhood's best)"},
+      {"neighbours", 2, 0, 5000, false, false, true, "ring neighbours on each side; 0 = global best"},
+      {"vmax", 0.5, 0, 10, true, false, false, "velocity clamp as a fraction of the box width"},
+  };
+  info.make = [](const Params& p) -> OptimizerPtr {
+    return std::make_unique<PsoOptimizer>(PsoSettings{p.integer("particles"), p["chi"], p["c1"], p["c2"],
+                                                      p.integer("neighbours"), p["vmax"]});
+  };
+  return info;
+}
+
+}  // namespace swarmbench

@@ -1,0 +1,39 @@
+#pragma once
+// Particle swarm optimization with Clerc-Kennedy constriction.
+//
+// v <- chi v + c1 r1 (p - x) + c2 r2 (l - x), with r1, r2 ~ U[0,1] per coordinate,
+// p the particle's best and l the best of its neighbourhood. chi = 0.7298 and
+// c1 = c2 = 1.49618 (= chi * 2.05) are the constriction setting. Topology: a ring in
+// which each particle sees `neighbours` particles on each side (and itself); 0 means
+// the whole swarm (gbest). Velocities are clamped to vmax times the box width. Bound
+// handling: a coordinate leaving the box is put on the bound and its velocity zeroed
+// (absorbing walls). Synchronous: the whole swarm moves, then is evaluated as one batch.
+// The warm start seeds the first particles.
+#include "algorithms/registry.hpp"
+#include "core/optimizer.hpp"
+
+namespace swarmbench {
+
+struct PsoSettings {
+  int particles = 20;
+  double chi = 0.7298;
+  double c1 = 1.49618;
+  double c2 = 1.49618;
+  int neighbours = 2;
+  double vmax = 0.5;
+};
+
+class PsoOptimizer final : public Optimizer {
+ public:
+  explicit PsoOptimizer(PsoSettings settings) : settings_(settings) {}
+  std::string name() const override { return "pso"; }
+  void minimize(Evaluator& evaluator, const Eigen::MatrixXd& warm_start, Rng& rng) override;
+  void check_budget(std::size_t budget) const override;
+
+ private:
+  PsoSettings settings_;
+};
+
+AlgorithmInfo pso_info();
+
+}  // namespace swarmbench
