@@ -45,6 +45,7 @@ add_subdirectory(algorithms)
 add_subdirectory(analysis)
 add_subdirectory(experiments)
 add_subdirectory(cli)
+add_subdirectory(bench)
 
 if(SWARMBENCH_BUILD_TESTS)
   enable_testing()

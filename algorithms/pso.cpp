@@ -27,11 +27,7 @@ void PsoOptimizer::minimize(Evaluator& ev, const Eigen::MatrixXd& warm_start, Rn
   const Eigen::Index warm = std::min<Eigen::Index>(warm_start.cols(), n);
   X.leftCols(warm) = warm_start.leftCols(warm);
   for (Eigen::Index j = warm; j < n; ++j) uniform_in_box(rng, lo, hi, X.col(j));
-  Eigen::VectorXd target(d);
-  for (Eigen::Index j = 0; j < n; ++j) {
-    uniform_in_box(rng, lo, hi, target);
-    V.col(j) = (0.5 * (target - X.col(j))).cwiseMax(-vmax).cwiseMin(vmax);
-  }
+  for (Eigen::Index j = 0; j < n; ++j) uniform_in_box(rng, -vmax, vmax, V.col(j));
   Eigen::VectorXd f;
   const auto evaluated = static_cast<Eigen::Index>(ev.evaluate(X, f));
   if (evaluated < n) return;
@@ -45,39 +41,51 @@ void PsoOptimizer::minimize(Evaluator& ev, const Eigen::MatrixXd& warm_start, Rn
       pf.minCoeff(&best);
       return best;
     }
-    Eigen::Index best = i;
+    // The ring's neighbours on either side, not the particle itself (L-best-k).
+    Eigen::Index best = ((i - k) % n + n) % n;
     for (Eigen::Index o = -k; o <= k; ++o) {
       const Eigen::Index j = ((i + o) % n + n) % n;
-      if (pf(j) < pf(best)) best = j;
+      if (o != 0 && pf(j) < pf(best)) best = j;
     }
     return best;
   };
 
+  auto move = [&](Eigen::Index i, Eigen::Index g) {
+    for (Eigen::Index c = 0; c < d; ++c) {
+      const double r1 = rng.uniform();
+      const double r2 = rng.uniform();
+      double v = settings_.chi * V(c, i) + settings_.c1 * r1 * (P(c, i) - X(c, i)) +
+                 settings_.c2 * r2 * (P(c, g) - X(c, i));
+      v = std::clamp(v, -vmax(c), vmax(c));
+      double x = X(c, i) + v;
+      if (x < lo(c) || x > hi(c)) {
+        x = std::clamp(x, lo(c), hi(c));
+        v = 0.0;
+      }
+      X(c, i) = x;
+      V(c, i) = v;
+    }
+  };
+  auto remember = [&](Eigen::Index i, double fi) {
+    if (fi <= pf(i)) {
+      pf(i) = fi;
+      P.col(i) = X.col(i);
+    }
+  };
+
   std::vector<Eigen::Index> guide(static_cast<std::size_t>(n));
   while (ev.remaining() > 0) {
-    for (Eigen::Index i = 0; i < n; ++i) guide[static_cast<std::size_t>(i)] = neighbourhood_best(i);
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const Eigen::Index g = guide[static_cast<std::size_t>(i)];
-      for (Eigen::Index c = 0; c < d; ++c) {
-        const double r1 = rng.uniform();
-        const double r2 = rng.uniform();
-        double v = settings_.chi * V(c, i) + settings_.c1 * r1 * (P(c, i) - X(c, i)) +
-                   settings_.c2 * r2 * (P(c, g) - X(c, i));
-        v = std::clamp(v, -vmax(c), vmax(c));
-        double x = X(c, i) + v;
-        if (x < lo(c) || x > hi(c)) {
-          x = std::clamp(x, lo(c), hi(c));
-          v = 0.0;
-        }
-        X(c, i) = x;
-        V(c, i) = v;
-      }
-    }
-    const auto got = static_cast<Eigen::Index>(ev.evaluate(X, f));
-    for (Eigen::Index i = 0; i < got; ++i) {
-      if (f(i) < pf(i)) {
-        pf(i) = f(i);
-        P.col(i) = X.col(i);
+    if (settings_.synchronous) {
+      for (Eigen::Index i = 0; i < n; ++i) guide[static_cast<std::size_t>(i)] = neighbourhood_best(i);
+      for (Eigen::Index i = 0; i < n; ++i) move(i, guide[static_cast<std::size_t>(i)]);
+      const auto got = static_cast<Eigen::Index>(ev.evaluate(X, f));
+      for (Eigen::Index i = 0; i < got; ++i) remember(i, f(i));
+    } else {
+      for (Eigen::Index i = 0; i < n && ev.remaining() > 0; ++i) {
+        move(i, neighbourhood_best(i));
+        double fi = 0.0;
+        ev.evaluate(Eigen::VectorXd(X.col(i)), fi);
+        remember(i, fi);
       }
     }
   }
@@ -94,10 +102,13 @@ AlgorithmInfo pso_info() {
       {"c2", 1.49618, 0, 10, false, false, false, "social coefficient (toward the neighbourhood's best)"},
       {"neighbours", 2, 0, 5000, false, false, true, "ring neighbours on each side; 0 = global best"},
       {"vmax", 0.5, 0, 10, true, false, false, "velocity clamp as a fraction of the box width"},
+      {"synchronous", 1, 0, 1, false, false, true,
+       "1: move the whole swarm, then evaluate it as one batch; 0: one particle at a time"},
   };
   info.make = [](const Params& p) -> OptimizerPtr {
     return std::make_unique<PsoOptimizer>(PsoSettings{p.integer("particles"), p["chi"], p["c1"], p["c2"],
-                                                      p.integer("neighbours"), p["vmax"]});
+                                                      p.integer("neighbours"), p["vmax"],
+                                                      p.integer("synchronous") == 1});
   };
   return info;
 }

@@ -4,11 +4,14 @@
 // v <- chi v + c1 r1 (p - x) + c2 r2 (l - x), with r1, r2 ~ U[0,1] per coordinate,
 // p the particle's best and l the best of its neighbourhood. chi = 0.7298 and
 // c1 = c2 = 1.49618 (= chi * 2.05) are the constriction setting. Topology: a ring in
-// which each particle sees `neighbours` particles on each side (and itself); 0 means
-// the whole swarm (gbest). Velocities are clamped to vmax times the box width. Bound
-// handling: a coordinate leaving the box is put on the bound and its velocity zeroed
-// (absorbing walls). Synchronous: the whole swarm moves, then is evaluated as one batch.
-// The warm start seeds the first particles.
+// which each particle is guided by the best memory of the `neighbours` particles on
+// each side, not its own (L-best-k, as pagmo2's lbest); 0 means the whole swarm
+// (gbest). Initial velocities ~ U[-vmax, vmax] times the box width, and velocities are
+// clamped there. Bound handling: a coordinate leaving the box is put on the bound and
+// its velocity zeroed (absorbing walls). Synchronous by default: the whole swarm moves,
+// then is evaluated as one batch; synchronous = 0 moves and evaluates one particle at a
+// time, so later particles see earlier ones' new memories (pagmo2's schedule). The
+// warm start seeds the first particles.
 #include "algorithms/registry.hpp"
 #include "core/optimizer.hpp"
 
@@ -21,6 +24,7 @@ struct PsoSettings {
   double c2 = 1.49618;
   int neighbours = 2;
   double vmax = 0.5;
+  bool synchronous = true;
 };
 
 class PsoOptimizer final : public Optimizer {

@@ -1,0 +1,11 @@
+# bench/: measurements, not tests: the tables behind the test thresholds, the pagmo2
+# comparison and the microbenchmarks (see BENCHMARKS.md).
+add_executable(optimizer_targets optimizer_targets.cpp)
+target_link_libraries(optimizer_targets PRIVATE swarmbench_algorithms swarmbench_scenarios swarmbench_options)
+
+find_package(Pagmo REQUIRED)
+add_executable(pagmo_comparison pagmo_comparison.cpp)
+target_link_libraries(pagmo_comparison PRIVATE swarmbench_algorithms swarmbench_scenarios Pagmo::pagmo swarmbench_options)
+if(SWARMBENCH_BUILD_TESTS)
+  add_test(NAME pagmo_comparison COMMAND pagmo_comparison)
+endif()
