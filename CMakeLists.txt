@@ -39,6 +39,10 @@ if(NOT SWARMBENCH_GIT_DESCRIBE)
 endif()
 configure_file(core/version.hpp.in ${CMAKE_BINARY_DIR}/generated/swarmbench/version.hpp @ONLY)
 
+if(SWARMBENCH_BUILD_TESTS)
+  enable_testing()
+endif()
+
 add_subdirectory(core)
 add_subdirectory(scenarios)
 add_subdirectory(algorithms)
@@ -48,6 +52,5 @@ add_subdirectory(cli)
 add_subdirectory(bench)
 
 if(SWARMBENCH_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()

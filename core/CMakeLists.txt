@@ -8,6 +8,7 @@ add_library(swarmbench_core
   geometry.cpp
   metrics.cpp
   perception.cpp
+  planner.cpp
   random.cpp
   step_problem.cpp
   tabu.cpp

@@ -6,7 +6,12 @@ add_executable(swarmbench_tests
   test_atomic_file.cpp
   test_episode.cpp
   test_evaluator.cpp
+  test_algorithms.cpp
   test_generator.cpp
+  test_hbmo.cpp
+  test_optimizer_quality.cpp
+  test_params.cpp
+  test_standard_functions.cpp
   test_geometry.cpp
   test_metrics.cpp
   test_outputs.cpp

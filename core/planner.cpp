@@ -1,0 +1,76 @@
+#include "core/planner.hpp"
+
+#include <chrono>
+#include <stdexcept>
+
+#include "core/evaluator.hpp"
+
+namespace swarmbench {
+namespace {
+
+// Solves one step problem over input.decision, writing the decided moves into `next`
+// and the chosen offsets into `delta`; adds its cost to `plan`.
+void solve(StepProblemInput input, Optimizer& optimizer, Rng& rng, std::vector<Vec2>& next,
+           std::vector<double>& delta, StepPlan& plan) {
+  const auto budget = static_cast<std::size_t>(input.params->budget_per_robot) * input.decision.size();
+  const std::vector<int> decision = input.decision;
+  StepProblem problem(std::move(input));
+  Evaluator evaluator(problem, budget);
+  const auto d = static_cast<Eigen::Index>(decision.size());
+  Eigen::MatrixXd warm(d, 2);
+  warm.col(0).setZero();
+  for (Eigen::Index s = 0; s < d; ++s) warm(s, 1) = delta[decision[s]];
+
+  const auto start = std::chrono::steady_clock::now();
+  optimizer.minimize(evaluator, warm, rng);
+  const auto stop = std::chrono::steady_clock::now();
+  if (!evaluator.has_best()) throw std::logic_error("optimizer " + optimizer.name() + " evaluated no candidate");
+  const Eigen::VectorXd& x = evaluator.best_x();
+  const std::vector<Vec2> moves = problem.next_positions(x);
+  for (Eigen::Index s = 0; s < d; ++s) {
+    next[decision[s]] = moves[s];
+    delta[decision[s]] = x(s);
+  }
+  plan.evaluations += evaluator.used();
+  plan.seconds += std::chrono::duration<double>(stop - start).count();
+}
+
+}  // namespace
+
+Planner::Planner(const World& world, EpisodeOptions options)
+    : options_(options),
+      global_(world.robot_count(), options.problem.memory),
+      delta_(static_cast<std::size_t>(world.robot_count()), 0.0) {
+  options_.problem.validate();
+  record(world);
+}
+
+void Planner::record(const World& world) {
+  for (int i = 0; i < world.robot_count(); ++i) global_.visit(i, world.state().robots[i]);
+}
+
+StepPlan Planner::plan(const World& world, Optimizer& optimizer, Rng& rng) {
+  const Knowledge k = options_.oracle ? Perception::observe_oracle(world) : perception_.observe(world);
+  const std::vector<LocalTabuList> local = build_local_tabu(k);
+  StepPlan plan;
+  plan.next = k.robots;
+  StepProblemInput base{&world.config(), &options_.problem, &k, &local, &global_, {}, k.robots};
+  std::vector<int> active;
+  for (int i = 0; i < world.robot_count(); ++i) {
+    if (k.active[i] != 0) active.push_back(i);
+  }
+  if (options_.mode == PlanningMode::centralized) {
+    base.decision = active;
+    solve(base, optimizer, rng, plan.next, delta_, plan);
+  } else {
+    for (const int i : active) {
+      StepProblemInput one = base;
+      one.decision = {i};
+      one.fixed_next = plan.next;  // decided teammates at p'_j, the rest at p_j
+      solve(std::move(one), optimizer, rng, plan.next, delta_, plan);
+    }
+  }
+  return plan;
+}
+
+}  // namespace swarmbench

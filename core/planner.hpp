@@ -1,0 +1,52 @@
+#pragma once
+// The planning half of an episode: what the team knows and remembers, and how one
+// step's decision problem is posed to an optimizer (protocol §2-3).
+//
+// A Planner keeps the perception tracks, the global tabu list and the previous step's
+// choice (the warm start). plan() observes the world at its current time, builds the
+// local tabu lists and the step problem (one centralized problem, or one 1-D problem
+// per robot in index order), hands each to the optimizer through an Evaluator with
+// budget B = budget_per_robot x (robots in the decision), and returns every robot's
+// next position. After the world advances, record() appends the positions reached to
+// the global tabu list. One Planner per episode; not thread-safe.
+#include <cstddef>
+#include <vector>
+
+#include "core/optimizer.hpp"
+#include "core/perception.hpp"
+#include "core/step_problem.hpp"
+#include "core/tabu.hpp"
+#include "core/world.hpp"
+
+namespace swarmbench {
+
+enum class PlanningMode { centralized, decentralized };
+
+struct EpisodeOptions {
+  StepProblemParams problem;
+  PlanningMode mode = PlanningMode::centralized;
+  // The oracle's ghost episode: true goal positions at t+1 and no blocking. With the
+  // greedy optimizer it is the ideal pursuer of protocol §5.
+  bool oracle = false;
+};
+
+struct StepPlan {
+  std::vector<Vec2> next;       // per robot (captured robots: where they are)
+  std::size_t evaluations = 0;  // spent by the optimizer this step
+  double seconds = 0.0;         // wall clock inside the optimizer
+};
+
+class Planner {
+ public:
+  Planner(const World& world, EpisodeOptions options);
+  StepPlan plan(const World& world, Optimizer& optimizer, Rng& rng);
+  void record(const World& world);
+
+ private:
+  EpisodeOptions options_;
+  Perception perception_;
+  GlobalTabuList global_;
+  std::vector<double> delta_;  // previous choice per robot
+};
+
+}  // namespace swarmbench

@@ -1,0 +1,153 @@
+// Contract tests run against every registered algorithm: the budget is a hard limit,
+// the same seed gives the same result, and on constructed step problems every
+// searching algorithm picks a collision-free move where one exists.
+#include <gtest/gtest.h>
+
+#include "algorithms/registry.hpp"
+#include "core/error.hpp"
+#include "core/planner.hpp"
+#include "scenarios/standard_functions.hpp"
+#include "world_fixtures.hpp"
+
+namespace swarmbench {
+namespace {
+
+using testing::box_at;
+using testing::make_world;
+
+class Counting final : public Objective {
+ public:
+  explicit Counting(int d) : fn_(StandardFunction::Kind::rastrigin, d) {}
+  int dimension() const override { return fn_.dimension(); }
+  Eigen::VectorXd lower_bounds() const override { return fn_.lower_bounds(); }
+  Eigen::VectorXd upper_bounds() const override { return fn_.upper_bounds(); }
+  void evaluate(const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::Ref<Eigen::VectorXd> f) const override {
+    fn_.evaluate(X, f);
+    count += static_cast<std::size_t>(X.cols());
+  }
+  mutable std::size_t count = 0;
+
+ private:
+  StandardFunction fn_;
+};
+
+std::vector<std::string> all_names() {
+  std::vector<std::string> names;
+  for (const auto& a : algorithms()) names.push_back(a.name);
+  return names;
+}
+
+std::vector<std::string> searching_names() {
+  return {"hbmo-tabu", "hbmo", "aco", "pso", "random"};
+}
+
+TEST(Algorithms, TheBudgetIsNeverExceeded) {
+  for (const auto& name : all_names()) {
+    for (const std::size_t budget : {1U, 2U, 7U, 31U, 80U, 333U}) {
+      Counting fn(4);
+      Evaluator ev(fn, budget);
+      Rng rng(3);
+      make_optimizer(name)->minimize(ev, Eigen::MatrixXd::Constant(4, 2, 2.5), rng);
+      EXPECT_LE(fn.count, budget) << name << " at " << budget;
+      EXPECT_EQ(fn.count, ev.used()) << name;
+      EXPECT_GE(ev.used(), 1U) << name;
+    }
+  }
+}
+
+TEST(Algorithms, SearchingAlgorithmsSpendTheirBudget) {
+  for (const auto& name : searching_names()) {
+    Counting fn(4);
+    Evaluator ev(fn, 500);
+    Rng rng(3);
+    make_optimizer(name)->minimize(ev, Eigen::MatrixXd::Constant(4, 2, 2.5), rng);
+    EXPECT_EQ(ev.used(), 500U) << name;
+  }
+}
+
+TEST(Algorithms, SameSeedSameResult) {
+  for (const auto& name : all_names()) {
+    Counting a(6);
+    Counting b(6);
+    Evaluator ea(a, 400);
+    Evaluator eb(b, 400);
+    Rng ra(77);
+    Rng rb(77);
+    make_optimizer(name)->minimize(ea, Eigen::MatrixXd::Constant(6, 2, 2.5), ra);
+    make_optimizer(name)->minimize(eb, Eigen::MatrixXd::Constant(6, 2, 2.5), rb);
+    EXPECT_EQ(ea.best_x(), eb.best_x()) << name;
+    EXPECT_EQ(ea.best_f(), eb.best_f()) << name;
+  }
+  for (const auto& name : searching_names()) {  // and another seed, another search
+    Counting a(6);
+    Counting b(6);
+    Evaluator ea(a, 400);
+    Evaluator eb(b, 400);
+    Rng ra(77);
+    Rng rb(78);
+    make_optimizer(name)->minimize(ea, Eigen::MatrixXd::Constant(6, 2, 2.5), ra);
+    make_optimizer(name)->minimize(eb, Eigen::MatrixXd::Constant(6, 2, 2.5), rb);
+    EXPECT_NE(ea.best_x(), eb.best_x()) << name;
+  }
+}
+
+TEST(Algorithms, PopulationsLargerThanTheBudgetAreRefused) {
+  for (const auto& name : {"hbmo-tabu", "hbmo", "aco", "pso"}) {
+    EXPECT_THROW(make_optimizer(name)->check_budget(5), Error) << name;
+    EXPECT_NO_THROW(make_optimizer(name)->check_budget(80)) << name;
+  }
+}
+
+// One planning step in `world` (after `warmup` observed steps in which robots stay),
+// then the true world's verdict on the chosen moves.
+std::vector<Collision> chosen_move_collisions(World world, const std::string& algorithm, int warmup,
+                                              PlanningMode mode = PlanningMode::centralized) {
+  EpisodeOptions options;
+  options.mode = mode;
+  Planner planner(world, options);
+  auto optimizer = make_optimizer(algorithm);
+  Rng rng(5);
+  for (int t = 0; t < warmup; ++t) {
+    planner.plan(world, *optimizer, rng);
+    world.advance(world.state().robots);
+    planner.record(world);
+  }
+  const StepPlan plan = planner.plan(world, *optimizer, rng);
+  return world.advance(plan.next);
+}
+
+TEST(Algorithms, FindTheGapInAWallOfBoxes) {
+  // A wall at y in [110, 130] with one gap at x in [280, 300]; the straight move hits it.
+  std::vector<MovingBox> wall;
+  for (double x = 10; x < 500; x += 20) {
+    if (x != 290) wall.push_back(box_at(Vec2(x, 120), 20));
+  }
+  const World w = make_world({{Vec2(250, 100), Vec2(250, 400)}}, wall);
+  ASSERT_FALSE(chosen_move_collisions(w, "greedy", 0).empty());  // the trap is real
+  for (const auto& name : searching_names()) {
+    EXPECT_TRUE(chosen_move_collisions(w, name, 0).empty()) << name;
+  }
+}
+
+TEST(Algorithms, TwoRobotsSwappingHeadOnDoNotCollide) {
+  const World w = make_world({{Vec2(235, 250), Vec2(400, 250)}, {Vec2(265, 250), Vec2(100, 250)}});
+  ASSERT_FALSE(chosen_move_collisions(w, "greedy", 0).empty());
+  for (const auto& name : searching_names()) {
+    for (const PlanningMode mode : {PlanningMode::centralized, PlanningMode::decentralized}) {
+      EXPECT_TRUE(chosen_move_collisions(w, name, 0, mode).empty()) << name;
+    }
+  }
+}
+
+TEST(Algorithms, AvoidABoxAboutToCrossThePath) {
+  // The box descends 8 per step; after one observed step it is predicted to lie 2 above
+  // the straight path, which it does not touch now.
+  const World w = make_world({{Vec2(100, 250), Vec2(400, 250)}}, {box_at(Vec2(120, 278), 20, Vec2(0, -8))});
+  ASSERT_FALSE(chosen_move_collisions(w, "greedy", 1).empty());
+  for (const auto& name : searching_names()) {
+    EXPECT_TRUE(chosen_move_collisions(w, name, 1).empty()) << name;
+  }
+}
+
+}  // namespace
+}  // namespace swarmbench
