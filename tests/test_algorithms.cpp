@@ -5,7 +5,9 @@
 
 #include "algorithms/registry.hpp"
 #include "core/error.hpp"
+#include "core/episode.hpp"
 #include "core/planner.hpp"
+#include "scenarios/paper_problems.hpp"
 #include "scenarios/standard_functions.hpp"
 #include "world_fixtures.hpp"
 
@@ -95,6 +97,29 @@ TEST(Algorithms, PopulationsLargerThanTheBudgetAreRefused) {
   for (const auto& name : {"hbmo-tabu", "hbmo", "aco", "pso"}) {
     EXPECT_THROW(make_optimizer(name)->check_budget(5), Error) << name;
     EXPECT_NO_THROW(make_optimizer(name)->check_budget(80)) << name;
+  }
+}
+
+TEST(Algorithms, EveryAlgorithmPlansCentralizedAndDecentralized) {
+  ScenarioParams params = paper_problem(2);
+  params.world.horizon = 12;
+  const World w = seeded_world(params, 1, 2, 1);
+  for (const auto& a : algorithms()) {
+    for (const PlanningMode mode : {PlanningMode::centralized, PlanningMode::decentralized}) {
+      EpisodeOptions options;
+      options.mode = mode;
+      options.oracle = a.oracle_episode;
+      auto optimizer = make_optimizer(a.name);
+      Rng rng(9);
+      const Recording rec = run_episode(w, *optimizer, options, rng);
+      ASSERT_GT(rec.steps(), 0) << a.name;
+      for (int t = 0; t < rec.steps(); ++t) {
+        unsigned active = 0;
+        for (const auto c : rec.frames[t].captured) active += c == 0 ? 1U : 0U;
+        EXPECT_LE(rec.evaluations[t], 80U * active) << a.name << " step " << t;
+        EXPECT_GE(rec.evaluations[t], mode == PlanningMode::centralized ? 1U : active) << a.name;
+      }
+    }
   }
 }
 

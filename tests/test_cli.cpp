@@ -176,10 +176,37 @@ TEST_F(Cli, UnwritableOutputLeavesNoPartialFile) {
                  "already another output");
 }
 
-TEST_F(Cli, ListsAlgorithmsAndProblems) {
+TEST_F(Cli, ListsAlgorithmsWithTheirParameters) {
   const Result a = run("algorithms");
   EXPECT_EQ(a.code, 0);
-  for (const char* name : {"greedy", "random", "oracle"}) EXPECT_NE(a.out.find(name), std::string::npos);
+  for (const char* name : {"hbmo-tabu", "hbmo", "aco", "pso", "greedy", "random", "oracle"}) {
+    EXPECT_NE(a.out.find(std::string(name) + "\n"), std::string::npos) << name;
+  }
+  for (const char* line : {"alpha             0.9       (0, 1)", "spermatheca       10        [1, 10000], integer",
+                           "xi                0.85", "chi               0.7298"}) {
+    EXPECT_NE(a.out.find(line), std::string::npos) << line << "\n" << a.out;
+  }
+}
+
+TEST_F(Cli, BadAlgorithmParametersAreRefused) {
+  expect_refused("simulate --algorithm hbmo-tabu --param alpha=1.5", "hbmo-tabu.alpha: 1.5 is out of range; allowed (0, 1)");
+  expect_refused("simulate --algorithm hbmo-tabu --param alpah=0.5", "did you mean 'alpha'");
+  expect_refused("simulate --algorithm pso --param chi=nan", "pso.chi");
+  expect_refused("simulate --algorithm hbmo-tabu --param spermatheca=100", "hbmo-tabu.spermatheca: 100");
+  expect_refused("simulate --algorithm aco --param archive=81", "aco.archive: 81");
+  expect_refused("simulate --algorithm aco --param archive", "--param: 'archive' is not of the form name=value");
+  expect_refused("simulate --algorithm aco --param q=1 --param q=2", "--param: q is given twice");
+}
+
+TEST_F(Cli, HbmoTabuRunsTheLargestPaperProblem) {
+  const Result r = run("simulate --algorithm hbmo-tabu --problem 25 --param alpha=0.8");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("n = 25 robots, m = 50 boxes"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("parameters   alpha=0.8"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("AUTD"), std::string::npos);
+}
+
+TEST_F(Cli, ListsProblems) {
   const Result p = run("problems");
   EXPECT_EQ(p.code, 0);
   EXPECT_NE(p.out.find("     25      25         50"), std::string::npos) << p.out;
