@@ -61,6 +61,10 @@ const std::vector<Target> targets{
     {Kind::rosenbrock, 30, 110, 40, 40},
 };
 
+void PrintTo(const Target& t, std::ostream* os) {
+  *os << StandardFunction(t.kind, t.dimension).name();
+}
+
 class OptimizerQuality : public ::testing::TestWithParam<Target> {};
 
 TEST_P(OptimizerQuality, ReachesTargetAndBeatsRandom) {
