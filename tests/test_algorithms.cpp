@@ -67,29 +67,23 @@ TEST(Algorithms, SearchingAlgorithmsSpendTheirBudget) {
   }
 }
 
+std::pair<Eigen::VectorXd, double> best_found(const std::string& name, std::uint64_t seed) {
+  Counting fn(6);
+  Evaluator ev(fn, 400);
+  Rng rng(seed);
+  make_optimizer(name)->minimize(ev, Eigen::MatrixXd::Constant(6, 2, 2.5), rng);
+  return {ev.best_x(), ev.best_f()};
+}
+
 TEST(Algorithms, SameSeedSameResult) {
   for (const auto& name : all_names()) {
-    Counting a(6);
-    Counting b(6);
-    Evaluator ea(a, 400);
-    Evaluator eb(b, 400);
-    Rng ra(77);
-    Rng rb(77);
-    make_optimizer(name)->minimize(ea, Eigen::MatrixXd::Constant(6, 2, 2.5), ra);
-    make_optimizer(name)->minimize(eb, Eigen::MatrixXd::Constant(6, 2, 2.5), rb);
-    EXPECT_EQ(ea.best_x(), eb.best_x()) << name;
-    EXPECT_EQ(ea.best_f(), eb.best_f()) << name;
+    const auto a = best_found(name, 77);
+    const auto b = best_found(name, 77);
+    EXPECT_EQ(a.first, b.first) << name;
+    EXPECT_EQ(a.second, b.second) << name;
   }
   for (const auto& name : searching_names()) {  // and another seed, another search
-    Counting a(6);
-    Counting b(6);
-    Evaluator ea(a, 400);
-    Evaluator eb(b, 400);
-    Rng ra(77);
-    Rng rb(78);
-    make_optimizer(name)->minimize(ea, Eigen::MatrixXd::Constant(6, 2, 2.5), ra);
-    make_optimizer(name)->minimize(eb, Eigen::MatrixXd::Constant(6, 2, 2.5), rb);
-    EXPECT_NE(ea.best_x(), eb.best_x()) << name;
+    EXPECT_NE(best_found(name, 77).first, best_found(name, 78).first) << name;
   }
 }
 
