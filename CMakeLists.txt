@@ -10,6 +10,8 @@ option(SWARMBENCH_WERROR "Treat compiler warnings as errors" OFF)
 option(SWARMBENCH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SWARMBENCH_BUILD_TESTS "Build the test suite" ON)
 
+include(cmake/embed.cmake)
+
 # Every dependency comes from Debian's packages (see scripts/install-deps).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)

@@ -6,6 +6,9 @@
 namespace swarmbench::cli {
 
 void add_simulate(CLI::App& app);
-void add_listings(CLI::App& app);  // `algorithms`, `problems`
+void add_listings(CLI::App& app);  // `algorithms`, `problems`, `specs`
+// `run`, `reproduce`, `table`, `export`; a callback may set a non-zero exit code
+// (130 after Ctrl-C) without it being an error.
+void add_experiments(CLI::App& app, int& exit_code);
 
 }  // namespace swarmbench::cli

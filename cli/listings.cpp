@@ -2,6 +2,7 @@
 
 #include "algorithms/registry.hpp"
 #include "cli/commands.hpp"
+#include "experiments/spec.hpp"
 #include "scenarios/paper_problems.hpp"
 
 namespace swarmbench::cli {
@@ -15,6 +16,13 @@ void add_listings(CLI::App& app) {
         fmt::print("    {:<17} {:<9} {:<24} {}\n", p.name, fmt::format("{}", p.default_value),
                    p.range_text(), p.description);
       }
+    }
+  });
+  CLI::App* specs = app.add_subcommand("specs", "List the shipped experiment specs (swarmbench reproduce NAME)");
+  specs->callback([] {
+    for (const auto& name : shipped_spec_names()) {
+      const ExperimentSpec s = shipped_spec(name);
+      fmt::print("{:<15} {:>6} runs  {}\n", name, s.task_count(), s.description);
     }
   });
   CLI::App* problems = app.add_subcommand("problems", "List the paper's 25 problems (Table 1)");

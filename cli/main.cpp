@@ -23,6 +23,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   swarmbench::cli::add_simulate(app);
   swarmbench::cli::add_listings(app);
+  int exit_code = 0;
+  swarmbench::cli::add_experiments(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -41,5 +43,5 @@ int main(int argc, char** argv) {
     std::cerr << "swarmbench: internal error: " << e.what() << '\n';
     return 3;
   }
-  return 0;
+  return exit_code;
 }

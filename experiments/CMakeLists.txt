@@ -1,4 +1,12 @@
-# experiments/: drives scenarios, algorithms and core (later: specs, the parallel
-# runner and the results store).
-add_library(swarmbench_experiments simulate.cpp)
-target_link_libraries(swarmbench_experiments PUBLIC swarmbench_core swarmbench_scenarios swarmbench_algorithms PRIVATE swarmbench_options)
+# experiments/: drives scenarios, algorithms and core: one episode (simulate), specs,
+# the parallel runner and the results store.
+file(GLOB SHIPPED_SPECS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/specs/*.toml)
+list(SORT SHIPPED_SPECS)
+swarmbench_embed(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/shipped_specs.cpp FUNCTION shipped_specs FILES ${SHIPPED_SPECS})
+
+add_library(swarmbench_experiments
+  progress.cpp runner.cpp simulate.cpp spec.cpp sqlite.cpp store.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/shipped_specs.cpp)
+target_link_libraries(swarmbench_experiments
+  PUBLIC swarmbench_core swarmbench_scenarios swarmbench_algorithms
+  PRIVATE tomlplusplus::tomlplusplus TBB::tbb SQLite::SQLite3 swarmbench_options)

@@ -1,0 +1,136 @@
+// `run`, `reproduce`, `table` and `export`: experiments into the results database, and
+// tables and exports out of it.
+#include <csignal>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "analysis/export.hpp"
+#include "analysis/results_table.hpp"
+#include "cli/commands.hpp"
+#include "core/atomic_file.hpp"
+#include "core/error.hpp"
+#include "experiments/progress.hpp"
+#include "experiments/runner.hpp"
+#include "experiments/spec.hpp"
+#include "experiments/store.hpp"
+
+namespace swarmbench::cli {
+namespace {
+
+std::atomic<bool> interrupted{false};
+
+extern "C" void on_interrupt(int /*signal*/) {
+  interrupted.store(true);
+  std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C ends the process at once
+}
+
+struct RunFlags {
+  std::string spec;
+  std::string db;
+  int threads = 0;
+  bool trajectories = false;
+  bool quiet = false;
+};
+
+void add_run_flags(CLI::App* sub, RunFlags& f) {
+  sub->add_option("--db", f.db, "Results database (default: results/<spec name>.db)");
+  sub->add_option("--threads", f.threads, "Worker threads (default: every core)")->check(CLI::Range(1, 4096));
+  sub->add_flag("--trajectories", f.trajectories, "Also store every frame of every run (large)");
+  sub->add_flag("--quiet", f.quiet, "No progress on stderr");
+}
+
+void print_table(sql::Database& db, std::ostream& out) {
+  const ResultsTable table = load_results_table(db);
+  if (is_table1(table)) {
+    print_table1_comparison(table, out);
+  } else {
+    print_results_table(table, out);
+  }
+}
+
+int run_spec(const ExperimentSpec& spec, const RunFlags& f) {
+  std::string db = f.db;
+  if (db.empty()) {
+    std::filesystem::create_directories("results");
+    db = "results/" + spec.name + ".db";
+  }
+  Store store(db, spec);
+  fmt::print("swarmbench: experiment '{}' ({}), {} tasks = {} conditions x {} variants x {} runs\n", spec.name,
+             spec.hash, spec.task_count(), spec.conditions.size(), spec.variants.size(), spec.runs);
+  fmt::print("  results in {}\n", store.path());
+  std::fflush(stdout);
+  interrupted.store(false);
+  std::signal(SIGINT, on_interrupt);
+  RunOptions options;
+  options.threads = f.threads;
+  options.trajectories = f.trajectories;
+  options.progress = !f.quiet;
+  const RunSummary s = run_experiment(spec, store, options, interrupted);
+  std::signal(SIGINT, SIG_DFL);
+  fmt::print("  {} runs stored before, {} now, {} of {} in all ({})\n", s.stored_before, s.completed,
+             s.stored_before + s.completed, s.total, format_duration(s.seconds));
+  if (s.interrupted) {
+    fmt::print("  interrupted: run the same command again to finish the {} missing runs\n",
+               s.total - s.stored_before - s.completed);
+  }
+  sql::Database read = open_results(store.path());
+  fmt::print("\n");
+  print_table(read, std::cout);
+  return s.interrupted ? 130 : 0;
+}
+
+}  // namespace
+
+void add_experiments(CLI::App& app, int& exit_code) {
+  auto run_flags = std::make_shared<RunFlags>();
+  CLI::App* run = app.add_subcommand("run", "Run an experiment spec (TOML; docs/experiments.md) into a results database");
+  run->add_option("spec", run_flags->spec, "The spec file")->required();
+  add_run_flags(run, *run_flags);
+  run->callback([run_flags, &exit_code] { exit_code = run_spec(load_spec(run_flags->spec), *run_flags); });
+
+  auto repro_flags = std::make_shared<RunFlags>();
+  CLI::App* repro = app.add_subcommand("reproduce", "Run a shipped spec by name (table1, fig6 .. fig11, hbmo-sweep, "
+                                                    "velocity-sweep, ablation)");
+  repro->add_option("name", repro_flags->spec, "The shipped spec's name")->required();
+  add_run_flags(repro, *repro_flags);
+  repro->callback([repro_flags, &exit_code] { exit_code = run_spec(shipped_spec(repro_flags->spec), *repro_flags); });
+
+  auto table_db = std::make_shared<std::string>();
+  CLI::App* table = app.add_subcommand("table", "Print the results table of a database");
+  table->add_option("db", *table_db, "Results database")->required();
+  table->callback([table_db] {
+    sql::Database db = open_results(*table_db);
+    print_table(db, std::cout);
+  });
+
+  struct ExportFlags {
+    std::string db;
+    std::string format = "csv";
+    std::string table = "runs";
+    std::string output;
+  };
+  auto ex = std::make_shared<ExportFlags>();
+  CLI::App* exp = app.add_subcommand("export", "Export a results database as CSV or JSON");
+  exp->add_option("db", ex->db, "Results database")->required();
+  exp->add_option("--format", ex->format, "Output format")->check(CLI::IsMember({"csv", "json"}))->capture_default_str();
+  exp->add_option("--table", ex->table, "runs: one row per run; steps: one row per run and step")
+      ->check(CLI::IsMember({"runs", "steps"}))
+      ->capture_default_str();
+  exp->add_option("--output", ex->output, "Write to a file (atomically) instead of stdout");
+  exp->callback([ex] {
+    sql::Database db = open_results(ex->db);
+    const ExportFormat format = ex->format == "json" ? ExportFormat::json : ExportFormat::csv;
+    if (ex->output.empty()) {
+      export_table(db, ex->table, format, std::cout);
+      return;
+    }
+    AtomicFile out(ex->output, "--output");
+    export_table(db, ex->table, format, out.stream());
+    out.commit();
+  });
+}
+
+}  // namespace swarmbench::cli

@@ -1,0 +1,98 @@
+#include "experiments/runner.hpp"
+
+#include <chrono>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+#include <fmt/format.h>
+#include <tbb/blocked_range.h>
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+
+#include "core/error.hpp"
+#include "experiments/progress.hpp"
+#include "experiments/simulate.hpp"
+
+namespace swarmbench {
+
+TaskResult run_task(const ExperimentSpec& spec, std::size_t id, bool trajectories) {
+  const auto start = std::chrono::steady_clock::now();
+  const Task task = spec.task(id);
+  const Condition& c = spec.conditions.at(static_cast<std::size_t>(task.condition));
+  const AlgorithmVariant& v = spec.variants.at(static_cast<std::size_t>(task.variant));
+  SimulateRequest rq;
+  rq.problem = c.problem;
+  rq.run = task.run;
+  rq.master_seed = spec.master_seed;
+  rq.algorithm = v.algorithm;
+  rq.algorithm_params = v.params;
+  rq.scenario = c.scenario;
+  rq.episode = c.episode;
+  SimulateResult r = simulate(rq);
+  TaskResult out;
+  out.task = task;
+  out.world_seed = r.provenance->world_seed;
+  out.optimizer_seed = r.optimizer_seed;
+  out.metrics = std::move(r.metrics);
+  out.step_evaluations = r.recording.evaluations;
+  out.step_seconds = r.recording.planning_seconds;
+  if (trajectories) out.recording = std::move(r.recording);
+  out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+RunSummary run_experiment(const ExperimentSpec& spec, Store& store, const RunOptions& options,
+                          const std::atomic<bool>& stop) {
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<bool> done = store.finished();
+  std::vector<std::size_t> pending;
+  for (std::size_t id = 0; id < done.size(); ++id) {
+    if (!done[id]) pending.push_back(id);
+  }
+  RunSummary summary;
+  summary.total = done.size();
+  summary.stored_before = done.size() - pending.size();
+
+  const int threads = options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(std::max(1, threads)));
+  Progress progress(spec.name, summary.total, summary.stored_before, options.progress);
+  std::atomic<std::size_t> completed{0};
+  std::atomic<bool> failed{false};
+  std::mutex error_mutex;
+  std::exception_ptr first_error;
+  tbb::parallel_for(
+      tbb::blocked_range<std::size_t>(0, pending.size(), 1),
+      [&](const tbb::blocked_range<std::size_t>& range) {
+        for (std::size_t k = range.begin(); k != range.end(); ++k) {
+          if (stop.load() || failed.load()) return;
+          try {
+            store.save(run_task(spec, pending[k], options.trajectories));
+            completed.fetch_add(1);
+            progress.tick();
+          } catch (...) {
+            std::lock_guard lock(error_mutex);
+            if (!first_error) {
+              try {
+                throw;
+              } catch (const std::exception& e) {
+                const Task t = spec.task(pending[k]);
+                first_error = std::make_exception_ptr(Error(fmt::format(
+                    "task {} ({}, {}, run {}): {}", t.id, spec.conditions[static_cast<std::size_t>(t.condition)].label,
+                    spec.variants[static_cast<std::size_t>(t.variant)].label, t.run, e.what())));
+              }
+            }
+            failed.store(true);
+          }
+        }
+      },
+      tbb::simple_partitioner());
+  progress.finish();
+  if (first_error) std::rethrow_exception(first_error);
+  summary.completed = completed.load();
+  summary.interrupted = summary.stored_before + summary.completed < summary.total;
+  summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return summary;
+}
+
+}  // namespace swarmbench

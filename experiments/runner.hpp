@@ -1,0 +1,37 @@
+#pragma once
+// Runs an experiment's missing tasks in parallel on TBB and stores each as it finishes.
+//
+// A task is a pure function of (spec, task id): its world and optimizer seeds derive
+// from the master seed, the condition's problem id, the run and the algorithm (protocol
+// §8), never from a shared engine, so results are bitwise identical whatever the thread
+// count or the order in which tasks finish (wall and planning times aside). Tasks
+// already in the store are skipped, which is all resuming needs. When `stop` becomes
+// true (Ctrl-C) no new task starts; tasks in flight finish and are stored.
+#include <atomic>
+#include <cstddef>
+
+#include "experiments/spec.hpp"
+#include "experiments/store.hpp"
+
+namespace swarmbench {
+
+struct RunOptions {
+  int threads = 0;            // 0: every core
+  bool trajectories = false;  // also store every frame of every run
+  bool progress = true;       // on stderr
+};
+
+struct RunSummary {
+  std::size_t total = 0;
+  std::size_t stored_before = 0;
+  std::size_t completed = 0;  // by this call
+  bool interrupted = false;
+  double seconds = 0.0;
+};
+
+TaskResult run_task(const ExperimentSpec& spec, std::size_t id, bool trajectories);
+
+RunSummary run_experiment(const ExperimentSpec& spec, Store& store, const RunOptions& options,
+                          const std::atomic<bool>& stop);
+
+}  // namespace swarmbench

@@ -1,0 +1,482 @@
+#include "experiments/spec.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <regex>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <toml++/toml.h>
+
+#include "algorithms/registry.hpp"
+#include "core/error.hpp"
+#include "core/random.hpp"
+#include "experiments/shipped_specs.hpp"
+#include "scenarios/paper_problems.hpp"
+
+namespace swarmbench {
+namespace {
+
+// One value of a swept setting: a number or a word.
+struct Value {
+  double number = 0.0;
+  std::string text;
+  bool is_text = false;
+  std::string str() const { return is_text ? text : fmt::format("{}", number); }
+};
+
+// A setting with its alternatives and where the spec gave it.
+struct Axis {
+  std::string key;
+  std::vector<Value> values;
+  toml::source_region where;
+};
+
+class Reader {
+ public:
+  explicit Reader(std::string source) : source_(std::move(source)) {}
+
+  [[noreturn]] void fail(const toml::source_region& at, const std::string& field, const std::string& what) const {
+    throw Error(fmt::format("spec {}:{}:{}: {}: {}", source_, at.begin.line, at.begin.column, field, what));
+  }
+  [[noreturn]] void fail(const toml::node& at, const std::string& field, const std::string& what) const {
+    fail(at.source(), field, what);
+  }
+
+  void only_keys(const toml::table& t, const std::vector<std::string>& allowed, const std::string& prefix) const {
+    for (const auto& [key, node] : t) {
+      const std::string k(key.str());
+      if (std::find(allowed.begin(), allowed.end(), k) == allowed.end()) {
+        fail(node, prefix + k, fmt::format("unknown key; did you mean '{}'?", closest_name(k, allowed)));
+      }
+    }
+  }
+
+  Value scalar(const toml::node& n, const std::string& field) const {
+    if (const auto* f = n.as_floating_point()) return {f->get(), "", false};
+    if (const auto* i = n.as_integer()) return {static_cast<double>(i->get()), "", false};
+    if (const auto* s = n.as_string()) return {0.0, s->get(), true};
+    if (const auto* b = n.as_boolean()) return {b->get() ? 1.0 : 0.0, "", false};
+    fail(n, field, "expected a number, a word, a list or a range");
+  }
+
+  // A value, a non-empty list, a range table {from, to, step} or an integer range "a..b".
+  Axis axis(const std::string& key, const toml::node& n, const std::string& field) const {
+    Axis a{key, {}, n.source()};
+    static const std::regex int_range(R"(^\s*(-?\d+)\s*\.\.\s*(-?\d+)\s*$)");
+    std::smatch m;
+    const std::string text = n.value_or(std::string{});
+    if (const auto* arr = n.as_array()) {
+      if (arr->empty()) fail(n, field, "empty list; give at least one value");
+      for (const auto& e : *arr) a.values.push_back(scalar(e, field));
+    } else if (const auto* t = n.as_table()) {
+      only_keys(*t, {"from", "to", "step"}, field + ".");
+      const double from = number(*t, "from", field);
+      const double to = number(*t, "to", field);
+      const double step = number(*t, "step", field);
+      if (!(step > 0) || !(to >= from) || (to - from) / step > 100000) {
+        fail(n, field, "range needs from <= to, step > 0 and at most 100000 values");
+      }
+      for (long k = 0;; ++k) {
+        const double v = from + static_cast<double>(k) * step;
+        if (v > to + 1e-9 * step) break;
+        a.values.push_back({v, "", false});
+      }
+    } else if (n.is_string() && std::regex_match(text, m, int_range)) {
+      const long lo = std::stol(m[1]);
+      const long hi = std::stol(m[2]);
+      if (hi < lo || hi - lo > 100000) fail(n, field, "range \"a..b\" needs a <= b and at most 100000 values");
+      for (long v = lo; v <= hi; ++v) a.values.push_back({static_cast<double>(v), "", false});
+    } else {
+      a.values.push_back(scalar(n, field));
+    }
+    return a;
+  }
+
+  double number(const toml::table& t, const std::string& key, const std::string& field) const {
+    const toml::node* n = t.get(key);
+    if (n == nullptr) fail(t.source(), field + "." + key, "missing");
+    const Value v = scalar(*n, field + "." + key);
+    if (v.is_text || !std::isfinite(v.number)) fail(*n, field + "." + key, "expected a finite number");
+    return v.number;
+  }
+
+  // Zip groups: lists of keys (among `axes`) whose lists vary together.
+  std::vector<std::vector<std::string>> zips(const toml::table& t, const std::vector<Axis>& axes,
+                                             const std::string& prefix) const {
+    std::vector<std::vector<std::string>> groups;
+    const toml::node* z = t.get("zip");
+    if (z == nullptr) return groups;
+    const toml::array* outer = z->as_array();
+    if (outer == nullptr) fail(*z, prefix + "zip", "expected a list of lists of keys, e.g. [[\"robots\", \"obstacles\"]]");
+    std::vector<std::string> used;
+    for (const auto& g : *outer) {
+      const toml::array* inner = g.as_array();
+      if (inner == nullptr || inner->size() < 2) fail(g, prefix + "zip", "each group lists at least two keys");
+      std::vector<std::string> group;
+      std::size_t length = 0;
+      for (const auto& k : *inner) {
+        const auto key = k.value<std::string>();
+        const auto axis = std::find_if(axes.begin(), axes.end(), [&](const Axis& a) { return key && a.key == *key; });
+        if (!key || axis == axes.end()) fail(k, prefix + "zip", "names a key that this table does not set");
+        if (std::find(used.begin(), used.end(), *key) != used.end()) fail(k, prefix + "zip", *key + " is in two groups");
+        if (length != 0 && axis->values.size() != length) {
+          fail(k, prefix + "zip", fmt::format("lists of one group must be as long as each other ({} has {}, not {})",
+                                              *key, axis->values.size(), length));
+        }
+        length = axis->values.size();
+        group.push_back(*key);
+        used.push_back(*key);
+      }
+      groups.push_back(group);
+    }
+    return groups;
+  }
+
+ private:
+  std::string source_;
+};
+
+using Assignment = std::vector<std::pair<const Axis*, Value>>;
+
+// The Cartesian product over axes, zipped groups counting as one axis; the first axis
+// varies slowest.
+std::vector<Assignment> expand(const std::vector<Axis>& axes, const std::vector<std::vector<std::string>>& zips) {
+  std::vector<std::vector<const Axis*>> joints;
+  std::vector<std::string> placed;
+  for (const Axis& a : axes) {
+    if (std::find(placed.begin(), placed.end(), a.key) != placed.end()) continue;
+    std::vector<const Axis*> joint{&a};
+    for (const auto& g : zips) {
+      if (std::find(g.begin(), g.end(), a.key) == g.end()) continue;
+      joint.clear();
+      for (const Axis& b : axes) {
+        if (std::find(g.begin(), g.end(), b.key) != g.end()) joint.push_back(&b);
+      }
+    }
+    for (const Axis* j : joint) placed.push_back(j->key);
+    joints.push_back(joint);
+  }
+  std::vector<Assignment> out{{}};
+  for (const auto& joint : joints) {
+    std::vector<Assignment> next;
+    for (const Assignment& partial : out) {
+      for (std::size_t k = 0; k < joint.front()->values.size(); ++k) {
+        Assignment a = partial;
+        for (const Axis* axis : joint) a.emplace_back(axis, axis->values[k]);
+        next.push_back(std::move(a));
+      }
+    }
+    out = std::move(next);
+  }
+  return out;
+}
+
+// A setting of the world or the planner: how to apply it, and the field name its
+// validation reports (so an error can point at the spec line that set it).
+struct Setting {
+  const char* key;
+  const char* field;
+  bool integer;
+  std::function<void(Condition&, const Value&)> apply;
+};
+
+const std::vector<Setting>& world_settings() {
+  static const std::vector<Setting> s{
+      {"paper_problem", "problem", true, [](Condition& c, const Value& v) {
+         c.problem = static_cast<int>(v.number);
+         const ScenarioParams p = paper_problem(c.problem);
+         c.scenario.robots = p.robots;
+         c.scenario.obstacles = p.obstacles;
+         c.scenario.world.robot_speed = p.world.robot_speed;
+       }},
+      {"robots", "scenario.robots", true, [](Condition& c, const Value& v) { c.scenario.robots = static_cast<int>(v.number); }},
+      {"obstacles", "scenario.obstacles", true, [](Condition& c, const Value& v) { c.scenario.obstacles = static_cast<int>(v.number); }},
+      {"speed", "world.robot_speed", false, [](Condition& c, const Value& v) { c.scenario.world.robot_speed = v.number; }},
+      {"horizon", "world.horizon", true, [](Condition& c, const Value& v) { c.scenario.world.horizon = static_cast<int>(v.number); }},
+      {"width", "world.width", false, [](Condition& c, const Value& v) { c.scenario.world.width = v.number; }},
+      {"robot_radius", "world.robot_radius", false, [](Condition& c, const Value& v) { c.scenario.world.robot_radius = v.number; }},
+      {"sensing_range", "world.sensing_range", false, [](Condition& c, const Value& v) { c.scenario.world.sensing_range = v.number; }},
+      {"box_side_min", "scenario.box_side_min", false, [](Condition& c, const Value& v) { c.scenario.box_side_min = v.number; }},
+      {"box_side_max", "scenario.box_side_max", false, [](Condition& c, const Value& v) { c.scenario.box_side_max = v.number; }},
+      {"box_speed_max_per_v", "scenario.box_speed_max_per_v", false, [](Condition& c, const Value& v) { c.scenario.box_speed_max_per_v = v.number; }},
+      {"goal_speed_max_per_v", "scenario.goal_speed_max_per_v", false, [](Condition& c, const Value& v) { c.scenario.goal_speed_max_per_v = v.number; }},
+      {"placement_border", "scenario.placement_border", false, [](Condition& c, const Value& v) { c.scenario.placement_border = v.number; }},
+      {"min_start_goal_distance", "scenario.min_start_goal_distance", false, [](Condition& c, const Value& v) { c.scenario.min_start_goal_distance = v.number; }},
+      {"min_start_spacing_per_r", "scenario.min_start_spacing_per_r", false, [](Condition& c, const Value& v) { c.scenario.min_start_spacing_per_r = v.number; }},
+      {"max_tries", "scenario.max_tries", true, [](Condition& c, const Value& v) { c.scenario.max_tries = static_cast<int>(v.number); }},
+  };
+  return s;
+}
+
+const std::vector<Setting>& planner_settings() {
+  static const std::vector<Setting> s{
+      {"mode", "planner.mode", false, [](Condition& c, const Value& v) {
+         c.episode.mode = v.text == "decentralized" ? PlanningMode::decentralized : PlanningMode::centralized;
+       }},
+      {"budget_per_robot", "problem.budget_per_robot", true, [](Condition& c, const Value& v) { c.episode.problem.budget_per_robot = static_cast<int>(v.number); }},
+      {"margin", "problem.margin", false, [](Condition& c, const Value& v) { c.episode.problem.margin = v.number; }},
+      {"hard_penalty", "problem.hard_penalty", false, [](Condition& c, const Value& v) { c.episode.problem.hard_penalty = v.number; }},
+      {"soft_penalty_per_v", "problem.soft_penalty_per_v", false, [](Condition& c, const Value& v) { c.episode.problem.soft_penalty_per_v = v.number; }},
+      {"revisit_radius_per_v", "problem.revisit_radius_per_v", false, [](Condition& c, const Value& v) { c.episode.problem.revisit_radius_per_v = v.number; }},
+      {"memory", "problem.memory", true, [](Condition& c, const Value& v) { c.episode.problem.memory = static_cast<int>(v.number); }},
+  };
+  return s;
+}
+
+std::vector<std::string> keys_of(const std::vector<Setting>& settings) {
+  std::vector<std::string> keys;
+  for (const auto& s : settings) keys.emplace_back(s.key);
+  return keys;
+}
+
+// Reads a [world] or [planner] table into axes, in the settings' order.
+std::vector<Axis> read_axes(const Reader& in, const toml::table* t, const std::vector<Setting>& settings,
+                            const std::string& prefix) {
+  std::vector<Axis> axes;
+  if (t == nullptr) return axes;
+  std::vector<std::string> allowed = keys_of(settings);
+  allowed.emplace_back("zip");
+  in.only_keys(*t, allowed, prefix);
+  for (const Setting& s : settings) {
+    const toml::node* n = t->get(s.key);
+    if (n == nullptr) continue;
+    Axis a = in.axis(s.key, *n, prefix + s.key);
+    for (const Value& v : a.values) {
+      const std::string field = prefix + s.key;
+      if (std::string(s.key) == "mode") {
+        if (!v.is_text || (v.text != "centralized" && v.text != "decentralized")) {
+          in.fail(a.where, field, fmt::format("'{}' is not allowed; allowed centralized, decentralized", v.str()));
+        }
+      } else if (v.is_text || !std::isfinite(v.number)) {
+        in.fail(a.where, field, fmt::format("'{}' is not a finite number", v.str()));
+      } else if (s.integer && v.number != std::floor(v.number)) {
+        in.fail(a.where, field, fmt::format("{} is not an integer", v.number));
+      }
+    }
+    axes.push_back(std::move(a));
+  }
+  return axes;
+}
+
+std::string condition_canonical(const Condition& c) {
+  const ScenarioParams& s = c.scenario;
+  const WorldConfig& w = s.world;
+  const StepProblemParams& p = c.episode.problem;
+  return fmt::format(
+      "problem={} robots={} obstacles={} width={} robot_radius={} speed={} horizon={} sensing_range={} "
+      "box_side=[{},{}] box_speed_max_per_v={} goal_speed_max_per_v={} placement_border={} "
+      "min_start_goal_distance={} min_start_spacing_per_r={} max_tries={} | mode={} budget_per_robot={} "
+      "margin={} hard_penalty={} soft_penalty_per_v={} revisit_radius_per_v={} memory={}",
+      c.problem, s.robots, s.obstacles, w.width, w.robot_radius, w.robot_speed, w.horizon, w.sensing_range,
+      s.box_side_min, s.box_side_max, s.box_speed_max_per_v, s.goal_speed_max_per_v, s.placement_border,
+      s.min_start_goal_distance, s.min_start_spacing_per_r, s.max_tries,
+      c.episode.mode == PlanningMode::centralized ? "centralized" : "decentralized", p.budget_per_robot, p.margin,
+      p.hard_penalty, p.soft_penalty_per_v, p.revisit_radius_per_v, p.memory);
+}
+
+// Conditions: the product of the world's and the planner's axes, each validated.
+std::vector<Condition> read_conditions(const Reader& in, const toml::table& root) {
+  const toml::node* wn = root.get("world");
+  if (wn == nullptr || !wn->is_table()) in.fail(root.source(), "world", "missing table [world]");
+  const toml::table& world = *wn->as_table();
+  const toml::table* planner = root["planner"].as_table();
+  if (root.get("planner") != nullptr && planner == nullptr) in.fail(*root.get("planner"), "planner", "expected a table");
+  std::vector<Axis> axes = read_axes(in, &world, world_settings(), "world.");
+  auto zips = in.zips(world, axes, "world.");
+  std::vector<Axis> paxes = read_axes(in, planner, planner_settings(), "planner.");
+  const auto pzips = planner != nullptr ? in.zips(*planner, paxes, "planner.") : decltype(zips){};
+  axes.insert(axes.end(), std::make_move_iterator(paxes.begin()), std::make_move_iterator(paxes.end()));
+  zips.insert(zips.end(), pzips.begin(), pzips.end());
+
+  std::vector<Condition> out;
+  for (const Assignment& a : expand(axes, zips)) {
+    Condition c;
+    std::string label;
+    for (const auto& [axis, value] : a) {
+      const auto& all = world_settings();
+      const auto& pl = planner_settings();
+      auto it = std::find_if(all.begin(), all.end(), [&](const Setting& s) { return s.key == axis->key; });
+      if (it == all.end()) it = std::find_if(pl.begin(), pl.end(), [&](const Setting& s) { return s.key == axis->key; });
+      try {
+        it->apply(c, value);
+      } catch (const Error& e) {
+        in.fail(axis->where, axis->key, e.what());
+      }
+      if (axis->values.size() > 1 || axis->key == "paper_problem") {
+        label += fmt::format("{}{}={}", label.empty() ? "" : " ", axis->key == "paper_problem" ? "problem" : axis->key,
+                             value.str());
+      }
+    }
+    try {
+      c.scenario.validate();
+      c.episode.problem.validate();
+    } catch (const Error& e) {
+      // Point at the spec line that set the offending field, else at [world].
+      const std::string msg = e.what();
+      toml::source_region where = world.source();
+      for (const auto& [axis, value] : a) {
+        for (const auto* list : {&world_settings(), &planner_settings()}) {
+          for (const Setting& s : *list) {
+            if (s.key == axis->key && msg.rfind(std::string(s.field) + ":", 0) == 0) where = axis->where;
+          }
+        }
+      }
+      in.fail(where, "world", msg);
+    }
+    c.label = label.empty() ? "default" : label;
+    c.canonical = condition_canonical(c);
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+std::vector<AlgorithmVariant> read_variants(const Reader& in, const toml::table& root, int min_budget) {
+  const toml::node* an = root.get("algorithms");
+  const toml::array* list = an != nullptr ? an->as_array() : nullptr;
+  if (list == nullptr || list->empty() || !list->is_array_of_tables()) {
+    in.fail(an != nullptr ? an->source() : root.source(), "algorithms",
+            "missing; give at least one [[algorithms]] table with a name");
+  }
+  std::vector<AlgorithmVariant> out;
+  for (std::size_t k = 0; k < list->size(); ++k) {
+    const toml::table& t = *list->get(k)->as_table();
+    const std::string prefix = fmt::format("algorithms[{}].", k);
+    in.only_keys(t, {"name", "params", "zip"}, prefix);
+    const auto name = t["name"].value<std::string>();
+    if (!name) in.fail(t.source(), prefix + "name", "missing; a registered algorithm (swarmbench algorithms)");
+    const AlgorithmInfo* info = nullptr;
+    try {
+      info = &find_algorithm(*name);
+    } catch (const Error& e) {
+      in.fail(*t.get("name"), prefix + "name", e.what());
+    }
+    std::vector<Axis> axes;
+    const toml::node* pn = t.get("params");
+    const toml::table* params = pn != nullptr ? pn->as_table() : nullptr;
+    if (pn != nullptr && params == nullptr) in.fail(*pn, prefix + "params", "expected a table of name = value");
+    if (params != nullptr) {
+      for (const auto& [key, node] : *params) {
+        Axis a = in.axis(std::string(key.str()), node, prefix + "params." + std::string(key.str()));
+        for (const Value& v : a.values) {
+          if (v.is_text) in.fail(node, prefix + "params." + a.key, fmt::format("'{}' is not a number", v.text));
+        }
+        axes.push_back(std::move(a));
+      }
+    }
+    const auto zips = params != nullptr ? in.zips(t, axes, prefix) : std::vector<std::vector<std::string>>{};
+    for (const Assignment& a : expand(axes, zips)) {
+      AlgorithmVariant v{*name, {}, *name};
+      for (const auto& [axis, value] : a) {
+        v.params[axis->key] = value.number;
+        if (axis->values.size() > 1) v.label += fmt::format(" {}={}", axis->key, value.str());
+      }
+      try {
+        make_optimizer(v.algorithm, v.params)->check_budget(static_cast<std::size_t>(min_budget));
+      } catch (const Error& e) {
+        toml::source_region where = t.source();
+        for (const auto& [axis, value] : a) {
+          if (std::string(e.what()).rfind(info->name + "." + axis->key + ":", 0) == 0) where = axis->where;
+        }
+        in.fail(where, prefix.substr(0, prefix.size() - 1), e.what());
+      }
+      out.push_back(std::move(v));
+    }
+  }
+  return out;
+}
+
+std::string variant_canonical(const AlgorithmVariant& v) {
+  const AlgorithmInfo& info = find_algorithm(v.algorithm);
+  const Params p(info.name, info.params, v.params);
+  std::string s = info.name;
+  for (const auto& [name, value] : p.values()) s += fmt::format(" {}={}", name, value);
+  return s;
+}
+
+}  // namespace
+
+Task ExperimentSpec::task(std::size_t id) const {
+  const std::size_t v = variants.size();
+  const auto r = static_cast<std::size_t>(runs);
+  Task t;
+  t.id = id;
+  t.variant = static_cast<int>(id % v);
+  t.run = static_cast<int>((id / v) % r) + 1;
+  t.condition = static_cast<int>(id / (v * r));
+  return t;
+}
+
+ExperimentSpec parse_spec(const std::string& text, const std::string& source) {
+  toml::table root;
+  try {
+    root = toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    throw Error(fmt::format("spec {}:{}:{}: {}", source, e.source().begin.line, e.source().begin.column,
+                            e.description()));
+  }
+  const Reader in(source);
+  in.only_keys(root, {"name", "description", "runs", "master_seed", "world", "planner", "algorithms"}, "");
+  ExperimentSpec spec;
+  spec.source = source;
+  spec.text = text;
+  const auto name = root["name"].value<std::string>();
+  if (!name || name->empty()) in.fail(root.source(), "name", "missing; every spec has a name");
+  spec.name = *name;
+  spec.description = root["description"].value_or(std::string{});
+  if (const toml::node* r = root.get("runs")) {
+    const auto runs = r->value<std::int64_t>();
+    if (!runs || *runs < 1 || *runs > 100000) in.fail(*r, "runs", "out of range; allowed [1, 100000], integer");
+    spec.runs = static_cast<int>(*runs);
+  }
+  if (const toml::node* s = root.get("master_seed")) {
+    const auto seed = s->value<std::int64_t>();
+    if (!seed || *seed < 0) in.fail(*s, "master_seed", "out of range; allowed a non-negative integer");
+    spec.master_seed = static_cast<std::uint64_t>(*seed);
+  }
+  spec.conditions = read_conditions(in, root);
+  int min_budget = spec.conditions.front().episode.problem.budget_per_robot;
+  for (const Condition& c : spec.conditions) min_budget = std::min(min_budget, c.episode.problem.budget_per_robot);
+  spec.variants = read_variants(in, root, min_budget);
+  if (spec.task_count() > 10'000'000) in.fail(root.source(), "spec", fmt::format("{} tasks; at most 10000000", spec.task_count()));
+
+  std::string canonical = fmt::format("swarmbench-spec 1\nruns={}\nmaster_seed={}\n", spec.runs, spec.master_seed);
+  for (std::size_t i = 0; i < spec.conditions.size(); ++i) {
+    canonical += fmt::format("condition {}: {}\n", i, spec.conditions[i].canonical);
+  }
+  for (std::size_t i = 0; i < spec.variants.size(); ++i) {
+    canonical += fmt::format("variant {}: {}\n", i, variant_canonical(spec.variants[i]));
+  }
+  spec.canonical = canonical;
+  spec.hash = fmt::format("{:016x}", hash_name(canonical));
+  return spec;
+}
+
+ExperimentSpec load_spec(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(fmt::format("spec: cannot read {}", path));
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_spec(text.str(), path);
+}
+
+std::vector<std::string> shipped_spec_names() {
+  std::vector<std::string> names;
+  for (const auto& s : shipped_specs()) names.emplace_back(s.name);
+  return names;
+}
+
+ExperimentSpec shipped_spec(const std::string& name) {
+  for (const auto& s : shipped_specs()) {
+    if (s.name == name) return parse_spec(std::string(s.text), fmt::format("experiments/specs/{}.toml", name));
+  }
+  std::string known;
+  for (const auto& n : shipped_spec_names()) known += (known.empty() ? "" : ", ") + n;
+  throw Error(fmt::format("reproduce: unknown spec '{}'; did you mean '{}'? shipped: {}", name,
+                          closest_name(name, shipped_spec_names()), known));
+}
+
+}  // namespace swarmbench

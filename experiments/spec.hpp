@@ -1,0 +1,73 @@
+#pragma once
+// Experiment specs: a TOML file that names worlds, algorithms, runs and seeds, with any
+// setting given as a list (or a range) to sweep it. docs/experiments.md is the format.
+//
+// A spec expands to conditions (one world setting: the problem, the scenario
+// parameters, the planner's parameters and mode) times algorithm variants (one
+// algorithm with one value for each of its parameters) times runs. Lists expand to their
+// Cartesian product, except keys named together in a `zip` group, which vary in step.
+// Task ids are dense, 0 .. task_count()-1, ordered so the variants of one (condition,
+// run) are adjacent; every task is a pure function of the spec and its id (paired
+// design: all variants of a (condition, run) face the identical world).
+//
+// The canonical form lists every condition and variant fully resolved (defaults
+// included) with runs and master seed; its hash identifies the experiment, so a
+// database made by another spec, or by code whose defaults changed, is refused.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "algorithms/params.hpp"
+#include "core/planner.hpp"
+#include "scenarios/generator.hpp"
+
+namespace swarmbench {
+
+struct Condition {
+  int problem = 0;  // the paper's number, or 0 for an explicit world (seeds, §8)
+  ScenarioParams scenario;
+  EpisodeOptions episode;
+  std::string label;      // "problem=7" or "robots=5 obstacles=5 speed=4"
+  std::string canonical;  // every setting, resolved
+};
+
+struct AlgorithmVariant {
+  std::string algorithm;
+  ParamValues params;  // only the values the spec sets; defaults are implied
+  std::string label;   // "hbmo-tabu" or "hbmo-tabu alpha=0.8 gamma=0.9"
+};
+
+struct Task {
+  std::size_t id = 0;
+  int condition = 0;
+  int variant = 0;
+  int run = 1;  // 1..runs
+};
+
+struct ExperimentSpec {
+  std::string name;
+  std::string description;
+  std::string source;  // file name, for messages
+  std::string text;    // the spec as written
+  int runs = 5;
+  std::uint64_t master_seed = 1;
+  std::vector<Condition> conditions;
+  std::vector<AlgorithmVariant> variants;
+  std::string canonical;
+  std::string hash;  // 16 hex digits of FNV-1a 64 over `canonical`
+
+  std::size_t task_count() const { return conditions.size() * variants.size() * static_cast<std::size_t>(runs); }
+  Task task(std::size_t id) const;
+};
+
+// Parses and expands; throws Error("spec <source>:<line>:<col>: <field>: <what>").
+ExperimentSpec parse_spec(const std::string& text, const std::string& source);
+ExperimentSpec load_spec(const std::string& path);
+
+// The specs shipped in experiments/specs/, compiled into the binary.
+std::vector<std::string> shipped_spec_names();
+// Throws Error("reproduce: unknown spec 'x'; did you mean 'y'? shipped: ...").
+ExperimentSpec shipped_spec(const std::string& name);
+
+}  // namespace swarmbench

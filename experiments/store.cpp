@@ -1,0 +1,264 @@
+#include "experiments/store.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <ctime>
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "algorithms/registry.hpp"
+#include "core/error.hpp"
+#include "core/random.hpp"
+#include "swarmbench/version.hpp"
+
+namespace swarmbench {
+namespace {
+
+constexpr const char* schema = R"sql(
+CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
+CREATE TABLE experiment (
+  id INTEGER PRIMARY KEY CHECK (id = 1), name TEXT NOT NULL, description TEXT NOT NULL,
+  spec_hash TEXT NOT NULL, spec_text TEXT NOT NULL, spec_canonical TEXT NOT NULL,
+  runs INTEGER NOT NULL, master_seed TEXT NOT NULL, created_utc TEXT NOT NULL,
+  swarmbench_version TEXT NOT NULL, git_describe TEXT NOT NULL, compiler TEXT NOT NULL,
+  build_type TEXT NOT NULL, host TEXT NOT NULL);
+CREATE TABLE conditions (
+  condition INTEGER PRIMARY KEY, label TEXT NOT NULL, problem INTEGER NOT NULL,
+  robots INTEGER NOT NULL, obstacles INTEGER NOT NULL, speed REAL NOT NULL, horizon INTEGER NOT NULL,
+  width REAL NOT NULL, mode TEXT NOT NULL, budget_per_robot INTEGER NOT NULL, canonical TEXT NOT NULL);
+CREATE TABLE variants (
+  variant INTEGER PRIMARY KEY, algorithm TEXT NOT NULL, label TEXT NOT NULL, params_json TEXT NOT NULL);
+CREATE TABLE variant_params (
+  variant INTEGER NOT NULL REFERENCES variants, name TEXT NOT NULL, value REAL NOT NULL,
+  PRIMARY KEY (variant, name));
+CREATE TABLE tasks (
+  task_id INTEGER PRIMARY KEY, condition INTEGER NOT NULL REFERENCES conditions,
+  variant INTEGER NOT NULL REFERENCES variants, run INTEGER NOT NULL,
+  world_seed TEXT NOT NULL, optimizer_seed TEXT NOT NULL);
+CREATE TABLE runs (
+  task_id INTEGER PRIMARY KEY REFERENCES tasks, tpd REAL NOT NULL, autd REAL NOT NULL,
+  success INTEGER NOT NULL, captured INTEGER NOT NULL, robots INTEGER NOT NULL, steps INTEGER NOT NULL,
+  collisions_obstacle INTEGER NOT NULL, collisions_robot INTEGER NOT NULL,
+  min_clearance_obstacle REAL NOT NULL, min_clearance_robot REAL NOT NULL,
+  path_length REAL NOT NULL, ideal_path_length REAL NOT NULL, evaluations INTEGER NOT NULL,
+  planning_seconds REAL NOT NULL, wall_seconds REAL NOT NULL, finished_utc TEXT NOT NULL,
+  host TEXT NOT NULL, swarmbench_version TEXT NOT NULL, git_describe TEXT NOT NULL,
+  compiler TEXT NOT NULL, build_type TEXT NOT NULL);
+CREATE TABLE robots (
+  task_id INTEGER NOT NULL REFERENCES runs, robot INTEGER NOT NULL, path_length REAL NOT NULL,
+  ideal_path_length REAL NOT NULL, capture_step INTEGER, PRIMARY KEY (task_id, robot));
+CREATE TABLE steps (
+  task_id INTEGER NOT NULL REFERENCES runs, t INTEGER NOT NULL, utd REAL NOT NULL,
+  evaluations INTEGER, planning_seconds REAL, PRIMARY KEY (task_id, t));
+CREATE TABLE trajectories (
+  task_id INTEGER NOT NULL REFERENCES runs, t INTEGER NOT NULL, kind TEXT NOT NULL, id INTEGER NOT NULL,
+  x REAL NOT NULL, y REAL NOT NULL, captured INTEGER NOT NULL, PRIMARY KEY (task_id, t, kind, id));
+)sql";
+
+std::string utc_now() {
+  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  return fmt::format("{:04}-{:02}-{:02}T{:02}:{:02}:{:02}Z", tm.tm_year + 1900, tm.tm_mon + 1, tm.tm_mday,
+                     tm.tm_hour, tm.tm_min, tm.tm_sec);
+}
+
+std::string hex(std::uint64_t v) { return fmt::format("{:016x}", v); }
+
+std::string params_json(const AlgorithmVariant& v) {
+  const AlgorithmInfo& info = find_algorithm(v.algorithm);
+  const Params p(info.name, info.params, v.params);
+  std::string s = "{";
+  for (const auto& [name, value] : p.values()) s += fmt::format("{}\"{}\": {}", s.size() > 1 ? ", " : "", name, value);
+  return s + "}";
+}
+
+// Whether the file holds any table; throws Error when it is not an SQLite database.
+bool has_tables(sql::Database& db) {
+  try {
+    sql::Statement q(db, "SELECT count(*) FROM sqlite_master");
+    q.step();
+    return q.integer(0) > 0;
+  } catch (const Error&) {
+    throw Error(fmt::format("--db: {} is not a SQLite database (corrupt, or another kind of file); refusing to touch it",
+                            db.path()));
+  }
+}
+
+void check_swarmbench(sql::Database& db) {
+  std::string version;
+  try {
+    sql::Statement q(db, "SELECT value FROM meta WHERE key = 'schema_version'");
+    if (q.step()) version = q.text(0);
+  } catch (const Error&) {
+    // no meta table: not ours
+  }
+  if (version.empty()) {
+    throw Error(fmt::format("--db: {} is not a swarmbench results database; refusing to touch it", db.path()));
+  }
+  if (version != std::to_string(results_schema_version)) {
+    throw Error(fmt::format("--db: {} has results schema {}; this build reads {}", db.path(), version,
+                            results_schema_version));
+  }
+}
+
+void create(sql::Database& db, const ExperimentSpec& spec) {
+  sql::Transaction tx(db);
+  db.exec(schema);
+  sql::Statement meta(db, "INSERT INTO meta (key, value) VALUES ('schema_version', ?)");
+  meta.bind(1, std::to_string(results_schema_version)).run();
+  sql::Statement e(db,
+                   "INSERT INTO experiment VALUES (1, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+  e.bind(1, spec.name).bind(2, spec.description).bind(3, spec.hash).bind(4, spec.text).bind(5, spec.canonical);
+  e.bind(6, std::int64_t{spec.runs}).bind(7, std::to_string(spec.master_seed)).bind(8, utc_now());
+  e.bind(9, std::string(build_info::version)).bind(10, std::string(build_info::git_describe));
+  e.bind(11, std::string(build_info::compiler)).bind(12, std::string(build_info::build_type)).bind(13, host_name());
+  e.run();
+  sql::Statement c(db, "INSERT INTO conditions VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+  for (std::size_t i = 0; i < spec.conditions.size(); ++i) {
+    const Condition& k = spec.conditions[i];
+    c.bind(1, static_cast<std::int64_t>(i)).bind(2, k.label).bind(3, std::int64_t{k.problem});
+    c.bind(4, std::int64_t{k.scenario.robots}).bind(5, std::int64_t{k.scenario.obstacles});
+    c.bind(6, k.scenario.world.robot_speed).bind(7, std::int64_t{k.scenario.world.horizon});
+    c.bind(8, k.scenario.world.width);
+    c.bind(9, std::string(k.episode.mode == PlanningMode::centralized ? "centralized" : "decentralized"));
+    c.bind(10, std::int64_t{k.episode.problem.budget_per_robot});
+    c.bind(11, k.canonical);
+    c.run();
+  }
+  sql::Statement v(db, "INSERT INTO variants VALUES (?, ?, ?, ?)");
+  sql::Statement vp(db, "INSERT INTO variant_params VALUES (?, ?, ?)");
+  for (std::size_t i = 0; i < spec.variants.size(); ++i) {
+    const AlgorithmVariant& var = spec.variants[i];
+    v.bind(1, static_cast<std::int64_t>(i)).bind(2, var.algorithm).bind(3, var.label);
+    v.bind(4, params_json(var)).run();
+    const AlgorithmInfo& info = find_algorithm(var.algorithm);
+    const Params resolved(info.name, info.params, var.params);
+    for (const auto& [name, value] : resolved.values()) {
+      vp.bind(1, static_cast<std::int64_t>(i)).bind(2, name).bind(3, value).run();
+    }
+  }
+  sql::Statement t(db, "INSERT INTO tasks VALUES (?, ?, ?, ?, ?, ?)");
+  for (std::size_t id = 0; id < spec.task_count(); ++id) {
+    const Task task = spec.task(id);
+    const Condition& k = spec.conditions[static_cast<std::size_t>(task.condition)];
+    const auto problem = static_cast<std::uint64_t>(k.problem);
+    const auto run = static_cast<std::uint64_t>(task.run);
+    t.bind(1, static_cast<std::int64_t>(id)).bind(2, std::int64_t{task.condition}).bind(3, std::int64_t{task.variant});
+    t.bind(4, std::int64_t{task.run}).bind(5, hex(world_seed(spec.master_seed, problem, run)));
+    t.bind(6, hex(optimizer_seed(spec.master_seed, problem, run,
+                                 spec.variants[static_cast<std::size_t>(task.variant)].algorithm)));
+    t.run();
+  }
+  tx.commit();
+}
+
+}  // namespace
+
+std::string host_name() {
+  char name[256] = {};
+  if (gethostname(name, sizeof(name) - 1) != 0) return "unknown";
+  return name;
+}
+
+Store::Store(const std::string& path, const ExperimentSpec& spec)
+    : db_([&] {
+        const std::filesystem::path p(path);
+        if (std::filesystem::is_directory(p)) throw Error(fmt::format("--db: {} is a directory", path));
+        if (p.has_parent_path() && !std::filesystem::is_directory(p.parent_path())) {
+          throw Error(fmt::format("--db: cannot create {}: no directory {}", path, p.parent_path().string()));
+        }
+        return sql::Database(path, sql::Database::Mode::read_write_create);
+      }()) {
+  if (has_tables(db_)) {
+    check_swarmbench(db_);
+    sql::Statement q(db_, "SELECT spec_hash, name FROM experiment WHERE id = 1");
+    if (!q.step()) throw Error(fmt::format("--db: {} holds no experiment; refusing to touch it", path));
+    if (q.text(0) != spec.hash) {
+      throw Error(fmt::format("--db: {} holds experiment '{}' of another spec (hash {}, this spec {}); use another --db",
+                              path, q.text(1), q.text(0), spec.hash));
+    }
+  } else {
+    create(db_, spec);
+  }
+  db_.exec("PRAGMA journal_mode = WAL");
+  db_.exec("PRAGMA synchronous = NORMAL");
+}
+
+std::vector<bool> Store::finished() {
+  std::lock_guard lock(mutex_);
+  sql::Statement count(db_, "SELECT count(*) FROM tasks");
+  count.step();
+  std::vector<bool> done(static_cast<std::size_t>(count.integer(0)), false);
+  sql::Statement q(db_, "SELECT task_id FROM runs");
+  while (q.step()) done.at(static_cast<std::size_t>(q.integer(0))) = true;
+  return done;
+}
+
+void Store::save(const TaskResult& r) {
+  std::lock_guard lock(mutex_);
+  const EpisodeMetrics& m = r.metrics;
+  const auto id = static_cast<std::int64_t>(r.task.id);
+  sql::Transaction tx(db_);
+  double path = 0.0;
+  double ideal = 0.0;
+  for (int i = 0; i < m.robots; ++i) {
+    path += m.path_length[i];
+    ideal += m.ideal_path_length[i];
+  }
+  sql::Statement run(db_, "INSERT INTO runs VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+  run.bind(1, id).bind(2, m.tpd).bind(3, m.autd).bind(4, std::int64_t{m.success ? 1 : 0});
+  run.bind(5, std::int64_t{m.captured}).bind(6, std::int64_t{m.robots}).bind(7, std::int64_t{m.steps});
+  run.bind(8, std::int64_t{m.collisions_obstacle}).bind(9, std::int64_t{m.collisions_robot});
+  run.bind(10, m.min_clearance_obstacle).bind(11, m.min_clearance_robot).bind(12, path).bind(13, ideal);
+  run.bind(14, static_cast<std::int64_t>(m.evaluations)).bind(15, m.planning_seconds).bind(16, r.wall_seconds);
+  run.bind(17, utc_now()).bind(18, host_name()).bind(19, std::string(build_info::version));
+  run.bind(20, std::string(build_info::git_describe)).bind(21, std::string(build_info::compiler));
+  run.bind(22, std::string(build_info::build_type));
+  run.run();
+  sql::Statement robot(db_, "INSERT INTO robots VALUES (?, ?, ?, ?, ?)");
+  for (int i = 0; i < m.robots; ++i) {
+    robot.bind(1, id).bind(2, std::int64_t{i}).bind(3, m.path_length[i]).bind(4, m.ideal_path_length[i]);
+    if (m.capture_step[i] >= 0) {
+      robot.bind(5, std::int64_t{m.capture_step[i]});
+    } else {
+      robot.bind_null(5);
+    }
+    robot.run();
+  }
+  sql::Statement step(db_, "INSERT INTO steps VALUES (?, ?, ?, ?, ?)");
+  for (std::size_t t = 0; t < m.utd.size(); ++t) {
+    step.bind(1, id).bind(2, static_cast<std::int64_t>(t)).bind(3, m.utd[t]);
+    if (t < r.step_evaluations.size()) {
+      step.bind(4, static_cast<std::int64_t>(r.step_evaluations[t])).bind(5, r.step_seconds[t]);
+    } else {
+      step.bind_null(4).bind_null(5);
+    }
+    step.run();
+  }
+  if (r.recording) {
+    sql::Statement traj(db_, "INSERT INTO trajectories VALUES (?, ?, ?, ?, ?, ?, ?)");
+    auto put = [&](const Frame& f, const char* kind, std::size_t k, const Vec2& p, int captured) {
+      traj.bind(1, id).bind(2, std::int64_t{f.t}).bind(3, std::string(kind)).bind(4, static_cast<std::int64_t>(k));
+      traj.bind(5, p.x()).bind(6, p.y()).bind(7, std::int64_t{captured}).run();
+    };
+    for (const Frame& f : r.recording->frames) {
+      for (std::size_t k = 0; k < f.robots.size(); ++k) put(f, "robot", k, f.robots[k], f.captured[k]);
+      for (std::size_t k = 0; k < f.goals.size(); ++k) put(f, "goal", k, f.goals[k], f.captured[k]);
+      for (std::size_t k = 0; k < f.boxes.size(); ++k) put(f, "box", k, f.boxes[k], 0);
+    }
+  }
+  tx.commit();
+}
+
+sql::Database open_results(const std::string& path) {
+  if (!std::filesystem::is_regular_file(path)) throw Error(fmt::format("--db: no results database at {}", path));
+  sql::Database db(path, sql::Database::Mode::read_only);
+  if (!has_tables(db)) throw Error(fmt::format("--db: {} is empty, not a swarmbench results database", path));
+  check_swarmbench(db);
+  return db;
+}
+
+}  // namespace swarmbench

@@ -1,0 +1,58 @@
+#pragma once
+// The results database: one experiment per SQLite file (schema: docs/results.md).
+//
+// Opening a path for a spec creates the database when it is new (schema, experiment,
+// conditions, variants and every task, in one transaction) and otherwise checks that it
+// was made by the same spec (same canonical hash); a database of another spec, a file
+// that is not a swarmbench database, or a corrupt one is refused before anything is
+// written. After that the store only ever adds rows: each finished run is committed in
+// a transaction of its own (the run, its robots, its per-step curve and, on request,
+// its trajectory), so a crash or kill -9 loses at most the runs in flight, and resuming
+// relies on nothing but which task ids have a row in `runs`. save() is thread-safe.
+#include <cstdint>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/metrics.hpp"
+#include "core/recording.hpp"
+#include "experiments/spec.hpp"
+#include "experiments/sqlite.hpp"
+
+namespace swarmbench {
+
+struct TaskResult {
+  Task task;
+  std::uint64_t world_seed = 0;
+  std::uint64_t optimizer_seed = 0;
+  EpisodeMetrics metrics;
+  std::vector<std::size_t> step_evaluations;
+  std::vector<double> step_seconds;
+  double wall_seconds = 0.0;
+  std::optional<Recording> recording;  // stored only when trajectories are asked for
+};
+
+inline constexpr int results_schema_version = 1;
+
+class Store {
+ public:
+  Store(const std::string& path, const ExperimentSpec& spec);
+
+  // finished()[id] is true when task id has a stored run.
+  std::vector<bool> finished();
+  void save(const TaskResult& result);
+  const std::string& path() const { return db_.path(); }
+
+ private:
+  sql::Database db_;
+  std::mutex mutex_;
+};
+
+// Opens an existing results database read-only (for tables and export); refuses files
+// that are missing, not SQLite, or not a swarmbench database.
+sql::Database open_results(const std::string& path);
+
+std::string host_name();
+
+}  // namespace swarmbench
