@@ -34,11 +34,11 @@ Params::Params(std::string algorithm, const std::vector<ParamSpec>& specs, const
   for (const auto& [name, value] : given) {
     const auto spec = std::find_if(specs.begin(), specs.end(), [&](const auto& s) { return s.name == name; });
     if (spec == specs.end()) {
+      if (names.empty()) throw Error(fmt::format("{}: unknown parameter '{}'; {} has no parameters", algorithm_, name, algorithm_));
       std::string known;
       for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
-      throw Error(fmt::format("{}: unknown parameter '{}'; did you mean '{}'? parameters: {}",
-                              algorithm_, name, closest_name(name, names),
-                              known.empty() ? "none" : known));
+      throw Error(fmt::format("{}: unknown parameter '{}'; did you mean '{}'? parameters: {}", algorithm_, name,
+                              closest_name(name, names), known));
     }
     if (!spec->admits(value)) {
       throw Error(fmt::format("{}.{}: {} is out of range; allowed {}", algorithm_, name, value,

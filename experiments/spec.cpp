@@ -31,6 +31,7 @@ struct Value {
 // A setting with its alternatives and where the spec gave it.
 struct Axis {
   std::string key;
+  std::string field;  // "world.robots", "algorithms[0].params.alpha"
   std::vector<Value> values;
   toml::source_region where;
 };
@@ -65,7 +66,7 @@ class Reader {
 
   // A value, a non-empty list, a range table {from, to, step} or an integer range "a..b".
   Axis axis(const std::string& key, const toml::node& n, const std::string& field) const {
-    Axis a{key, {}, n.source()};
+    Axis a{key, field, {}, n.source()};
     static const std::regex int_range(R"(^\s*(-?\d+)\s*\.\.\s*(-?\d+)\s*$)");
     std::smatch m;
     const std::string text = n.value_or(std::string{});
@@ -317,15 +318,15 @@ std::vector<Condition> read_conditions(const Reader& in, const toml::table& root
     } catch (const Error& e) {
       // Point at the spec line that set the offending field, else at [world].
       const std::string msg = e.what();
-      toml::source_region where = world.source();
       for (const auto& [axis, value] : a) {
         for (const auto* list : {&world_settings(), &planner_settings()}) {
           for (const Setting& s : *list) {
-            if (s.key == axis->key && msg.rfind(std::string(s.field) + ":", 0) == 0) where = axis->where;
+            const std::string prefix = std::string(s.field) + ": ";
+            if (s.key == axis->key && msg.rfind(prefix, 0) == 0) in.fail(axis->where, axis->field, msg.substr(prefix.size()));
           }
         }
       }
-      in.fail(where, "world", msg);
+      in.fail(world.source(), "world", msg);
     }
     c.label = label.empty() ? "default" : label;
     c.canonical = condition_canonical(c);
@@ -378,8 +379,12 @@ std::vector<AlgorithmVariant> read_variants(const Reader& in, const toml::table&
         make_optimizer(v.algorithm, v.params)->check_budget(static_cast<std::size_t>(min_budget));
       } catch (const Error& e) {
         toml::source_region where = t.source();
+        const std::string msg = e.what();
         for (const auto& [axis, value] : a) {
-          if (std::string(e.what()).rfind(info->name + "." + axis->key + ":", 0) == 0) where = axis->where;
+          if (msg.rfind(info->name + "." + axis->key + ":", 0) == 0 ||
+              msg.find("unknown parameter '" + axis->key + "'") != std::string::npos) {
+            where = axis->where;
+          }
         }
         in.fail(where, prefix.substr(0, prefix.size() - 1), e.what());
       }

@@ -19,6 +19,8 @@ add_executable(swarmbench_tests
   test_random.cpp
   test_registry.cpp
   test_scenario_file.cpp
+  test_spec.cpp
+  test_store.cpp
   test_step_problem.cpp
   test_tabu.cpp
   test_world.cpp)

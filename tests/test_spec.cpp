@@ -1,0 +1,157 @@
+#include "experiments/spec.hpp"
+
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include "core/error.hpp"
+#include "core/random.hpp"
+
+namespace swarmbench {
+namespace {
+
+std::string error_of(const std::string& text) {
+  try {
+    parse_spec(text, "t.toml");
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+const char* minimal = R"(name = "m"
+runs = 2
+[world]
+robots = 3
+obstacles = 2
+[[algorithms]]
+name = "random"
+)";
+
+TEST(Spec, ShippedSpecsParseWithTheirSizes) {
+  const std::vector<std::pair<std::string, std::size_t>> sizes{
+      {"table1", 375}, {"fig6", 20}, {"fig7", 25}, {"fig8", 125}, {"fig9", 125}, {"fig10", 25},
+      {"fig11", 25}, {"hbmo-sweep", 720}, {"velocity-sweep", 90}, {"ablation", 875}};
+  EXPECT_EQ(shipped_spec_names().size(), sizes.size());
+  for (const auto& [name, tasks] : sizes) {
+    const ExperimentSpec s = shipped_spec(name);
+    EXPECT_EQ(s.name, name);
+    EXPECT_EQ(s.task_count(), tasks) << name;
+  }
+  const ExperimentSpec t = shipped_spec("table1");
+  ASSERT_EQ(t.conditions.size(), 25U);
+  EXPECT_EQ(t.conditions[6].problem, 7);
+  EXPECT_EQ(t.conditions[6].scenario.robots, 10);
+  EXPECT_EQ(t.conditions[6].scenario.obstacles, 20);
+  EXPECT_EQ(t.variants[0].algorithm, "hbmo-tabu");
+}
+
+TEST(Spec, ListsExpandToTheirProductAndZipsInStep) {
+  const ExperimentSpec s = parse_spec(R"(name = "p"
+runs = 1
+[world]
+robots = [2, 3]
+obstacles = [1, 2, 3]
+speed = { from = 4, to = 8, step = 2 }
+zip = [["obstacles", "speed"]]
+[[algorithms]]
+name = "hbmo"
+params = { alpha = [0.5, 0.9], gamma = [0.6, 0.8] }
+)", "p.toml");
+  ASSERT_EQ(s.conditions.size(), 2U * 3U);  // robots x (obstacles, speed) zipped
+  EXPECT_EQ(s.conditions[0].scenario.obstacles, 1);
+  EXPECT_EQ(s.conditions[0].scenario.world.robot_speed, 4.0);
+  EXPECT_EQ(s.conditions[2].scenario.obstacles, 3);
+  EXPECT_EQ(s.conditions[2].scenario.world.robot_speed, 8.0);
+  EXPECT_EQ(s.conditions[3].scenario.robots, 3);
+  ASSERT_EQ(s.variants.size(), 4U);
+  EXPECT_EQ(s.variants[1].params.at("alpha"), 0.5);
+  EXPECT_EQ(s.variants[1].params.at("gamma"), 0.8);
+  EXPECT_EQ(s.variants[1].label, "hbmo alpha=0.5 gamma=0.8");
+  EXPECT_EQ(s.conditions[1].label, "robots=2 obstacles=2 speed=6");
+}
+
+TEST(Spec, TasksArePairedAndDense) {
+  const ExperimentSpec s = shipped_spec("table1");
+  std::set<std::tuple<int, int, int>> seen;
+  for (std::size_t id = 0; id < s.task_count(); ++id) {
+    const Task t = s.task(id);
+    EXPECT_TRUE(seen.emplace(t.condition, t.variant, t.run).second);
+  }
+  EXPECT_EQ(seen.size(), 375U);
+  // The variants of one (condition, run) are adjacent: ids 0, 1, 2 are problem 1, run 1.
+  for (std::size_t id = 0; id < 3; ++id) {
+    EXPECT_EQ(s.task(id).condition, 0);
+    EXPECT_EQ(s.task(id).run, 1);
+  }
+  EXPECT_EQ(s.task(3).run, 2);
+}
+
+TEST(Spec, HashIgnoresFormattingButNotContent) {
+  const ExperimentSpec a = parse_spec(minimal, "a");
+  const ExperimentSpec b = parse_spec(std::string("# a comment\n") + minimal + "\n\n", "b");
+  EXPECT_EQ(a.hash, b.hash);
+  std::string other = minimal;
+  other.replace(other.find("runs = 2"), 8, "runs = 3");
+  EXPECT_NE(parse_spec(other, "c").hash, a.hash);
+  std::string param = minimal;
+  param += "[[algorithms]]\nname = \"pso\"\nparams = { chi = 0.7298 }\n";  // a default, spelled out
+  std::string implied = minimal;
+  implied += "[[algorithms]]\nname = \"pso\"\n";
+  EXPECT_EQ(parse_spec(param, "d").hash, parse_spec(implied, "e").hash);
+  EXPECT_EQ(a.hash.size(), 16U);
+}
+
+TEST(Spec, ErrorsNameTheLineColumnAndField) {
+  struct Case {
+    std::string text;
+    std::string expected;
+  };
+  const std::vector<Case> cases{
+      {"name = \"x\"\nruns = = 2\n", "spec t.toml:2:"},
+      {std::string(minimal) + "[planner]\nbudget_per_robot = 0\n", "t.toml:9:20: planner.budget_per_robot: 0 is out of range; allowed [1, 1000000]"},
+      {std::string(minimal).replace(std::string(minimal).find("robots = 3"), 10, "robots = -3"), "t.toml:4:10"},
+      {std::string(minimal).replace(std::string(minimal).find("robots = 3"), 10, "robots = []"), "empty list"},
+      {std::string(minimal).replace(std::string(minimal).find("robots = 3"), 10, "robtos = 3"),
+       "world.robtos: unknown key; did you mean 'robots'?"},
+      {std::string(minimal).replace(std::string(minimal).find("\"random\""), 8, "\"randon\""), "did you mean 'random'"},
+      {std::string(minimal) + "params = { alpah = 1 }\n", "t.toml:8:20: algorithms[0]: random: unknown parameter 'alpah'; random has no parameters"},
+      {std::string(minimal).replace(std::string(minimal).find("robots = 3"), 10, "robots = 2.5"), "not an integer"},
+      {std::string(minimal).replace(std::string(minimal).find("obstacles = 2"), 13, "speed = nan"),
+       "world.speed: 'nan' is not a finite number"},
+      {std::string(minimal) + "[planner]\nmode = \"sideways\"\n", "allowed centralized, decentralized"},
+      {"runs = 2\n[world]\nrobots = 3\n[[algorithms]]\nname = \"random\"\n", "name: missing"},
+      {"name = \"x\"\n[world]\nrobots = 3\n", "algorithms: missing"},
+      {"name = \"x\"\n[[algorithms]]\nname = \"random\"\n", "missing table [world]"},
+      {std::string(minimal).replace(std::string(minimal).find("obstacles = 2"), 13,
+                                    "obstacles = [1, 2]\nspeed = [4, 8, 12]\nzip = [[\"obstacles\", \"speed\"]]"),
+       "as long as each other"},
+      {std::string(minimal).replace(std::string(minimal).find("runs = 2"), 8, "runs = 0"), "runs: out of range"},
+      {std::string(minimal) + "params = { spermatheca = 5 }\n", "random: unknown parameter 'spermatheca'"},
+  };
+  for (const auto& c : cases) {
+    const std::string e = error_of(c.text);
+    EXPECT_NE(e.find(c.expected), std::string::npos) << "expected '" << c.expected << "' in '" << e << "'";
+    EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+  }
+}
+
+TEST(Spec, SpermathecaTooLargeForTheBudgetIsRefusedAtItsLine) {
+  const std::string text = std::string(minimal).replace(std::string(minimal).find("\"random\""), 8, "\"hbmo-tabu\"") +
+                           "params = { spermatheca = 70 }\n";
+  const std::string e = error_of(text);
+  EXPECT_NE(e.find("t.toml:8:"), std::string::npos) << e;
+  EXPECT_NE(e.find("hbmo-tabu.spermatheca: 70"), std::string::npos) << e;
+}
+
+TEST(Spec, UnknownShippedSpecSuggestsTheClosest) {
+  try {
+    shipped_spec("tabel1");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("did you mean 'table1'"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace swarmbench
