@@ -28,8 +28,12 @@ target_link_libraries(swarmbench_tests PRIVATE swarmbench_experiments swarmbench
 gtest_discover_tests(swarmbench_tests DISCOVERY_TIMEOUT 120)
 
 # The command line as a user meets it: exit codes, one-line errors, files left behind.
-add_executable(swarmbench_cli_tests test_cli.cpp)
-target_link_libraries(swarmbench_cli_tests PRIVATE GTest::gtest_main swarmbench_options)
+add_executable(swarmbench_cli_tests test_cli.cpp test_cli_experiments.cpp)
+target_link_libraries(swarmbench_cli_tests PRIVATE swarmbench_experiments GTest::gtest_main swarmbench_options)
 target_compile_definitions(swarmbench_cli_tests PRIVATE SWARMBENCH_BIN="$<TARGET_FILE:swarmbench>")
 add_dependencies(swarmbench_cli_tests swarmbench)
 gtest_discover_tests(swarmbench_cli_tests DISCOVERY_TIMEOUT 120)
+# GCC 12 reports a false -Wrestrict inside std::string at -O3 (GCC bug 105651).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(test_cli_experiments.cpp PROPERTIES COMPILE_OPTIONS -Wno-restrict)
+endif()

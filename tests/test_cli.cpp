@@ -1,74 +1,11 @@
 // The swarmbench executable as a user meets it: exit codes, one-line errors naming the
 // field, no partial output, and byte-identical files for identical runs.
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <cstdlib>
-#include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 
-#include <gtest/gtest.h>
+#include "cli_fixture.hpp"
 
 namespace {
-
-namespace fs = std::filesystem;
-
-struct Result {
-  int code = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-class Cli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           (std::string("swarmbench-cli-") + info->name() + "-" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  fs::path path(const std::string& name) const { return dir_ / name; }
-
-  Result run(const std::string& args) const {
-    const std::string cmd = std::string(SWARMBENCH_BIN) + " " + args + " >" +
-                            path("stdout").string() + " 2>" + path("stderr").string() + " </dev/null";
-    const int status = std::system(cmd.c_str());
-    Result r;
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
-    r.out = slurp(path("stdout"));
-    r.err = slurp(path("stderr"));
-    fs::remove(path("stdout"));
-    fs::remove(path("stderr"));
-    return r;
-  }
-
-  // A bad input: non-zero exit, one line on stderr naming `field`, no files left.
-  void expect_refused(const std::string& args, const std::string& field) const {
-    const Result r = run(args);
-    EXPECT_NE(r.code, 0) << args;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << "\n" << r.err;
-    EXPECT_EQ(r.err.rfind("swarmbench: error: ", 0), 0U) << r.err;
-    EXPECT_NE(r.err.find(field), std::string::npos) << args << " -> " << r.err;
-    EXPECT_TRUE(r.out.empty()) << r.out;
-    for (const auto& entry : fs::directory_iterator(dir_)) {
-      ADD_FAILURE() << args << " left " << entry.path();
-    }
-  }
-
-  fs::path dir_;
-};
 
 TEST_F(Cli, HelpExplainsEveryFlag) {
   const Result top = run("--help");
@@ -155,17 +92,12 @@ TEST_F(Cli, BadScenarioFilesAreRefused) {
   }
   const std::string bad = path("bad.toml").string();
   const std::string cut = path("cut.toml").string();
-  auto expect_refused_keeping = [&](const std::string& args, const std::string& field) {
-    const Result r = run(args);
-    EXPECT_NE(r.code, 0);
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-    EXPECT_NE(r.err.find(field), std::string::npos) << r.err;
-    EXPECT_FALSE(fs::exists(path("t.csv")));
-  };
+
   expect_refused_keeping("simulate --scenario " + bad + " --trajectory " + path("t.csv").string(), "bad.toml:2:");
   expect_refused_keeping("simulate --scenario " + cut + " --trajectory " + path("t.csv").string(), "truncated");
   expect_refused_keeping("simulate --scenario " + path("none.toml").string(), "--scenario: cannot read");
   expect_refused_keeping("simulate --scenario " + cut + " --robots 3", "--robots: cannot be combined");
+  EXPECT_FALSE(fs::exists(path("t.csv")));
 }
 
 TEST_F(Cli, UnwritableOutputLeavesNoPartialFile) {

@@ -1,0 +1,209 @@
+// `run`, `reproduce`, `table` and `export` as a user meets them, including kill -9.
+#include <signal.h>
+#include <spawn.h>
+
+#include <fcntl.h>
+
+#include <chrono>
+#include <random>
+#include <thread>
+
+#include <fmt/format.h>
+
+#include "cli_fixture.hpp"
+#include "experiments/sqlite.hpp"
+
+extern char** environ;
+
+namespace {
+
+using swarmbench::sql::Database;
+using swarmbench::sql::Statement;
+
+// 2 conditions x 2 algorithms x 5 runs = 20 short tasks.
+const char* spec_text = R"(name = "killable"
+runs = 5
+master_seed = 11
+[world]
+robots = 4
+obstacles = [4, 8]
+horizon = 60
+[[algorithms]]
+name = "random"
+[[algorithms]]
+name = "pso"
+params = { particles = 16 }
+)";
+constexpr int tasks = 20;
+
+class CliExperiments : public Cli {
+ protected:
+  void SetUp() override {
+    Cli::SetUp();
+    std::ofstream(path("spec.toml")) << spec_text;
+  }
+
+  // Rows of `runs` (-1 while the database cannot be read yet).
+  int stored(const std::string& db) const {
+    try {
+      Database d(db, Database::Mode::read_only);
+      Statement q(d, "SELECT count(*), count(DISTINCT task_id) FROM runs");
+      q.step();
+      EXPECT_EQ(q.integer(0), q.integer(1)) << "a task stored twice";
+      return static_cast<int>(q.integer(0));
+    } catch (const std::exception&) {
+      return -1;
+    }
+  }
+
+  // The deterministic columns of every run and step.
+  static std::string results(const std::string& db) {
+    Database d(db, Database::Mode::read_only);
+    Statement q(d,
+                "SELECT task_id, tpd, autd, success, captured, steps, collisions_obstacle, collisions_robot, "
+                "min_clearance_obstacle, min_clearance_robot, path_length, ideal_path_length, evaluations FROM runs "
+                "ORDER BY task_id");
+    std::string out;
+    while (q.step()) {
+      for (int c = 0; c < q.columns(); ++c) out += fmt::format("{} ", q.real(c));
+      out += '\n';
+    }
+    Statement s(d, "SELECT task_id, t, utd FROM steps ORDER BY task_id, t");
+    while (s.step()) out += fmt::format("{} {} {}\n", s.integer(0), s.integer(1), s.real(2));
+    return out;
+  }
+
+  // Starts `swarmbench run spec.toml --db db --threads 2` and kills it with SIGKILL once
+  // `target` runs are stored. Returns the rows stored when it was killed (tasks if the
+  // run finished first).
+  int run_and_kill(const std::string& db, int target) const {
+    const std::string bin = SWARMBENCH_BIN;
+    const std::string spec = path("spec.toml").string();
+    std::vector<std::string> args{bin, "run", spec, "--db", db, "--threads", "2", "--quiet"};
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+    pid_t pid = 0;
+    EXPECT_EQ(posix_spawn(&pid, bin.c_str(), &actions, nullptr, argv.data(), environ), 0);
+    posix_spawn_file_actions_destroy(&actions);
+    int status = 0;
+    while (waitpid(pid, &status, WNOHANG) == 0) {
+      if (stored(db) >= target) {
+        kill(pid, SIGKILL);
+        waitpid(pid, &status, 0);
+        return stored(db);
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    return stored(db);
+  }
+};
+
+TEST_F(CliExperiments, KilledRunsResumeToTheSameResults) {
+  const std::string reference = path("reference.db").string();
+  const Result full = run("run " + path("spec.toml").string() + " --db " + reference + " --threads 1 --quiet");
+  ASSERT_EQ(full.code, 0) << full.err;
+  ASSERT_EQ(stored(reference), tasks);
+
+  std::mt19937 pick(2026);  // fixed, so the test is the same every time
+  int killed_midway = 0;
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    const std::string db = path(fmt::format("killed{}.db", attempt)).string();
+    const int target = std::uniform_int_distribution<int>(1, tasks - 4)(pick);
+    const int at_kill = run_and_kill(db, target);
+    ASSERT_GE(at_kill, 0);
+    killed_midway += at_kill < tasks ? 1 : 0;
+    // Kill the resumed run too, then finish it.
+    run_and_kill(db, std::min(tasks, at_kill + 2));
+    const Result resumed = run("run " + path("spec.toml").string() + " --db " + db + " --quiet");
+    ASSERT_EQ(resumed.code, 0) << resumed.err;
+    EXPECT_EQ(stored(db), tasks);  // exactly one row per task
+    EXPECT_EQ(results(db), results(reference)) << "attempt " << attempt;
+  }
+  EXPECT_GT(killed_midway, 0) << "no kill landed mid-run: the test proved nothing";
+}
+
+TEST_F(CliExperiments, RunPrintsTheTableAndResumeSaysSo) {
+  const std::string db = path("r.db").string();
+  const Result first = run("run " + path("spec.toml").string() + " --db " + db + " --quiet");
+  ASSERT_EQ(first.code, 0) << first.err;
+  EXPECT_NE(first.out.find("20 tasks = 2 conditions x 2 variants x 5 runs"), std::string::npos) << first.out;
+  EXPECT_NE(first.out.find("obstacles=4"), std::string::npos) << first.out;
+  EXPECT_NE(first.out.find("ATPD"), std::string::npos);
+  const Result again = run("run " + path("spec.toml").string() + " --db " + db + " --quiet");
+  EXPECT_EQ(again.code, 0);
+  EXPECT_NE(again.out.find("20 runs stored before, 0 now"), std::string::npos) << again.out;
+  const Result table = run("table " + db);
+  EXPECT_EQ(table.code, 0);
+  EXPECT_NE(table.out.find("pso"), std::string::npos);
+}
+
+TEST_F(CliExperiments, ExportHasOneRowPerRunAndEveryColumnNamed) {
+  const std::string db = path("r.db").string();
+  ASSERT_EQ(run("run " + path("spec.toml").string() + " --db " + db + " --quiet").code, 0);
+  const Result csv = run("export " + db + " --format csv");
+  ASSERT_EQ(csv.code, 0) << csv.err;
+  EXPECT_EQ(std::count(csv.out.begin(), csv.out.end(), '\n'), 1 + tasks);
+  const std::string header = csv.out.substr(0, csv.out.find('\n'));
+  for (const char* column :
+       {"task_id", "condition", "variant", "run", "condition_label", "problem", "n_robots", "n_obstacles", "speed",
+        "horizon", "mode", "budget_per_robot", "algorithm", "variant_label", "param_particles", "param_chi", "param_c1",
+        "world_seed", "optimizer_seed", "tpd", "autd", "success", "captured", "steps", "collisions_obstacle",
+        "collisions_robot", "min_clearance_obstacle", "min_clearance_robot", "path_length", "ideal_path_length",
+        "evaluations", "planning_seconds", "wall_seconds", "host", "git_describe", "compiler"}) {
+    EXPECT_NE(("," + header + ",").find("," + std::string(column) + ","), std::string::npos) << column;
+  }
+  const Result json = run("export " + db + " --format json --output " + path("runs.json").string());
+  ASSERT_EQ(json.code, 0) << json.err;
+  const std::string j = slurp(path("runs.json"));
+  std::size_t objects = 0;
+  for (auto at = j.find("\"task_id\""); at != std::string::npos; at = j.find("\"task_id\"", at + 1)) ++objects;
+  EXPECT_EQ(objects, static_cast<std::size_t>(tasks));
+  const Result steps = run("export " + db + " --table steps");
+  EXPECT_EQ(std::count(steps.out.begin(), steps.out.end(), '\n'), 1 + tasks * 61);  // t = 0..H
+}
+
+TEST_F(CliExperiments, BadSpecsAreRefusedWithTheirLine) {
+  auto spec_with = [&](const std::string& from, const std::string& to) {
+    std::string t = spec_text;
+    t.replace(t.find(from), from.size(), to);
+    std::ofstream(path("bad.toml")) << t;
+    return "run " + path("bad.toml").string() + " --db " + path("r.db").string();
+  };
+  expect_refused_keeping(spec_with("runs = 5", "runs = = 5"), "bad.toml:2:");
+  expect_refused_keeping(spec_with("\"random\"", "\"randon\""), "did you mean 'random'");
+  expect_refused_keeping(spec_with("particles = 16", "particels = 16"), "did you mean 'particles'");
+  expect_refused_keeping(spec_with("horizon = 60", "horizon = -60"), "bad.toml:7:11: world.horizon");
+  expect_refused_keeping(spec_with("obstacles = [4, 8]", "obstacles = []"), "empty list");
+  expect_refused_keeping(spec_with("particles = 16", "particles = 1000"), "pso.particles: 1000");
+  expect_refused_keeping("reproduce tabel1", "did you mean 'table1'");
+  expect_refused_keeping("run " + path("none.toml").string(), "spec: cannot read");
+}
+
+TEST_F(CliExperiments, BadDatabasesAreRefusedUntouched) {
+  const std::string spec = path("spec.toml").string();
+  expect_refused_keeping("run " + spec + " --db /nonexistent-dir/r.db", "--db: cannot create /nonexistent-dir/r.db");
+  // A database made by another spec.
+  std::string other = spec_text;
+  other.replace(other.find("runs = 5"), 8, "runs = 1");
+  std::ofstream(path("other.toml")) << other;
+  ASSERT_EQ(run("run " + path("other.toml").string() + " --db " + path("other.db").string() + " --quiet").code, 0);
+  const std::string before = slurp(path("other.db"));
+  expect_refused_keeping("run " + spec + " --db " + path("other.db").string(), "of another spec");
+  EXPECT_EQ(slurp(path("other.db")), before);
+  // A corrupt file.
+  std::ofstream(path("junk.db")) << "not a database at all, only some text that is long enough";
+  const std::string junk = slurp(path("junk.db"));
+  expect_refused_keeping("run " + spec + " --db " + path("junk.db").string(), "not a SQLite database");
+  expect_refused_keeping("table " + path("junk.db").string(), "not a SQLite database");
+  expect_refused_keeping("export " + path("junk.db").string(), "not a SQLite database");
+  EXPECT_EQ(slurp(path("junk.db")), junk);
+  expect_refused_keeping("export " + path("missing.db").string(), "no results database");
+  expect_refused_keeping("export " + path("other.db").string() + " --format xml", "--format");
+}
+
+}  // namespace
