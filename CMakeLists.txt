@@ -9,6 +9,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(SWARMBENCH_WERROR "Treat compiler warnings as errors" OFF)
 option(SWARMBENCH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SWARMBENCH_BUILD_TESTS "Build the test suite" ON)
+option(SWARMBENCH_FUZZ "Build the libFuzzer targets (clang) instead of the programs" OFF)
 
 include(cmake/embed.cmake)
 
@@ -17,6 +18,16 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(tomlplusplus REQUIRED)
+# toml++ as Debian ships it (a compiled library), or header-only in the fuzz build so
+# the fuzzer instruments the TOML parser too.
+add_library(swarmbench_toml INTERFACE)
+if(SWARMBENCH_FUZZ)
+  get_target_property(TOML_INCLUDE tomlplusplus::tomlplusplus INTERFACE_INCLUDE_DIRECTORIES)
+  target_include_directories(swarmbench_toml SYSTEM INTERFACE ${TOML_INCLUDE})
+  target_compile_definitions(swarmbench_toml INTERFACE TOML_HEADER_ONLY=1)
+else()
+  target_link_libraries(swarmbench_toml INTERFACE tomlplusplus::tomlplusplus)
+endif()
 find_package(TBB REQUIRED)
 find_package(SQLite3 REQUIRED)
 
@@ -25,6 +36,11 @@ target_compile_options(swarmbench_options INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Woverloaded-virtual -Wcast-align)
 if(SWARMBENCH_WERROR)
   target_compile_options(swarmbench_options INTERFACE -Werror)
+endif()
+if(SWARMBENCH_FUZZ)
+  target_compile_options(swarmbench_options INTERFACE
+    -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_link_options(swarmbench_options INTERFACE -fsanitize=address,undefined)
 endif()
 if(SWARMBENCH_SANITIZE)
   target_compile_options(swarmbench_options INTERFACE
@@ -50,6 +66,10 @@ add_subdirectory(scenarios)
 add_subdirectory(algorithms)
 add_subdirectory(analysis)
 add_subdirectory(experiments)
+if(SWARMBENCH_FUZZ)
+  add_subdirectory(fuzz)
+  return()
+endif()
 add_subdirectory(cli)
 add_subdirectory(bench)
 

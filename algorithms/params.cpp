@@ -31,7 +31,9 @@ Params::Params(std::string algorithm, const std::vector<ParamSpec>& specs, const
     names.push_back(s.name);
     values_[s.name] = s.default_value;
   }
-  for (const auto& [name, value] : given) {
+  for (const auto& entry : given) {
+    const std::string& name = entry.first;
+    const double value = entry.second;
     const auto spec = std::find_if(specs.begin(), specs.end(), [&](const auto& s) { return s.name == name; });
     if (spec == specs.end()) {
       if (names.empty()) throw Error(fmt::format("{}: unknown parameter '{}'; {} has no parameters", algorithm_, name, algorithm_));

@@ -9,4 +9,4 @@ add_library(swarmbench_experiments
   ${CMAKE_CURRENT_BINARY_DIR}/shipped_specs.cpp)
 target_link_libraries(swarmbench_experiments
   PUBLIC swarmbench_core swarmbench_scenarios swarmbench_algorithms
-  PRIVATE tomlplusplus::tomlplusplus TBB::tbb SQLite::SQLite3 swarmbench_options)
+  PRIVATE swarmbench_toml TBB::tbb SQLite::SQLite3 swarmbench_options)

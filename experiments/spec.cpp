@@ -16,6 +16,7 @@
 #include "core/random.hpp"
 #include "experiments/shipped_specs.hpp"
 #include "scenarios/paper_problems.hpp"
+#include "scenarios/toml_text.hpp"
 
 namespace swarmbench {
 namespace {
@@ -297,7 +298,9 @@ std::vector<Condition> read_conditions(const Reader& in, const toml::table& root
   for (const Assignment& a : expand(axes, zips)) {
     Condition c;
     std::string label;
-    for (const auto& [axis, value] : a) {
+    for (const auto& entry : a) {
+      const Axis* axis = entry.first;
+      const Value& value = entry.second;
       const auto& all = world_settings();
       const auto& pl = planner_settings();
       auto it = std::find_if(all.begin(), all.end(), [&](const Setting& s) { return s.key == axis->key; });
@@ -416,6 +419,7 @@ Task ExperimentSpec::task(std::size_t id) const {
 }
 
 ExperimentSpec parse_spec(const std::string& text, const std::string& source) {
+  check_toml_text(text, "spec", source);
   toml::table root;
   try {
     root = toml::parse(text, source);

@@ -8,6 +8,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "scenarios/toml_text.hpp"
 
 namespace swarmbench {
 namespace {
@@ -140,6 +141,7 @@ void save_scenario(const World& world, const std::optional<ScenarioProvenance>& 
 }
 
 World scenario_from_toml(const std::string& text, const std::string& source_name) {
+  check_toml_text(text, "scenario", source_name);
   toml::table root;
   try {
     root = toml::parse(text, source_name);

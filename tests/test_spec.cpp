@@ -136,6 +136,14 @@ TEST(Spec, ErrorsNameTheLineColumnAndField) {
   }
 }
 
+TEST(Spec, NonAsciiIsOnlyAllowedInComments) {
+  EXPECT_NO_THROW(parse_spec(std::string("# caf\xc3\xa9 \xc2\xa7 fine here\n") + minimal + "# and here \xc2\xa7\n", "c"));
+  EXPECT_NE(error_of(std::string(minimal) + "x\xc2\xa7 = 1\n").find("t.toml:8:2: non-ASCII character outside a comment"),
+            std::string::npos);
+  EXPECT_NE(error_of(std::string("name = \"caf\xc3\xa9\"\n") + minimal).find("t.toml:1:12: non-ASCII"),
+            std::string::npos);
+}
+
 TEST(Spec, SpermathecaTooLargeForTheBudgetIsRefusedAtItsLine) {
   const std::string text = std::string(minimal).replace(std::string(minimal).find("\"random\""), 8, "\"hbmo-tabu\"") +
                            "params = { spermatheca = 70 }\n";
