@@ -5,7 +5,7 @@
 #include <fstream>
 #include <functional>
 #include <map>
-#include <regex>
+#include <charconv>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -36,6 +36,20 @@ struct Axis {
   std::vector<Value> values;
   toml::source_region where;
 };
+
+// "a..b" with integers a and b (spaces allowed around them).
+bool integer_range(const std::string& text, long& lo, long& hi) {
+  const auto dots = text.find("..");
+  if (dots == std::string::npos) return false;
+  auto whole_integer = [](std::string_view s, long& out) {
+    while (!s.empty() && s.front() == ' ') s.remove_prefix(1);
+    while (!s.empty() && s.back() == ' ') s.remove_suffix(1);
+    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
+    return !s.empty() && ec == std::errc() && end == s.data() + s.size();
+  };
+  return whole_integer(std::string_view(text).substr(0, dots), lo) &&
+         whole_integer(std::string_view(text).substr(dots + 2), hi);
+}
 
 class Reader {
  public:
@@ -68,9 +82,9 @@ class Reader {
   // A value, a non-empty list, a range table {from, to, step} or an integer range "a..b".
   Axis axis(const std::string& key, const toml::node& n, const std::string& field) const {
     Axis a{key, field, {}, n.source()};
-    static const std::regex int_range(R"(^\s*(-?\d+)\s*\.\.\s*(-?\d+)\s*$)");
-    std::smatch m;
     const std::string text = n.value_or(std::string{});
+    long lo = 0;
+    long hi = 0;
     if (const auto* arr = n.as_array()) {
       if (arr->empty()) fail(n, field, "empty list; give at least one value");
       for (const auto& e : *arr) a.values.push_back(scalar(e, field));
@@ -87,9 +101,7 @@ class Reader {
         if (v > to + 1e-9 * step) break;
         a.values.push_back({v, "", false});
       }
-    } else if (n.is_string() && std::regex_match(text, m, int_range)) {
-      const long lo = std::stol(m[1]);
-      const long hi = std::stol(m[2]);
+    } else if (n.is_string() && integer_range(text, lo, hi)) {
       if (hi < lo || hi - lo > 100000) fail(n, field, "range \"a..b\" needs a <= b and at most 100000 values");
       for (long v = lo; v <= hi; ++v) a.values.push_back({static_cast<double>(v), "", false});
     } else {
@@ -419,14 +431,7 @@ Task ExperimentSpec::task(std::size_t id) const {
 }
 
 ExperimentSpec parse_spec(const std::string& text, const std::string& source) {
-  check_toml_text(text, "spec", source);
-  toml::table root;
-  try {
-    root = toml::parse(text, source);
-  } catch (const toml::parse_error& e) {
-    throw Error(fmt::format("spec {}:{}:{}: {}", source, e.source().begin.line, e.source().begin.column,
-                            e.description()));
-  }
+  const toml::table root = parse_toml(text, "spec", source);
   const Reader in(source);
   in.only_keys(root, {"name", "description", "runs", "master_seed", "world", "planner", "algorithms"}, "");
   ExperimentSpec spec;
@@ -465,11 +470,7 @@ ExperimentSpec parse_spec(const std::string& text, const std::string& source) {
 }
 
 ExperimentSpec load_spec(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(fmt::format("spec: cannot read {}", path));
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_spec(text.str(), path);
+  return parse_spec(read_text_file(path, "spec"), path);
 }
 
 std::vector<std::string> shipped_spec_names() {

@@ -141,14 +141,7 @@ void save_scenario(const World& world, const std::optional<ScenarioProvenance>& 
 }
 
 World scenario_from_toml(const std::string& text, const std::string& source_name) {
-  check_toml_text(text, "scenario", source_name);
-  toml::table root;
-  try {
-    root = toml::parse(text, source_name);
-  } catch (const toml::parse_error& e) {
-    throw Error(fmt::format("scenario {}:{}:{}: {}", source_name, e.source().begin.line,
-                            e.source().begin.column, e.description()));
-  }
+  const toml::table root = parse_toml(text, "scenario", source_name);
   const Reader in(source_name);
   in.only_keys(root, {"format", "version", "provenance", "world", "robots", "boxes"}, "");
   if (root["format"].value<std::string>() != format_name) {
@@ -201,11 +194,7 @@ World scenario_from_toml(const std::string& text, const std::string& source_name
 }
 
 World load_scenario(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(fmt::format("--scenario: cannot read {}", path.string()));
-  std::ostringstream text;
-  text << in.rdbuf();
-  return scenario_from_toml(text.str(), path.string());
+  return scenario_from_toml(read_text_file(path.string(), "--scenario"), path.string());
 }
 
 }  // namespace swarmbench

@@ -1,5 +1,8 @@
 #include "scenarios/toml_text.hpp"
 
+#include <fstream>
+#include <sstream>
+
 #include <fmt/format.h>
 
 #include "core/error.hpp"
@@ -73,6 +76,24 @@ void check_toml_text(std::string_view text, const std::string& what, const std::
         break;
     }
   }
+}
+
+toml::table parse_toml(const std::string& text, const std::string& what, const std::string& source) {
+  check_toml_text(text, what, source);
+  try {
+    return toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    throw Error(fmt::format("{} {}:{}:{}: {}", what, source, e.source().begin.line, e.source().begin.column,
+                            e.description()));
+  }
+}
+
+std::string read_text_file(const std::string& path, const std::string& field) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(fmt::format("{}: cannot read {}", field, path));
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
 }  // namespace swarmbench

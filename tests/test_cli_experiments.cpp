@@ -73,12 +73,11 @@ class CliExperiments : public Cli {
     return out;
   }
 
-  // Starts `swarmbench run spec.toml --db db --threads 2` and kills it with SIGKILL once
-  // `target` runs are stored. Returns the rows stored when it was killed (tasks if the
-  // run finished first).
-  int run_and_kill(const std::string& db, int target) const {
+  // Starts `swarmbench run spec --db db --threads 2` and sends `sig` once `target`
+  // runs are stored. Returns the rows stored when the process ended (tasks if the run
+  // finished first); `status` gets its wait status.
+  int run_and_signal(const std::string& spec, const std::string& db, int target, int sig, int& status) const {
     const std::string bin = SWARMBENCH_BIN;
-    const std::string spec = path("spec.toml").string();
     std::vector<std::string> args{bin, "run", spec, "--db", db, "--threads", "2", "--quiet"};
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
@@ -90,16 +89,20 @@ class CliExperiments : public Cli {
     pid_t pid = 0;
     EXPECT_EQ(posix_spawn(&pid, bin.c_str(), &actions, nullptr, argv.data(), environ), 0);
     posix_spawn_file_actions_destroy(&actions);
-    int status = 0;
+    bool sent = false;
     while (waitpid(pid, &status, WNOHANG) == 0) {
-      if (stored(db) >= target) {
-        kill(pid, SIGKILL);
-        waitpid(pid, &status, 0);
-        return stored(db);
+      if (!sent && stored(db) >= target) {
+        kill(pid, sig);
+        sent = true;
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(2));
     }
     return stored(db);
+  }
+
+  int run_and_kill(const std::string& db, int target) const {
+    int status = 0;
+    return run_and_signal(path("spec.toml").string(), db, target, SIGKILL, status);
   }
 };
 
@@ -125,6 +128,24 @@ TEST_F(CliExperiments, KilledRunsResumeToTheSameResults) {
     EXPECT_EQ(results(db), results(reference)) << "attempt " << attempt;
   }
   EXPECT_GT(killed_midway, 0) << "no kill landed mid-run: the test proved nothing";
+}
+
+TEST_F(CliExperiments, CtrlCStopsCleanlyWithEverythingFinishedStored) {
+  std::string many = spec_text;
+  many.replace(many.find("runs = 5"), 8, "runs = 60");  // 240 tasks: long enough to interrupt
+  std::ofstream(path("many.toml")) << many;
+  const std::string db = path("many.db").string();
+  int status = 0;
+  const int at_end = run_and_signal(path("many.toml").string(), db, 3, SIGINT, status);
+  ASSERT_TRUE(WIFEXITED(status)) << "killed by the signal instead of stopping";
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_GE(at_end, 3);
+  EXPECT_LT(at_end, 240);
+  const Result resumed = run("run " + path("many.toml").string() + " --db " + db + " --quiet");
+  ASSERT_EQ(resumed.code, 0) << resumed.err;
+  EXPECT_NE(resumed.out.find(fmt::format("{} runs stored before, {} now", at_end, 240 - at_end)), std::string::npos)
+      << resumed.out;
+  EXPECT_EQ(stored(db), 240);
 }
 
 TEST_F(CliExperiments, RunPrintsTheTableAndResumeSaysSo) {
