@@ -117,7 +117,7 @@ void print_table1_comparison(const ResultsTable& t, std::ostream& out) {
       const auto best = static_cast<std::size_t>(std::min_element(v[b].begin(), v[b].end()) - v[b].begin());
       for (std::size_t a = 0; a < 3; ++a) {
         const std::string s = ours && !have ? "-" : fmt::format("{:.2f}{}", v[b][a], a == best ? "*" : " ");
-        fmt::print(out, "{:>{}}", s, a == 0 ? 10 : 10);
+        fmt::print(out, "{:>10}", s);
       }
       fmt::print(out, " |");
       if (have || !ours) {

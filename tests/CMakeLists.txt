@@ -9,7 +9,6 @@ add_executable(swarmbench_tests
   test_algorithms.cpp
   test_generator.cpp
   test_hbmo.cpp
-  test_optimizer_quality.cpp
   test_params.cpp
   test_standard_functions.cpp
   test_geometry.cpp
@@ -26,6 +25,13 @@ add_executable(swarmbench_tests
   test_world.cpp)
 target_link_libraries(swarmbench_tests PRIVATE swarmbench_experiments swarmbench_analysis GTest::gtest_main swarmbench_options)
 gtest_discover_tests(swarmbench_tests DISCOVERY_TIMEOUT 120)
+
+# Measurements asserted as tests: the optimizers' targets on standard functions. Label
+# "quality": run in the release presets; the sanitizer preset leaves them out (millions
+# of evaluations of code the unit tests already run under the sanitizers).
+add_executable(swarmbench_quality_tests test_optimizer_quality.cpp)
+target_link_libraries(swarmbench_quality_tests PRIVATE swarmbench_algorithms swarmbench_scenarios GTest::gtest_main swarmbench_options)
+gtest_discover_tests(swarmbench_quality_tests DISCOVERY_TIMEOUT 120 PROPERTIES LABELS quality)
 
 # The command line as a user meets it: exit codes, one-line errors, files left behind.
 add_executable(swarmbench_cli_tests test_cli.cpp test_cli_experiments.cpp)

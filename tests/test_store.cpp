@@ -86,6 +86,23 @@ TEST_F(StoreTest, CreatesEveryTaskAndStoresRuns) {
   EXPECT_THROW(store.save(run_task(spec, 5, false)), Error);  // never twice
 }
 
+TEST_F(StoreTest, TrajectoriesAreStoredOnRequest) {
+  const ExperimentSpec spec = parse_spec(tiny_spec, "tiny.toml");
+  {
+    Store store(path("r.db"), spec);
+    store.save(run_task(spec, 0, true));
+    store.save(run_task(spec, 1, false));
+  }
+  const TaskResult again = run_task(spec, 0, true);
+  const std::size_t per_frame = 3 + 3 + 2;  // robots, goals, boxes of condition 0
+  sql::Database db = open_results(path("r.db"));
+  sql::Statement q(db, "SELECT task_id, count(*) FROM trajectories GROUP BY task_id");
+  ASSERT_TRUE(q.step());
+  EXPECT_EQ(q.integer(0), 0);
+  EXPECT_EQ(static_cast<std::size_t>(q.integer(1)), again.recording->frames.size() * per_frame);
+  EXPECT_FALSE(q.step());  // task 1 stored none
+}
+
 TEST_F(StoreTest, ThreadCountDoesNotChangeAnyResult) {
   const ExperimentSpec spec = parse_spec(tiny_spec, "tiny.toml");
   const std::atomic<bool> never{false};
