@@ -10,3 +10,7 @@ if(SWARMBENCH_BUILD_TESTS)
   add_test(NAME pagmo_comparison COMMAND pagmo_comparison)
   set_tests_properties(pagmo_comparison PROPERTIES LABELS quality)
 endif()
+
+find_package(benchmark REQUIRED)
+add_executable(micro micro.cpp)
+target_link_libraries(micro PRIVATE swarmbench_algorithms swarmbench_scenarios benchmark::benchmark swarmbench_options)
