@@ -36,6 +36,11 @@ const AlgorithmInfo& find_algorithm(const std::string& name) {
                           closest_name(name, names), known));
 }
 
+ParamValues resolved_params(const std::string& name, const ParamValues& params) {
+  const AlgorithmInfo& info = find_algorithm(name);
+  return Params(info.name, info.params, params).values();
+}
+
 OptimizerPtr make_optimizer(const std::string& name, const ParamValues& params) {
   const AlgorithmInfo& info = find_algorithm(name);
   return info.make(Params(info.name, info.params, params));

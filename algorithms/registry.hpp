@@ -25,5 +25,7 @@ const std::vector<AlgorithmInfo>& algorithms();
 const AlgorithmInfo& find_algorithm(const std::string& name);
 // Validates the parameters (see Params) and builds the optimizer.
 OptimizerPtr make_optimizer(const std::string& name, const ParamValues& params = {});
+// Every parameter of the algorithm, the given values validated and the rest defaulted.
+ParamValues resolved_params(const std::string& name, const ParamValues& params);
 
 }  // namespace swarmbench

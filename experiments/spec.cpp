@@ -7,6 +7,7 @@
 #include <map>
 #include <charconv>
 #include <sstream>
+#include <stdexcept>
 
 #include <fmt/format.h>
 #include <toml++/toml.h>
@@ -241,6 +242,16 @@ const std::vector<Setting>& planner_settings() {
   return s;
 }
 
+// The world or planner setting named `key` (every axis key is one of them).
+const Setting& setting_for(const std::string& key) {
+  for (const auto* list : {&world_settings(), &planner_settings()}) {
+    for (const Setting& s : *list) {
+      if (s.key == key) return s;
+    }
+  }
+  throw std::logic_error("spec: no setting " + key);
+}
+
 std::vector<std::string> keys_of(const std::vector<Setting>& settings) {
   std::vector<std::string> keys;
   for (const auto& s : settings) keys.emplace_back(s.key);
@@ -313,12 +324,8 @@ std::vector<Condition> read_conditions(const Reader& in, const toml::table& root
     for (const auto& entry : a) {
       const Axis* axis = entry.first;
       const Value& value = entry.second;
-      const auto& all = world_settings();
-      const auto& pl = planner_settings();
-      auto it = std::find_if(all.begin(), all.end(), [&](const Setting& s) { return s.key == axis->key; });
-      if (it == all.end()) it = std::find_if(pl.begin(), pl.end(), [&](const Setting& s) { return s.key == axis->key; });
       try {
-        it->apply(c, value);
+        setting_for(axis->key).apply(c, value);
       } catch (const Error& e) {
         in.fail(axis->where, axis->key, e.what());
       }
@@ -333,13 +340,10 @@ std::vector<Condition> read_conditions(const Reader& in, const toml::table& root
     } catch (const Error& e) {
       // Point at the spec line that set the offending field, else at [world].
       const std::string msg = e.what();
-      for (const auto& [axis, value] : a) {
-        for (const auto* list : {&world_settings(), &planner_settings()}) {
-          for (const Setting& s : *list) {
-            const std::string prefix = std::string(s.field) + ": ";
-            if (s.key == axis->key && msg.rfind(prefix, 0) == 0) in.fail(axis->where, axis->field, msg.substr(prefix.size()));
-          }
-        }
+      for (const auto& entry : a) {
+        const Axis* axis = entry.first;
+        const std::string prefix = std::string(setting_for(axis->key).field) + ": ";
+        if (msg.rfind(prefix, 0) == 0) in.fail(axis->where, axis->field, msg.substr(prefix.size()));
       }
       in.fail(world.source(), "world", msg);
     }
@@ -410,10 +414,8 @@ std::vector<AlgorithmVariant> read_variants(const Reader& in, const toml::table&
 }
 
 std::string variant_canonical(const AlgorithmVariant& v) {
-  const AlgorithmInfo& info = find_algorithm(v.algorithm);
-  const Params p(info.name, info.params, v.params);
-  std::string s = info.name;
-  for (const auto& [name, value] : p.values()) s += fmt::format(" {}={}", name, value);
+  std::string s = v.algorithm;
+  for (const auto& [name, value] : resolved_params(v.algorithm, v.params)) s += fmt::format(" {}={}", name, value);
   return s;
 }
 

@@ -67,11 +67,9 @@ std::string utc_now() {
 
 std::string hex(std::uint64_t v) { return fmt::format("{:016x}", v); }
 
-std::string params_json(const AlgorithmVariant& v) {
-  const AlgorithmInfo& info = find_algorithm(v.algorithm);
-  const Params p(info.name, info.params, v.params);
+std::string params_json(const ParamValues& params) {
   std::string s = "{";
-  for (const auto& [name, value] : p.values()) s += fmt::format("{}\"{}\": {}", s.size() > 1 ? ", " : "", name, value);
+  for (const auto& [name, value] : params) s += fmt::format("{}\"{}\": {}", s.size() > 1 ? ", " : "", name, value);
   return s + "}";
 }
 
@@ -133,10 +131,9 @@ void create(sql::Database& db, const ExperimentSpec& spec) {
   for (std::size_t i = 0; i < spec.variants.size(); ++i) {
     const AlgorithmVariant& var = spec.variants[i];
     v.bind(1, static_cast<std::int64_t>(i)).bind(2, var.algorithm).bind(3, var.label);
-    v.bind(4, params_json(var)).run();
-    const AlgorithmInfo& info = find_algorithm(var.algorithm);
-    const Params resolved(info.name, info.params, var.params);
-    for (const auto& [name, value] : resolved.values()) {
+    const ParamValues resolved = resolved_params(var.algorithm, var.params);
+    v.bind(4, params_json(resolved)).run();
+    for (const auto& [name, value] : resolved) {
       vp.bind(1, static_cast<std::int64_t>(i)).bind(2, name).bind(3, value).run();
     }
   }
