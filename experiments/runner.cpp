@@ -70,17 +70,13 @@ RunSummary run_experiment(const ExperimentSpec& spec, Store& store, const RunOpt
             store.save(run_task(spec, pending[k], options.trajectories));
             completed.fetch_add(1);
             progress.tick();
-          } catch (...) {
+          } catch (const std::exception& e) {
+            const Task t = spec.task(pending[k]);
             std::lock_guard lock(error_mutex);
             if (!first_error) {
-              try {
-                throw;
-              } catch (const std::exception& e) {
-                const Task t = spec.task(pending[k]);
-                first_error = std::make_exception_ptr(Error(fmt::format(
-                    "task {} ({}, {}, run {}): {}", t.id, spec.conditions[static_cast<std::size_t>(t.condition)].label,
-                    spec.variants[static_cast<std::size_t>(t.variant)].label, t.run, e.what())));
-              }
+              first_error = std::make_exception_ptr(Error(fmt::format(
+                  "task {} ({}, {}, run {}): {}", t.id, spec.conditions[static_cast<std::size_t>(t.condition)].label,
+                  spec.variants[static_cast<std::size_t>(t.variant)].label, t.run, e.what())));
             }
             failed.store(true);
           }
