@@ -7,14 +7,15 @@
 #include <fmt/format.h>
 
 #include "algorithms/sampling.hpp"
+#include "algorithms/tabu_screen.hpp"
 #include "core/error.hpp"
 
 namespace swarmbench {
 
 void AcoOptimizer::check_budget(std::size_t budget) const {
   if (static_cast<std::size_t>(settings_.archive) > budget) {
-    throw Error(fmt::format("aco.archive: {} is out of range for a budget of {} evaluations; allowed [2, {}]",
-                            settings_.archive, budget, budget));
+    throw Error(fmt::format("{}.archive: {} is out of range for a budget of {} evaluations; allowed [2, {}]",
+                            settings_.name, settings_.archive, budget, budget));
   }
 }
 
@@ -24,10 +25,8 @@ void AcoOptimizer::minimize(Evaluator& ev, const Eigen::MatrixXd& warm_start, Rn
   // The archive: columns of X ranked by f (after the first sort).
   Eigen::MatrixXd X(d, k);
   Eigen::VectorXd f;
-  const Eigen::Index warm = std::min<Eigen::Index>(warm_start.cols(), k);
-  X.leftCols(warm) = warm_start.leftCols(warm);
-  for (Eigen::Index j = warm; j < k; ++j) uniform_in_box(rng, ev.lower(), ev.upper(), X.col(j));
-  const auto filled = static_cast<Eigen::Index>(ev.evaluate(X, f));
+  TabuScreen screen(settings_.tabu, ev, rng);
+  const Eigen::Index filled = initial_population(ev, screen, rng, warm_start, X, f);
   if (filled < 2) return;
   X.conservativeResize(d, filled);
 
@@ -57,6 +56,7 @@ void AcoOptimizer::minimize(Evaluator& ev, const Eigen::MatrixXd& warm_start, Rn
   const Eigen::Index m = settings_.ants;
   Eigen::MatrixXd ants(d, m);
   Eigen::VectorXd ant_f;
+  std::vector<Eigen::Index> kept;
   while (ev.remaining() > 0) {
     for (Eigen::Index a = 0; a < m; ++a) {
       const double pick = rng.uniform() * total;
@@ -69,7 +69,8 @@ void AcoOptimizer::minimize(Evaluator& ev, const Eigen::MatrixXd& warm_start, Rn
       }
       reflect_into_box(ants.col(a), ev.lower(), ev.upper());
     }
-    const auto got = static_cast<Eigen::Index>(ev.evaluate(ants, ant_f));
+    const Eigen::Index admitted = screen.admit_columns(ants, kept);
+    const auto got = static_cast<Eigen::Index>(ev.evaluate(ants.leftCols(admitted), ant_f));
     pool.resize(d, filled + got);
     pool << X, ants.leftCols(got);
     pool_f.resize(filled + got);
@@ -78,19 +79,22 @@ void AcoOptimizer::minimize(Evaluator& ev, const Eigen::MatrixXd& warm_start, Rn
   }
 }
 
-AlgorithmInfo aco_info() {
+AlgorithmInfo aco_info(bool tabu) {
   AlgorithmInfo info;
-  info.name = "aco";
-  info.description = "ACO_R: Gaussian-kernel ant colony over a ranked solution archive (Socha & Dorigo 2008)";
+  info.name = tabu ? "aco-tabu" : "aco";
+  info.description = std::string("ACO_R: Gaussian-kernel ant colony over a ranked solution archive (Socha & Dorigo "
+                                 "2008)") + (tabu ? ", with the tabu screen" : "");
   info.params = {
       {"archive", 30, 2, 10000, false, false, true, "archive size k (<= the per-call budget)"},
       {"ants", 10, 1, 10000, false, false, true, "ants sampled (and evaluated as one batch) per iteration"},
       {"q", 0.1, 0, 10, true, false, false, "locality of the rank weights; small q favours the best"},
       {"xi", 0.85, 0, 10, true, false, false, "spread: sd as a multiple of the mean distance to the guide"},
   };
+  const std::vector<ParamSpec> screen = tabu_params(tabu);
+  info.params.insert(info.params.end(), screen.begin(), screen.end());
   info.make = [](const Params& p) -> OptimizerPtr {
     return std::make_unique<AcoOptimizer>(
-        AcoSettings{p.integer("archive"), p.integer("ants"), p["q"], p["xi"]});
+        AcoSettings{p.algorithm(), p.integer("archive"), p.integer("ants"), p["q"], p["xi"], tabu_settings(p)});
   };
   return info;
 }

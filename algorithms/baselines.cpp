@@ -1,6 +1,7 @@
 #include "algorithms/baselines.hpp"
 
 #include "algorithms/sampling.hpp"
+#include "algorithms/tabu_screen.hpp"
 
 namespace swarmbench {
 
@@ -13,12 +14,15 @@ void GreedyOptimizer::minimize(Evaluator& evaluator, const Eigen::MatrixXd& /*wa
 void RandomSearch::minimize(Evaluator& evaluator, const Eigen::MatrixXd& warm_start, Rng& rng) {
   Eigen::VectorXd f;
   evaluator.evaluate(warm_start, f);
+  TabuScreen screen(tabu_, evaluator, rng);
   constexpr Eigen::Index batch = 32;
   Eigen::MatrixXd X(evaluator.dimension(), batch);
+  std::vector<Eigen::Index> kept;
   while (evaluator.remaining() > 0) {
     const auto k = std::min<Eigen::Index>(batch, static_cast<Eigen::Index>(evaluator.remaining()));
     for (Eigen::Index j = 0; j < k; ++j) uniform_in_box(rng, evaluator.lower(), evaluator.upper(), X.col(j));
-    evaluator.evaluate(X.leftCols(k), f);
+    const Eigen::Index admitted = screen.admit_columns(X.leftCols(k), kept);
+    evaluator.evaluate(X.leftCols(admitted), f);
   }
 }
 
@@ -27,9 +31,11 @@ AlgorithmInfo greedy_info() {
           [](const Params&) { return std::make_unique<GreedyOptimizer>(); }, false};
 }
 
-AlgorithmInfo random_info() {
-  return {"random", "uniform random search in the box at the full budget", {},
-          [](const Params&) { return std::make_unique<RandomSearch>(); }, false};
+AlgorithmInfo random_info(bool tabu) {
+  return {tabu ? "random-tabu" : "random",
+          std::string("uniform random search in the box at the full budget") + (tabu ? ", with the tabu screen" : ""),
+          tabu_params(tabu),
+          [](const Params& p) { return std::make_unique<RandomSearch>(p.algorithm(), tabu_settings(p)); }, false};
 }
 
 AlgorithmInfo oracle_info() {

@@ -39,8 +39,8 @@ bool by_fitness(const Member& a, const Member& b) { return a.f < b.f; }
 // One run of the colony over one Evaluator.
 class Colony {
  public:
-  Colony(const hbmo::Settings& s, Evaluator& ev, Rng& rng, std::size_t& rejections)
-      : s_(s), ev_(ev), rng_(rng), rejections_(rejections), width_(ev.upper() - ev.lower()) {}
+  Colony(const hbmo::Settings& s, Evaluator& ev, Rng& rng)
+      : s_(s), ev_(ev), rng_(rng), screen_(s.tabu, ev, rng), width_(ev.upper() - ev.lower()) {}
 
   // Evaluates the columns of X that fit the budget and appends them to `out`.
   void evaluate_into(const Eigen::MatrixXd& X, std::vector<Member>& out) {
@@ -49,31 +49,24 @@ class Colony {
     for (std::size_t j = 0; j < n; ++j) out.push_back({X.col(static_cast<Eigen::Index>(j)), f(static_cast<Eigen::Index>(j))});
   }
 
-  // Makes a candidate, then redraws (uniformly) just the coordinates the tabu screen
-  // blames, up to tabu_redraws times; false (drop it) if it is still tabu.
+  // Makes a candidate and passes it through the tabu operator; false: dropped.
   template <typename Make>
   bool draw(Eigen::VectorXd& x, Make make) {
     make(x);
-    if (!s_.tabu) return true;
-    for (int attempt = 0; attempt < s_.tabu_redraws; ++attempt) {
-      if (!ev_.is_tabu(x, &culprits_)) return true;
-      for (Eigen::Index i = 0; i < x.size(); ++i) {
-        if (culprits_[static_cast<std::size_t>(i)] != 0) x(i) = rng_.uniform(ev_.lower()(i), ev_.upper()(i));
-      }
-    }
-    if (!ev_.is_tabu(x)) return true;
-    ++rejections_;
-    return false;
+    return screen_.admit(x);
   }
 
-  void add_random_drones(int count, std::vector<Member>& out) {
+  // Returns how many were evaluated.
+  std::size_t add_random_drones(int count, std::vector<Member>& out) {
     Eigen::MatrixXd X(ev_.dimension(), count);
     Eigen::Index k = 0;
     Eigen::VectorXd x(ev_.dimension());
     for (int i = 0; i < count; ++i) {
       if (draw(x, [&](Eigen::VectorXd& y) { uniform_in_box(rng_, ev_.lower(), ev_.upper(), y); })) X.col(k++) = x;
     }
+    const std::size_t before = out.size();
     evaluate_into(X.leftCols(k), out);
+    return out.size() - before;
   }
 
   // Eq. (5) and (6): the queen's flight fills the spermatheca.
@@ -121,7 +114,6 @@ class Colony {
   // Workers: a Gaussian local search whose step grows on success and shrinks on failure.
   void care(Member& brood, std::size_t evaluations) {
     Eigen::VectorXd y(brood.x.size());
-    Eigen::VectorXd f;
     for (std::size_t k = 0; k < evaluations && ev_.remaining() > 0; ++k) {
       const bool ok = draw(y, [&](Eigen::VectorXd& z) {
         for (Eigen::Index i = 0; i < z.size(); ++i) z(i) = brood.x(i) + worker_step_ * width_(i) * rng_.normal();
@@ -146,9 +138,13 @@ class Colony {
     evaluate_into(warm_start, drones);
     add_random_drones(s_.drones - static_cast<int>(drones.size()), drones);
     if (drones.empty()) return;
-    queen = *std::min_element(drones.begin(), drones.end(), by_fitness);
-    for (int idle = 0; ev_.remaining() > 0 && idle < 3;) {
-      const std::size_t used = ev_.used();
+    // The queen is the best of the first drones; she leaves them, so she never mates with herself.
+    const auto best = std::min_element(drones.begin(), drones.end(), by_fitness);
+    queen = *best;
+    drones.erase(best);
+    // Flights until the budget is spent: no rule ends the search early.
+    while (ev_.remaining() > 0) {
+      if (drones.empty()) add_random_drones(s_.drones, drones);
       const hbmo::Spermatheca sperm = fly(drones, queen);
       Eigen::MatrixXd B(d, static_cast<Eigen::Index>(sperm.sperm().size()));
       Eigen::Index k = 0;
@@ -158,10 +154,14 @@ class Colony {
       }
       std::vector<Member> broods;
       evaluate_into(B.leftCols(k), broods);
+      std::vector<Member> fresh;
+      add_random_drones(s_.random_drones, fresh);
       std::sort(broods.begin(), broods.end(), by_fitness);
       if (!broods.empty() && s_.worker_share > 0.0) {
-        const auto share = s_.worker_share / (1.0 - s_.worker_share);
-        care(broods.front(), std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(share * broods.size()))));
+        // Workers spend worker_share of the flight's evaluations (broods, fresh drones, theirs).
+        const double share = s_.worker_share / (1.0 - s_.worker_share);
+        const auto others = static_cast<double>(broods.size() + fresh.size());
+        care(broods.front(), std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(share * others))));
       }
       std::vector<Member> next;
       const Member old_queen = queen;
@@ -171,24 +171,24 @@ class Colony {
       } else {
         next = broods;
       }
-      add_random_drones(s_.random_drones, next);
+      next.insert(next.end(), fresh.begin(), fresh.end());
       std::sort(drones.begin(), drones.end(), by_fitness);
       for (std::size_t i = 0; i < drones.size() && next.size() < static_cast<std::size_t>(s_.drones); ++i) {
         next.push_back(drones[i]);
       }
       drones = std::move(next);
-      idle = ev_.used() == used ? idle + 1 : 0;
     }
   }
+
+  std::size_t dropped() const { return screen_.dropped(); }
 
  private:
   const hbmo::Settings& s_;
   Evaluator& ev_;
   Rng& rng_;
-  std::size_t& rejections_;
+  TabuScreen screen_;
   Eigen::VectorXd width_;
   double worker_step_ = 0.0;
-  std::vector<std::uint8_t> culprits_;
 };
 
 std::vector<ParamSpec> hbmo_params(bool tabu) {
@@ -205,13 +205,11 @@ std::vector<ParamSpec> hbmo_params(bool tabu) {
       {"random_drones", 4, 0, 10000, false, false, true, "fresh random drones per flight (<= drones)"},
       {"mutation_rate", 0.2, 0, 1, false, false, false, "probability that a brood coordinate mutates"},
       {"mutation_scale", 0.5, 0, 10, false, false, false, "mutation sd as a multiple of the sperm-queen gap"},
-      {"worker_share", 0.25, 0, 0.9, false, false, false, "share of evaluations spent by workers on the best brood"},
+      {"worker_share", 0.25, 0, 0.9, false, false, false, "share of each flight's evaluations spent by workers on the best brood"},
       {"worker_step", 0.05, 0, 1, true, false, false, "workers' initial step, as a fraction of the box width"},
   };
-  if (tabu) {
-    p.push_back({"tabu_redraws", 10, 0, 1000, false, false, true,
-                 "redraws of a tabu candidate before it is dropped unevaluated"});
-  }
+  const std::vector<ParamSpec> screen = tabu_params(tabu);
+  p.insert(p.end(), screen.begin(), screen.end());
   return p;
 }
 
@@ -238,16 +236,17 @@ void HbmoOptimizer::check_budget(std::size_t budget) const {
 }
 
 void HbmoOptimizer::minimize(Evaluator& evaluator, const Eigen::MatrixXd& warm_start, Rng& rng) {
-  tabu_rejections_ = 0;
   queen_ = {};
-  Colony(settings_, evaluator, rng, tabu_rejections_).run(warm_start, queen_);
+  Colony colony(settings_, evaluator, rng);
+  colony.run(warm_start, queen_);
+  tabu_rejections_ = colony.dropped();
 }
 
 AlgorithmInfo hbmo_info(bool tabu) {
   AlgorithmInfo info;
   info.name = tabu ? "hbmo-tabu" : "hbmo";
   info.description = tabu ? "Honey Bee Mating Optimization with the paper's tabu lists (the hybrid)"
-                          : "Honey Bee Mating Optimization without tabu lists (ablation)";
+                          : "Honey Bee Mating Optimization without the tabu screen (ablation)";
   info.params = hbmo_params(tabu);
   info.make = [tabu](const Params& p) -> OptimizerPtr {
     require_order(p, "speed_min", "speed_max");
@@ -261,7 +260,8 @@ AlgorithmInfo hbmo_info(bool tabu) {
                               p.algorithm(), p["random_drones"], p["drones"]));
     }
     hbmo::Settings s;
-    s.tabu = tabu;
+    s.name = p.algorithm();
+    s.tabu = tabu_settings(p);
     s.alpha = p["alpha"];
     s.gamma = p["gamma"];
     s.speed_min = p["speed_min"];
@@ -276,7 +276,6 @@ AlgorithmInfo hbmo_info(bool tabu) {
     s.mutation_scale = p["mutation_scale"];
     s.worker_share = p["worker_share"];
     s.worker_step = p["worker_step"];
-    s.tabu_redraws = tabu ? p.integer("tabu_redraws") : 0;
     return std::make_unique<HbmoOptimizer>(s);
   };
   return info;

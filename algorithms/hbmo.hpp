@@ -1,7 +1,7 @@
 #pragma once
 // Honey Bee Mating Optimization, with and without the paper's tabu lists (protocol §4).
 //
-// The queen is the best solution. Each mating flight starts with speed S(0) and energy
+// The queen is the best solution; she is not among the drones she meets. Each mating flight starts with speed S(0) and energy
 // E(0) drawn in [min, max]; the speed's scale is the spread of fitness among the drones,
 // so acceptance does not depend on the units of F. The queen meets drones in random
 // order (cycling if needed); each is stored in the spermatheca with probability
@@ -9,22 +9,23 @@
 // (eq. 6). The flight ends when E falls below the threshold or the spermatheca is full.
 // One brood per stored sperm: a blend crossover with the queen, then Gaussian mutation
 // scaled by the sperm-queen distance. Workers (a self-adapting Gaussian local search)
-// improve the best brood with a share of the budget. A better brood replaces the
-// queen (the old queen becomes a drone); the other broods, a few fresh random drones
-// and the best old drones form the next flight's drones.
+// improve the best brood with `worker_share` of each flight's evaluations. A better
+// brood replaces the queen (the old queen becomes a drone); the other broods, a few
+// fresh random drones and the best old drones form the next flight's drones. Flights
+// go on until the budget is spent.
 //
-// hbmo-tabu asks the objective's tabu screen (Objective::is_tabu: the step problem's
-// local and global lists) before every new candidate, redraws the coordinates it blames
-// (the robots whose move is tabu) up to `tabu_redraws` times, then drops the candidate
-// if it is still tabu: a tabu candidate is never evaluated. The warm
-// start is evaluated as given, like every algorithm's. hbmo never screens.
+// hbmo-tabu passes every new candidate (drones, broods, workers' steps) through the
+// shared tabu operator (algorithms/tabu_screen.hpp); hbmo is the same search with the
+// screen off. The warm start is evaluated as given, like every algorithm's.
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "algorithms/params.hpp"
 #include "algorithms/registry.hpp"
+#include "algorithms/tabu_screen.hpp"
 #include "core/optimizer.hpp"
 
 namespace swarmbench {
@@ -68,7 +69,8 @@ class Spermatheca {
 bool offer_to_queen(Member& queen, const Member& brood);
 
 struct Settings {
-  bool tabu = true;
+  std::string name = "hbmo-tabu";
+  TabuSettings tabu{true};
   double alpha = 0.9;
   double gamma = 0.9;
   double speed_min = 0.5;
@@ -83,7 +85,6 @@ struct Settings {
   double mutation_scale = 0.5;
   double worker_share = 0.25;
   double worker_step = 0.05;
-  int tabu_redraws = 10;
 };
 
 }  // namespace hbmo
@@ -91,11 +92,11 @@ struct Settings {
 class HbmoOptimizer final : public Optimizer {
  public:
   explicit HbmoOptimizer(hbmo::Settings settings);
-  std::string name() const override { return settings_.tabu ? "hbmo-tabu" : "hbmo"; }
+  std::string name() const override { return settings_.name; }
   void minimize(Evaluator& evaluator, const Eigen::MatrixXd& warm_start, Rng& rng) override;
   void check_budget(std::size_t budget) const override;
 
-  // After minimize(): the final queen, and how many candidates the tabu screen dropped.
+  // After minimize(): the final queen, and how many candidates the tabu operator dropped.
   const hbmo::Member& queen() const { return queen_; }
   std::size_t tabu_rejections() const { return tabu_rejections_; }
 

@@ -5,14 +5,15 @@
 #include <fmt/format.h>
 
 #include "algorithms/sampling.hpp"
+#include "algorithms/tabu_screen.hpp"
 #include "core/error.hpp"
 
 namespace swarmbench {
 
 void PsoOptimizer::check_budget(std::size_t budget) const {
   if (static_cast<std::size_t>(settings_.particles) > budget) {
-    throw Error(fmt::format("pso.particles: {} is out of range for a budget of {} evaluations; allowed [2, {}]",
-                            settings_.particles, budget, budget));
+    throw Error(fmt::format("{}.particles: {} is out of range for a budget of {} evaluations; allowed [2, {}]",
+                            settings_.name, settings_.particles, budget, budget));
   }
 }
 
@@ -24,12 +25,10 @@ void PsoOptimizer::minimize(Evaluator& ev, const Eigen::MatrixXd& warm_start, Rn
   const Eigen::VectorXd vmax = settings_.vmax * (hi - lo);
   Eigen::MatrixXd X(d, n);
   Eigen::MatrixXd V(d, n);
-  const Eigen::Index warm = std::min<Eigen::Index>(warm_start.cols(), n);
-  X.leftCols(warm) = warm_start.leftCols(warm);
-  for (Eigen::Index j = warm; j < n; ++j) uniform_in_box(rng, lo, hi, X.col(j));
-  for (Eigen::Index j = 0; j < n; ++j) uniform_in_box(rng, -vmax, vmax, V.col(j));
+  TabuScreen screen(settings_.tabu, ev, rng);
   Eigen::VectorXd f;
-  const auto evaluated = static_cast<Eigen::Index>(ev.evaluate(X, f));
+  const Eigen::Index evaluated = initial_population(ev, screen, rng, warm_start, X, f);
+  for (Eigen::Index j = 0; j < n; ++j) uniform_in_box(rng, -vmax, vmax, V.col(j));
   if (evaluated < n) return;
   Eigen::MatrixXd P = X;
   Eigen::VectorXd pf = f;
@@ -74,27 +73,37 @@ void PsoOptimizer::minimize(Evaluator& ev, const Eigen::MatrixXd& warm_start, Rn
   };
 
   std::vector<Eigen::Index> guide(static_cast<std::size_t>(n));
+  std::vector<Eigen::Index> kept;
+  Eigen::MatrixXd batch(d, n);
   while (ev.remaining() > 0) {
     if (settings_.synchronous) {
       for (Eigen::Index i = 0; i < n; ++i) guide[static_cast<std::size_t>(i)] = neighbourhood_best(i);
       for (Eigen::Index i = 0; i < n; ++i) move(i, guide[static_cast<std::size_t>(i)]);
-      const auto got = static_cast<Eigen::Index>(ev.evaluate(X, f));
-      for (Eigen::Index i = 0; i < got; ++i) remember(i, f(i));
+      // The screen may move a particle (redrawn coordinates); a dropped one keeps its memory.
+      batch = X;
+      const Eigen::Index admitted = screen.admit_columns(batch, kept);
+      const auto got = static_cast<Eigen::Index>(ev.evaluate(batch.leftCols(admitted), f));
+      for (Eigen::Index a = 0; a < got; ++a) {
+        const Eigen::Index i = kept[static_cast<std::size_t>(a)];
+        X.col(i) = batch.col(a);
+        remember(i, f(a));
+      }
     } else {
       for (Eigen::Index i = 0; i < n && ev.remaining() > 0; ++i) {
         move(i, neighbourhood_best(i));
+        if (!screen.admit(X.col(i))) continue;
         double fi = 0.0;
-        ev.evaluate(Eigen::VectorXd(X.col(i)), fi);
-        remember(i, fi);
+        if (ev.evaluate(Eigen::VectorXd(X.col(i)), fi)) remember(i, fi);
       }
     }
   }
 }
 
-AlgorithmInfo pso_info() {
+AlgorithmInfo pso_info(bool tabu) {
   AlgorithmInfo info;
-  info.name = "pso";
-  info.description = "constriction PSO (Clerc-Kennedy), ring topology, absorbing bounds";
+  info.name = tabu ? "pso-tabu" : "pso";
+  info.description = std::string("constriction PSO (Clerc-Kennedy), ring topology, absorbing bounds") +
+                     (tabu ? ", with the tabu screen" : "");
   info.params = {
       {"particles", 20, 2, 10000, false, false, true, "swarm size (<= the per-call budget)"},
       {"chi", 0.7298, 0, 1, true, false, false, "constriction factor, multiplies the velocity"},
@@ -105,10 +114,12 @@ AlgorithmInfo pso_info() {
       {"synchronous", 1, 0, 1, false, false, true,
        "1: move the whole swarm, then evaluate it as one batch; 0: one particle at a time"},
   };
+  const std::vector<ParamSpec> screen = tabu_params(tabu);
+  info.params.insert(info.params.end(), screen.begin(), screen.end());
   info.make = [](const Params& p) -> OptimizerPtr {
-    return std::make_unique<PsoOptimizer>(PsoSettings{p.integer("particles"), p["chi"], p["c1"], p["c2"],
-                                                      p.integer("neighbours"), p["vmax"],
-                                                      p.integer("synchronous") == 1});
+    return std::make_unique<PsoOptimizer>(PsoSettings{p.algorithm(), p.integer("particles"), p["chi"], p["c1"],
+                                                      p["c2"], p.integer("neighbours"), p["vmax"],
+                                                      p.integer("synchronous") == 1, tabu_settings(p)});
   };
   return info;
 }

@@ -11,13 +11,19 @@
 // its velocity zeroed (absorbing walls). Synchronous by default: the whole swarm moves,
 // then is evaluated as one batch; synchronous = 0 moves and evaluates one particle at a
 // time, so later particles see earlier ones' new memories (pagmo2's schedule). The
-// warm start seeds the first particles.
+// warm start seeds the first particles. pso-tabu passes every moved particle through
+// the tabu operator before it is evaluated; a redrawn coordinate moves the particle,
+// and a dropped particle keeps its memory and velocity.
+#include <string>
+
 #include "algorithms/registry.hpp"
+#include "algorithms/tabu_screen.hpp"
 #include "core/optimizer.hpp"
 
 namespace swarmbench {
 
 struct PsoSettings {
+  std::string name = "pso";
   int particles = 20;
   double chi = 0.7298;
   double c1 = 1.49618;
@@ -25,12 +31,13 @@ struct PsoSettings {
   int neighbours = 2;
   double vmax = 0.5;
   bool synchronous = true;
+  TabuSettings tabu;  // the tabu operator on every moved particle (off for "pso")
 };
 
 class PsoOptimizer final : public Optimizer {
  public:
   explicit PsoOptimizer(PsoSettings settings) : settings_(settings) {}
-  std::string name() const override { return "pso"; }
+  std::string name() const override { return settings_.name; }
   void minimize(Evaluator& evaluator, const Eigen::MatrixXd& warm_start, Rng& rng) override;
   void check_budget(std::size_t budget) const override;
 
@@ -38,6 +45,6 @@ class PsoOptimizer final : public Optimizer {
   PsoSettings settings_;
 };
 
-AlgorithmInfo pso_info();
+AlgorithmInfo pso_info(bool tabu);
 
 }  // namespace swarmbench

@@ -4,6 +4,7 @@
 
 #include "algorithms/aco.hpp"
 #include "algorithms/baselines.hpp"
+#include "algorithms/es.hpp"
 #include "algorithms/hbmo.hpp"
 #include "algorithms/pso.hpp"
 #include "core/error.hpp"
@@ -13,12 +14,12 @@ namespace swarmbench {
 const std::vector<AlgorithmInfo>& algorithms() {
   // One line per algorithm.
   static const std::vector<AlgorithmInfo> all{
-      hbmo_info(/*tabu=*/true),
-      hbmo_info(/*tabu=*/false),
-      aco_info(),
-      pso_info(),
+      hbmo_info(/*tabu=*/true),  hbmo_info(/*tabu=*/false),
+      aco_info(/*tabu=*/false),  aco_info(/*tabu=*/true),
+      pso_info(/*tabu=*/false),  pso_info(/*tabu=*/true),
+      es_info(/*tabu=*/false),   es_info(/*tabu=*/true),
+      random_info(/*tabu=*/false), random_info(/*tabu=*/true),
       greedy_info(),
-      random_info(),
       oracle_info(),
   };
   return all;

@@ -43,12 +43,14 @@ std::string query_for(sql::Database& db, const std::string& table) {
       "conditions.label AS condition_label, conditions.problem AS problem, conditions.robots AS n_robots, "
       "conditions.obstacles AS n_obstacles, conditions.speed AS speed, conditions.horizon AS horizon, "
       "conditions.width AS width, conditions.mode AS mode, conditions.budget_per_robot AS budget_per_robot, "
+      "conditions.screen_cost AS screen_cost, "
       "variants.algorithm AS algorithm, variants.label AS variant_label";
   const std::string joins =
       "JOIN tasks USING (task_id) JOIN conditions ON conditions.condition = tasks.condition "
       "JOIN variants ON variants.variant = tasks.variant";
   if (table == "steps") {
     return "SELECT " + keys + ", steps.t AS t, steps.utd AS utd, steps.evaluations AS evaluations, "
+           "steps.screen_calls AS screen_calls, steps.planning_cpu_seconds AS planning_cpu_seconds, "
            "steps.planning_seconds AS planning_seconds FROM steps " + joins + " ORDER BY task_id, t";
   }
   if (table != "runs") throw Error(fmt::format("--table: '{}' is not allowed; allowed runs, steps", table));
@@ -63,7 +65,7 @@ std::string query_for(sql::Database& db, const std::string& table) {
          ", tasks.world_seed AS world_seed, tasks.optimizer_seed AS optimizer_seed, runs.tpd, runs.autd, runs.success, "
          "runs.captured, runs.robots, runs.steps, runs.collisions_obstacle, runs.collisions_robot, "
          "runs.min_clearance_obstacle, runs.min_clearance_robot, runs.path_length, runs.ideal_path_length, "
-         "runs.evaluations, runs.planning_seconds, runs.wall_seconds, runs.finished_utc, runs.host, "
+         "runs.evaluations, runs.screen_calls, runs.planning_cpu_seconds, runs.planning_seconds, runs.wall_seconds, runs.finished_utc, runs.host, "
          "runs.swarmbench_version, runs.git_describe, runs.compiler, runs.build_type FROM runs " + joins +
          " ORDER BY task_id";
 }

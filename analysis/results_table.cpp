@@ -34,7 +34,8 @@ ResultsTable load_results_table(sql::Database& db) {
   t.cells.assign(t.rows.size(), std::vector<Cell>(t.variants.size()));
   sql::Statement q(db,
                    "SELECT tasks.condition, tasks.variant, count(*), avg(runs.tpd), avg(runs.autd), avg(runs.success), "
-                   "avg(runs.collisions_obstacle + runs.collisions_robot) FROM runs JOIN tasks USING (task_id) "
+                   "avg(runs.collisions_obstacle + runs.collisions_robot), total(runs.steps), total(runs.evaluations), "
+                   "total(runs.screen_calls), total(runs.planning_cpu_seconds) FROM runs JOIN tasks USING (task_id) "
                    "GROUP BY tasks.condition, tasks.variant");
   while (q.step()) {
     Cell& c = t.cells.at(static_cast<std::size_t>(q.integer(0))).at(static_cast<std::size_t>(q.integer(1)));
@@ -43,8 +44,63 @@ ResultsTable load_results_table(sql::Database& db) {
     c.autd = q.real(4);
     c.success = q.real(5);
     c.collisions = q.real(6);
+    c.steps = q.real(7);
+    c.evaluations = q.real(8);
+    c.screens = q.real(9);
+    c.cpu_seconds = q.real(10);
   }
   return t;
+}
+
+namespace {
+
+// A condition's label without its "problem=N" part.
+std::string without_problem(const std::string& label) {
+  std::string out;
+  std::size_t start = 0;
+  while (start <= label.size()) {
+    const std::size_t end = std::min(label.find(' ', start), label.size());
+    const std::string word = label.substr(start, end - start);
+    if (!word.empty() && word.rfind("problem=", 0) != 0) out += (out.empty() ? "" : " ") + word;
+    start = end + 1;
+  }
+  return out.empty() ? "all problems" : out;
+}
+
+void add_runs(Cell& into, const Cell& c) {
+  const double n = into.runs + c.runs;
+  if (n == 0) return;
+  auto mean = [&](double a, double b) { return (a * into.runs + b * c.runs) / n; };
+  into.atpd = mean(into.atpd, c.atpd);
+  into.autd = mean(into.autd, c.autd);
+  into.success = mean(into.success, c.success);
+  into.collisions = mean(into.collisions, c.collisions);
+  into.runs += c.runs;
+  into.steps += c.steps;
+  into.evaluations += c.evaluations;
+  into.screens += c.screens;
+  into.cpu_seconds += c.cpu_seconds;
+}
+
+}  // namespace
+
+ResultsTable pool_over_problems(const ResultsTable& t) {
+  ResultsTable out;
+  out.experiment = t.experiment;
+  out.runs_per_cell = t.runs_per_cell;
+  out.variants = t.variants;
+  for (std::size_t i = 0; i < t.rows.size(); ++i) {
+    const std::string label = without_problem(t.rows[i].label);
+    auto row = std::find_if(out.rows.begin(), out.rows.end(), [&](const auto& r) { return r.label == label; });
+    if (row == out.rows.end()) {
+      out.rows.push_back({label, 0, t.rows[i].robots, t.rows[i].obstacles});
+      out.cells.emplace_back(t.variants.size());
+      row = out.rows.end() - 1;
+    }
+    auto& cells = out.cells[static_cast<std::size_t>(row - out.rows.begin())];
+    for (std::size_t j = 0; j < t.variants.size(); ++j) add_runs(cells[j], t.cells[i][j]);
+  }
+  return out;
 }
 
 namespace {
@@ -54,20 +110,24 @@ std::string number(const Cell& c, double v) { return c.runs > 0 ? fmt::format("{
 }  // namespace
 
 void print_results_table(const ResultsTable& t, std::ostream& out) {
-  fmt::print(out, "{}: mean over runs (k = {}); ATPD, AUTD, success rate, collisions per run\n", t.experiment,
-             t.runs_per_cell);
+  fmt::print(out,
+             "{}: mean over runs (k = {} per condition); ATPD, AUTD, success rate, collisions per run; per planning "
+             "step: evaluations of F, tabu-screen calls, thread CPU time\n",
+             t.experiment, t.runs_per_cell);
   std::size_t label_width = 9;
   for (const auto& r : t.rows) label_width = std::max(label_width, r.label.size());
   std::size_t variant_width = 9;
   for (const auto& v : t.variants) variant_width = std::max(variant_width, v.size());
-  fmt::print(out, "{:<{}}  {:<{}} {:>5} {:>10} {:>10} {:>8} {:>10}\n", "condition", label_width, "algorithm",
-             variant_width, "runs", "ATPD", "AUTD", "success", "collisions");
+  fmt::print(out, "{:<{}}  {:<{}} {:>5} {:>10} {:>10} {:>8} {:>10} {:>8} {:>8} {:>8}\n", "condition", label_width,
+             "algorithm", variant_width, "runs", "ATPD", "AUTD", "success", "collisions", "evals", "screens", "cpu ms");
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
     for (std::size_t j = 0; j < t.variants.size(); ++j) {
       const Cell& c = t.cells[i][j];
-      fmt::print(out, "{:<{}}  {:<{}} {:>5} {:>10} {:>10} {:>8} {:>10}\n", j == 0 ? t.rows[i].label : "",
-                 label_width, t.variants[j], variant_width, c.runs, number(c, c.atpd), number(c, c.autd),
-                 c.runs > 0 ? fmt::format("{:.0f}%", 100 * c.success) : "-", number(c, c.collisions));
+      fmt::print(out, "{:<{}}  {:<{}} {:>5} {:>10} {:>10} {:>8} {:>10} {:>8} {:>8} {:>8}\n",
+                 j == 0 ? t.rows[i].label : "", label_width, t.variants[j], variant_width, c.runs, number(c, c.atpd),
+                 number(c, c.autd), c.runs > 0 ? fmt::format("{:.0f}%", 100 * c.success) : "-",
+                 number(c, c.collisions), number(c, c.per_step(c.evaluations)), number(c, c.per_step(c.screens)),
+                 c.runs > 0 ? fmt::format("{:.3f}", 1e3 * c.per_step(c.cpu_seconds)) : "-");
     }
   }
 }

@@ -15,6 +15,13 @@ struct Cell {
   double autd = 0.0;  // mean AUTD over runs
   double success = 0.0;     // share of runs with every goal captured
   double collisions = 0.0;  // mean robot-obstacle + robot-robot collisions
+  // Sums over runs, for costs per planning step (pooling adds them).
+  double steps = 0.0;
+  double evaluations = 0.0;
+  double screens = 0.0;
+  double cpu_seconds = 0.0;  // thread CPU time of planning
+
+  double per_step(double total) const { return steps > 0 ? total / steps : 0.0; }
 };
 
 struct ResultsTable {
@@ -33,7 +40,13 @@ struct ResultsTable {
 
 ResultsTable load_results_table(sql::Database& db);
 
-// Every condition and variant: ATPD, AUTD, success and collisions.
+// The table with conditions that differ only in the paper problem merged into one row
+// ("problem=7 screen_cost=0" and "problem=8 screen_cost=0" pool as "screen_cost=0"):
+// means over all their runs, costs per step over all their steps.
+ResultsTable pool_over_problems(const ResultsTable& table);
+
+// Every condition and variant: ATPD, AUTD, success, collisions, and per planning step
+// the evaluations, screen calls and CPU time.
 void print_results_table(const ResultsTable& table, std::ostream& out);
 
 // True when the table has the paper's problems 1..25 and hbmo-tabu, aco and pso.

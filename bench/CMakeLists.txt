@@ -14,3 +14,6 @@ endif()
 find_package(benchmark REQUIRED)
 add_executable(micro micro.cpp)
 target_link_libraries(micro PRIVATE swarmbench_algorithms swarmbench_scenarios benchmark::benchmark swarmbench_options)
+
+add_executable(tabu_rules tabu_rules.cpp)
+target_link_libraries(tabu_rules PRIVATE swarmbench_algorithms swarmbench_scenarios swarmbench_options)

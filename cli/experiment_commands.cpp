@@ -42,12 +42,16 @@ void add_run_flags(CLI::App* sub, RunFlags& f) {
   sub->add_flag("--quiet", f.quiet, "No progress on stderr");
 }
 
-void print_table(sql::Database& db, std::ostream& out) {
+// Table 1 beside the paper's (then its costs, pooled), or the table by condition or
+// pooled over problems.
+void print_table(sql::Database& db, bool pooled, std::ostream& out) {
   const ResultsTable table = load_results_table(db);
   if (is_table1(table)) {
     print_table1_comparison(table, out);
+    out << "\n";
+    print_results_table(pool_over_problems(table), out);
   } else {
-    print_results_table(table, out);
+    print_results_table(pooled ? pool_over_problems(table) : table, out);
   }
 }
 
@@ -78,7 +82,7 @@ int run_spec(const ExperimentSpec& spec, const RunFlags& f) {
   }
   sql::Database read = open_results(store.path());
   fmt::print("\n");
-  print_table(read, std::cout);
+  print_table(read, spec.pooled_table, std::cout);
   return s.interrupted ? 130 : 0;
 }
 
@@ -92,18 +96,22 @@ void add_experiments(CLI::App& app, int& exit_code) {
   run->callback([run_flags, &exit_code] { exit_code = run_spec(load_spec(run_flags->spec), *run_flags); });
 
   auto repro_flags = std::make_shared<RunFlags>();
-  CLI::App* repro = app.add_subcommand("reproduce", "Run a shipped spec by name (table1, fig6 .. fig11, hbmo-sweep, "
-                                                    "velocity-sweep, ablation)");
+  CLI::App* repro = app.add_subcommand("reproduce", "Run a shipped spec by name (`swarmbench specs` lists them)");
   repro->add_option("name", repro_flags->spec, "The shipped spec's name")->required();
   add_run_flags(repro, *repro_flags);
   repro->callback([repro_flags, &exit_code] { exit_code = run_spec(shipped_spec(repro_flags->spec), *repro_flags); });
 
-  auto table_db = std::make_shared<std::string>();
+  struct TableFlags {
+    std::string db;
+    bool pooled = false;
+  };
+  auto tf = std::make_shared<TableFlags>();
   CLI::App* table = app.add_subcommand("table", "Print the results table of a database");
-  table->add_option("db", *table_db, "Results database")->required();
-  table->callback([table_db] {
-    sql::Database db = open_results(*table_db);
-    print_table(db, std::cout);
+  table->add_option("db", tf->db, "Results database")->required();
+  table->add_flag("--pooled", tf->pooled, "Pool conditions that differ only in the paper problem into one row");
+  table->callback([tf] {
+    sql::Database db = open_results(tf->db);
+    print_table(db, tf->pooled, std::cout);
   });
 
   struct ExportFlags {

@@ -31,6 +31,7 @@ struct SimulateFlags {
   std::optional<double> speed;
   std::optional<int> horizon;
   std::optional<int> budget_per_robot;
+  std::optional<double> screen_cost;
   std::string scenario;
   std::string save_scenario;
   std::string trajectory;
@@ -51,6 +52,7 @@ SimulateRequest make_request(const SimulateFlags& f) {
   }
   rq.episode.mode = f.mode == "decentralized" ? PlanningMode::decentralized : PlanningMode::centralized;
   if (f.budget_per_robot) rq.episode.problem.budget_per_robot = *f.budget_per_robot;
+  if (f.screen_cost) rq.episode.problem.screen_cost = require_in_range("--screen-cost", *f.screen_cost, 0.0, 1.0);
   request_optimizer(rq);  // fail on a bad algorithm or parameter before any work
   if (!f.scenario.empty()) {
     for (const auto& [set, flag] : {std::pair{f.robots.has_value(), "--robots"},
@@ -110,9 +112,12 @@ void print_metrics(const SimulateRequest& rq, const SimulateResult& r) {
              m.collisions_robot);
   fmt::print("  clearance    {:.3f} to obstacles, {:.3f} between robots (min over the episode)\n",
              m.min_clearance_obstacle, m.min_clearance_robot);
-  fmt::print("  evaluations  {} ({:.1f} per step)\n", m.evaluations,
-             m.steps > 0 ? static_cast<double>(m.evaluations) / m.steps : 0.0);
-  fmt::print("  planning     {:.4f} s wall clock\n", m.planning_seconds);
+  const double per = std::max(1, m.steps);
+  fmt::print("  evaluations  {} ({:.1f} per step)\n", m.evaluations, static_cast<double>(m.evaluations) / per);
+  fmt::print("  screen calls {} ({:.1f} per step, each charged {} of an evaluation)\n", m.screens,
+             static_cast<double>(m.screens) / per, rq.episode.problem.screen_cost);
+  fmt::print("  planning     {:.4f} s thread CPU ({:.3f} ms per step), {:.4f} s wall clock\n",
+             m.planning_cpu_seconds, 1e3 * m.planning_cpu_seconds / per, m.planning_seconds);
 }
 
 void run_simulate(const SimulateFlags& f) {
@@ -173,6 +178,8 @@ void add_simulate(CLI::App& app) {
   sub->add_option("--horizon", flags->horizon, "Override H, the episode's horizon in steps");
   sub->add_option("--budget-per-robot", flags->budget_per_robot,
                   "Evaluations of F per robot in the decision per step (default 80)");
+  sub->add_option("--screen-cost", flags->screen_cost,
+                  "Evaluations charged per tabu-screen call, 0..1 (default 1: equal accounting)");
   sub->add_option("--scenario", flags->scenario, "Replay the world of a scenario file instead of generating one");
   sub->add_option("--save-scenario", flags->save_scenario, "Write the episode's world (t = 0) as a scenario file");
   sub->add_option("--trajectory", flags->trajectory, "Write every frame as CSV (t,kind,id,x,y,captured)");

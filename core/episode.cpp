@@ -21,7 +21,9 @@ Recording run_episode(World world, Optimizer& optimizer, const EpisodeOptions& o
   while (!world.finished()) {
     const StepPlan plan = planner.plan(world, optimizer, rng);
     rec.evaluations.push_back(plan.evaluations);
+    rec.screens.push_back(plan.screens);
     rec.planning_seconds.push_back(plan.seconds);
+    rec.planning_cpu_seconds.push_back(plan.cpu_seconds);
     const auto collisions = world.advance(plan.next, !options.oracle);
     rec.collisions.insert(rec.collisions.end(), collisions.begin(), collisions.end());
     planner.record(world);

@@ -4,15 +4,28 @@
 #include <limits>
 #include <stdexcept>
 
+#include "core/error.hpp"
+
 namespace swarmbench {
 
-Evaluator::Evaluator(const Objective& objective, std::size_t budget)
+Evaluator::Evaluator(const Objective& objective, std::size_t budget, double screen_cost)
     : objective_(objective),
       dimension_(objective.dimension()),
       lower_(objective.lower_bounds()),
       upper_(objective.upper_bounds()),
       budget_(budget),
+      screen_cost_(require_in_range("problem.screen_cost", screen_cost, 0.0, 1.0)),
+      has_screen_(objective.has_tabu_screen()),
       best_f_(std::numeric_limits<double>::infinity()) {}
+
+std::size_t Evaluator::remaining() const {
+  const double left = static_cast<double>(budget_) - charged();
+  if (!(left >= 1.0)) return 0;
+  auto k = static_cast<std::size_t>(std::floor(left));
+  // The floor of a rounded difference may be one too many; the budget's own test decides.
+  while (k > 0 && charge(used_ + k, screened_) > static_cast<double>(budget_)) --k;
+  return k;
+}
 
 std::size_t Evaluator::evaluate(const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::VectorXd& f) {
   if (X.rows() != dimension_) throw std::logic_error("Evaluator: candidate of wrong dimension");
@@ -38,10 +51,12 @@ std::size_t Evaluator::evaluate(const Eigen::Ref<const Eigen::MatrixXd>& X, Eige
   return count;
 }
 
-bool Evaluator::is_tabu(const Eigen::Ref<const Eigen::VectorXd>& x,
-                        std::vector<std::uint8_t>* culprits) {
+bool Evaluator::is_tabu(const Eigen::Ref<const Eigen::VectorXd>& x, std::vector<std::uint8_t>* culprits,
+                        ScreenScope scope) {
+  if (!can_screen()) throw std::logic_error("Evaluator: a screen call beyond the budget");
+  if (x.size() != dimension_) throw std::logic_error("Evaluator: candidate of wrong dimension");
   ++screened_;
-  return objective_.is_tabu(x, culprits);
+  return objective_.is_tabu(x, culprits, scope);
 }
 
 bool Evaluator::evaluate(const Eigen::VectorXd& x, double& value) {

@@ -82,7 +82,9 @@ EpisodeMetrics compute_metrics(const Recording& rec, std::span<const double> ide
     (col.kind == CollisionKind::obstacle ? m.collisions_obstacle : m.collisions_robot) += 1;
   }
   for (const auto e : rec.evaluations) m.evaluations += e;
+  for (const auto s : rec.screens) m.screens += s;
   for (const double s : rec.planning_seconds) m.planning_seconds += s;
+  for (const double s : rec.planning_cpu_seconds) m.planning_cpu_seconds += s;
   return m;
 }
 

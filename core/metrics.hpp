@@ -31,8 +31,10 @@ struct EpisodeMetrics {
   int collisions_robot = 0;
   double min_clearance_obstacle = 0.0;  // min over steps, robots, boxes of (distance - r)
   double min_clearance_robot = 0.0;     // min over steps, robot pairs of (distance - 2r)
-  std::size_t evaluations = 0;
-  double planning_seconds = 0.0;
+  std::size_t evaluations = 0;        // of F, over the episode
+  std::size_t screens = 0;            // tabu-screen calls, over the episode
+  double planning_seconds = 0.0;      // wall clock
+  double planning_cpu_seconds = 0.0;  // thread CPU time
 };
 
 // The ideal pursuer's path length per robot, in the world as it starts.

@@ -14,6 +14,9 @@
 
 namespace swarmbench {
 
+// What a tabu screen consults: the hard constraints only, or the soft ones as well.
+enum class ScreenScope { hard, hard_and_soft };
+
 class Objective {
  public:
   virtual ~Objective() = default;
@@ -23,14 +26,21 @@ class Objective {
   virtual void evaluate(const Eigen::Ref<const Eigen::MatrixXd>& X,
                         Eigen::Ref<Eigen::VectorXd> f) const = 0;
 
-  // A cheap screen that costs no evaluation: true when the objective already knows the
-  // candidate is forbidden (the step problem's tabu lists). When `culprits` is given it
-  // receives one flag per coordinate, set for the coordinates that make x tabu (for the
-  // step problem, the robots whose own move is tabu), so a caller can redraw just those.
-  // Only algorithms that use tabu lists ask; the default forbids nothing. Thread-safe
+  // The tabu screen: true when the objective already knows the candidate is forbidden
+  // (the step problem's tabu lists). When `culprits` is given it receives one flag per
+  // coordinate, set for the coordinates that make x tabu (for the step problem, the
+  // robots whose own move is tabu), so a caller can redraw just those. That per-
+  // coordinate answer is information a value of f does not give, so optimizers ask only
+  // through an Evaluator, which charges each call a fraction of an evaluation
+  // (core/evaluator.hpp). `scope` says whether soft constraints (the step problem's
+  // revisits) count as tabu or are left to f. The default forbids nothing. Thread-safe
   // like evaluate().
-  virtual bool is_tabu(const Eigen::Ref<const Eigen::VectorXd>& x,
-                       std::vector<std::uint8_t>* culprits = nullptr) const {
+  // Whether is_tabu() can forbid anything; a screen of an objective without one is never
+  // called (and never charged).
+  virtual bool has_tabu_screen() const { return false; }
+  virtual bool is_tabu(const Eigen::Ref<const Eigen::VectorXd>& x, std::vector<std::uint8_t>* culprits = nullptr,
+                       ScreenScope scope = ScreenScope::hard_and_soft) const {
+    (void)scope;
     if (culprits != nullptr) culprits->assign(static_cast<std::size_t>(x.size()), 0);
     return false;
   }

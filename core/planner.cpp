@@ -1,5 +1,7 @@
 #include "core/planner.hpp"
 
+#include <time.h>
+
 #include <chrono>
 #include <stdexcept>
 
@@ -8,22 +10,32 @@
 namespace swarmbench {
 namespace {
 
+// CPU time of the calling thread: unlike wall time, it does not grow with machine load.
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 // Solves one step problem over input.decision, writing the decided moves into `next`
 // and the chosen offsets into `delta`; adds its cost to `plan`.
 void solve(StepProblemInput input, Optimizer& optimizer, Rng& rng, std::vector<Vec2>& next,
            std::vector<double>& delta, StepPlan& plan) {
   const auto budget = static_cast<std::size_t>(input.params->budget_per_robot) * input.decision.size();
+  const double screen_cost = input.params->screen_cost;
   const std::vector<int> decision = input.decision;
   StepProblem problem(std::move(input));
-  Evaluator evaluator(problem, budget);
+  Evaluator evaluator(problem, budget, screen_cost);
   const auto d = static_cast<Eigen::Index>(decision.size());
   Eigen::MatrixXd warm(d, 2);
   warm.col(0).setZero();
   for (Eigen::Index s = 0; s < d; ++s) warm(s, 1) = delta[decision[s]];
 
+  const double cpu_start = thread_cpu_seconds();
   const auto start = std::chrono::steady_clock::now();
   optimizer.minimize(evaluator, warm, rng);
   const auto stop = std::chrono::steady_clock::now();
+  const double cpu_stop = thread_cpu_seconds();
   if (!evaluator.has_best()) throw std::logic_error("optimizer " + optimizer.name() + " evaluated no candidate");
   const Eigen::VectorXd& x = evaluator.best_x();
   const std::vector<Vec2> moves = problem.next_positions(x);
@@ -32,7 +44,9 @@ void solve(StepProblemInput input, Optimizer& optimizer, Rng& rng, std::vector<V
     delta[decision[s]] = x(s);
   }
   plan.evaluations += evaluator.used();
+  plan.screens += evaluator.screened();
   plan.seconds += std::chrono::duration<double>(stop - start).count();
+  plan.cpu_seconds += cpu_stop - cpu_start;
 }
 
 }  // namespace

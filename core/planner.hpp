@@ -6,7 +6,8 @@
 // choice (the warm start). plan() observes the world at its current time, builds the
 // local tabu lists and the step problem (one centralized problem, or one 1-D problem
 // per robot in index order), hands each to the optimizer through an Evaluator with
-// budget B = budget_per_robot x (robots in the decision), and returns every robot's
+// budget B = budget_per_robot x (robots in the decision), each screen call charged
+// screen_cost of an evaluation, and returns every robot's
 // next position. After the world advances, record() appends the positions reached to
 // the global tabu list. One Planner per episode; not thread-safe.
 #include <cstddef>
@@ -30,10 +31,13 @@ struct EpisodeOptions {
   bool oracle = false;
 };
 
+// What one step's planning decided and what it cost, as the Evaluators counted it.
 struct StepPlan {
   std::vector<Vec2> next;       // per robot (captured robots: where they are)
-  std::size_t evaluations = 0;  // spent by the optimizer this step
+  std::size_t evaluations = 0;  // evaluations of F this step
+  std::size_t screens = 0;      // tabu-screen calls this step
   double seconds = 0.0;         // wall clock inside the optimizer
+  double cpu_seconds = 0.0;     // this thread's CPU time inside the optimizer
 };
 
 class Planner {

@@ -24,8 +24,10 @@ struct Recording {
   std::vector<double> box_sides;
   std::vector<Frame> frames;                // frames[t] is the state at time t
   std::vector<Collision> collisions;
-  std::vector<std::size_t> evaluations;     // per step t -> t+1
+  std::vector<std::size_t> evaluations;     // per step t -> t+1, evaluations of F
+  std::vector<std::size_t> screens;         // per step t -> t+1, tabu-screen calls
   std::vector<double> planning_seconds;     // per step t -> t+1, wall clock
+  std::vector<double> planning_cpu_seconds; // per step t -> t+1, thread CPU time
 
   int steps() const { return static_cast<int>(frames.size()) - 1; }
 };

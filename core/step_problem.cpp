@@ -15,6 +15,7 @@ void StepProblemParams::validate() const {
   require_in_range("problem.revisit_radius_per_v", revisit_radius_per_v, 0.0, 10.0);
   require_in_range("problem.memory", memory, 0, 1000);
   require_in_range("problem.budget_per_robot", budget_per_robot, 1, 1'000'000);
+  require_in_range("problem.screen_cost", screen_cost, 0.0, 1.0);
 }
 
 StepProblem::StepProblem(StepProblemInput input) : input_(std::move(input)) {
@@ -96,8 +97,8 @@ FitnessTerms StepProblem::terms(const Eigen::Ref<const Eigen::VectorXd>& x) cons
   return t;
 }
 
-bool StepProblem::is_tabu(const Eigen::Ref<const Eigen::VectorXd>& x,
-                          std::vector<std::uint8_t>* culprits) const {
+bool StepProblem::is_tabu(const Eigen::Ref<const Eigen::VectorXd>& x, std::vector<std::uint8_t>* culprits,
+                          ScreenScope scope) const {
   const Knowledge& k = *input_.knowledge;
   const double clearance = input_.world->robot_radius + input_.params->margin;
   const double rho = input_.params->revisit_radius_per_v * input_.world->robot_speed;
@@ -114,8 +115,10 @@ bool StepProblem::is_tabu(const Eigen::Ref<const Eigen::VectorXd>& x,
       if (point_box_distance(p, region) < clearance) continue;
       tabu = tabu || segment_box_distance(p, next[s], region) < clearance;
     }
-    for (const Vec2& seen : input_.global_tabu->visited(i)) {
-      tabu = tabu || (seen != p && (next[s] - seen).norm() < rho);
+    if (scope == ScreenScope::hard_and_soft) {
+      for (const Vec2& seen : input_.global_tabu->visited(i)) {
+        tabu = tabu || (seen != p && (next[s] - seen).norm() < rho);
+      }
     }
     if (!tabu) continue;
     any = true;

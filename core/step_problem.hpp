@@ -40,6 +40,7 @@ struct StepProblemParams {
   double revisit_radius_per_v = 0.25;  // rho = revisit_radius_per_v * v
   int memory = 8;                   // L, positions in the global tabu list
   int budget_per_robot = 80;        // B = budget_per_robot * robots in the decision
+  double screen_cost = 1.0;         // evaluations charged per tabu-screen call (protocol §3)
 
   void validate() const;
 };
@@ -71,12 +72,14 @@ class StepProblem final : public Objective {
   Eigen::VectorXd upper_bounds() const override;
   void evaluate(const Eigen::Ref<const Eigen::MatrixXd>& X,
                 Eigen::Ref<Eigen::VectorXd> f) const override;
-  // The tabu screen (costs no evaluation): some robot's move violates its local list
-  // (constraint a) for a region it does not already stand in, or lands within rho of
+  // The tabu screen: some robot's move violates its local list (constraint a) for a
+  // region it does not already stand in, or (scope hard_and_soft) lands within rho of
   // one of its global-list positions other than its current one. Both exceptions are
-  // situations no heading can avoid; F still penalizes them.
-  bool is_tabu(const Eigen::Ref<const Eigen::VectorXd>& x,
-               std::vector<std::uint8_t>* culprits = nullptr) const override;
+  // situations no heading can avoid; F still penalizes them. Teammates (b) and the
+  // workspace (c) are left to F: the paper's tabu lists hold obstacles and visits.
+  bool has_tabu_screen() const override { return true; }
+  bool is_tabu(const Eigen::Ref<const Eigen::VectorXd>& x, std::vector<std::uint8_t>* culprits = nullptr,
+               ScreenScope scope = ScreenScope::hard_and_soft) const override;
 
   // Next positions of the decision's robots, in decision order.
   std::vector<Vec2> next_positions(const Eigen::Ref<const Eigen::VectorXd>& x) const;

@@ -35,8 +35,8 @@ TaskResult run_task(const ExperimentSpec& spec, std::size_t id, bool trajectorie
   out.world_seed = r.provenance->world_seed;
   out.optimizer_seed = r.optimizer_seed;
   out.metrics = std::move(r.metrics);
-  out.step_evaluations = r.recording.evaluations;
-  out.step_seconds = r.recording.planning_seconds;
+  out.step_costs = {r.recording.evaluations, r.recording.screens, r.recording.planning_cpu_seconds,
+                    r.recording.planning_seconds};
   if (trajectories) out.recording = std::move(r.recording);
   out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;

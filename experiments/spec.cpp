@@ -238,6 +238,7 @@ const std::vector<Setting>& planner_settings() {
       {"soft_penalty_per_v", "problem.soft_penalty_per_v", false, [](Condition& c, const Value& v) { c.episode.problem.soft_penalty_per_v = v.number; }},
       {"revisit_radius_per_v", "problem.revisit_radius_per_v", false, [](Condition& c, const Value& v) { c.episode.problem.revisit_radius_per_v = v.number; }},
       {"memory", "problem.memory", true, [](Condition& c, const Value& v) { c.episode.problem.memory = static_cast<int>(v.number); }},
+      {"screen_cost", "problem.screen_cost", false, [](Condition& c, const Value& v) { c.episode.problem.screen_cost = v.number; }},
   };
   return s;
 }
@@ -295,12 +296,12 @@ std::string condition_canonical(const Condition& c) {
       "problem={} robots={} obstacles={} width={} robot_radius={} speed={} horizon={} sensing_range={} "
       "box_side=[{},{}] box_speed_max_per_v={} goal_speed_max_per_v={} placement_border={} "
       "min_start_goal_distance={} min_start_spacing_per_r={} max_tries={} | mode={} budget_per_robot={} "
-      "margin={} hard_penalty={} soft_penalty_per_v={} revisit_radius_per_v={} memory={}",
+      "margin={} hard_penalty={} soft_penalty_per_v={} revisit_radius_per_v={} memory={} screen_cost={}",
       c.problem, s.robots, s.obstacles, w.width, w.robot_radius, w.robot_speed, w.horizon, w.sensing_range,
       s.box_side_min, s.box_side_max, s.box_speed_max_per_v, s.goal_speed_max_per_v, s.placement_border,
       s.min_start_goal_distance, s.min_start_spacing_per_r, s.max_tries,
       c.episode.mode == PlanningMode::centralized ? "centralized" : "decentralized", p.budget_per_robot, p.margin,
-      p.hard_penalty, p.soft_penalty_per_v, p.revisit_radius_per_v, p.memory);
+      p.hard_penalty, p.soft_penalty_per_v, p.revisit_radius_per_v, p.memory, p.screen_cost);
 }
 
 // Conditions: the product of the world's and the planner's axes, each validated.
@@ -435,7 +436,7 @@ Task ExperimentSpec::task(std::size_t id) const {
 ExperimentSpec parse_spec(const std::string& text, const std::string& source) {
   const toml::table root = parse_toml(text, "spec", source);
   const Reader in(source);
-  in.only_keys(root, {"name", "description", "runs", "master_seed", "world", "planner", "algorithms"}, "");
+  in.only_keys(root, {"name", "description", "runs", "master_seed", "table", "world", "planner", "algorithms"}, "");
   ExperimentSpec spec;
   spec.source = source;
   spec.text = text;
@@ -443,6 +444,13 @@ ExperimentSpec parse_spec(const std::string& text, const std::string& source) {
   if (!name || name->empty()) in.fail(root.source(), "name", "missing; every spec has a name");
   spec.name = *name;
   spec.description = root["description"].value_or(std::string{});
+  if (const toml::node* t = root.get("table")) {
+    const auto view = t->value<std::string>();
+    if (!view || (*view != "conditions" && *view != "pooled")) {
+      in.fail(*t, "table", "not allowed; allowed \"conditions\" (one block per condition) or \"pooled\" (over problems)");
+    }
+    spec.pooled_table = *view == "pooled";
+  }
   if (const toml::node* r = root.get("runs")) {
     const auto runs = r->value<std::int64_t>();
     if (!runs || *runs < 1 || *runs > 100000) in.fail(*r, "runs", "out of range; allowed [1, 100000], integer");

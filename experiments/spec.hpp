@@ -52,6 +52,7 @@ struct ExperimentSpec {
   std::string text;    // the spec as written
   int runs = 5;
   std::uint64_t master_seed = 1;
+  bool pooled_table = false;  // `table = "pooled"`: print means over problems (presentation only)
   std::vector<Condition> conditions;
   std::vector<AlgorithmVariant> variants;
   std::string canonical;

@@ -27,7 +27,8 @@ CREATE TABLE experiment (
 CREATE TABLE conditions (
   condition INTEGER PRIMARY KEY, label TEXT NOT NULL, problem INTEGER NOT NULL,
   robots INTEGER NOT NULL, obstacles INTEGER NOT NULL, speed REAL NOT NULL, horizon INTEGER NOT NULL,
-  width REAL NOT NULL, mode TEXT NOT NULL, budget_per_robot INTEGER NOT NULL, canonical TEXT NOT NULL);
+  width REAL NOT NULL, mode TEXT NOT NULL, budget_per_robot INTEGER NOT NULL, screen_cost REAL NOT NULL,
+  canonical TEXT NOT NULL);
 CREATE TABLE variants (
   variant INTEGER PRIMARY KEY, algorithm TEXT NOT NULL, label TEXT NOT NULL, params_json TEXT NOT NULL);
 CREATE TABLE variant_params (
@@ -43,6 +44,7 @@ CREATE TABLE runs (
   collisions_obstacle INTEGER NOT NULL, collisions_robot INTEGER NOT NULL,
   min_clearance_obstacle REAL NOT NULL, min_clearance_robot REAL NOT NULL,
   path_length REAL NOT NULL, ideal_path_length REAL NOT NULL, evaluations INTEGER NOT NULL,
+  screen_calls INTEGER NOT NULL, planning_cpu_seconds REAL NOT NULL,
   planning_seconds REAL NOT NULL, wall_seconds REAL NOT NULL, finished_utc TEXT NOT NULL,
   host TEXT NOT NULL, swarmbench_version TEXT NOT NULL, git_describe TEXT NOT NULL,
   compiler TEXT NOT NULL, build_type TEXT NOT NULL);
@@ -51,7 +53,8 @@ CREATE TABLE robots (
   ideal_path_length REAL NOT NULL, capture_step INTEGER, PRIMARY KEY (task_id, robot));
 CREATE TABLE steps (
   task_id INTEGER NOT NULL REFERENCES runs, t INTEGER NOT NULL, utd REAL NOT NULL,
-  evaluations INTEGER, planning_seconds REAL, PRIMARY KEY (task_id, t));
+  evaluations INTEGER, screen_calls INTEGER, planning_cpu_seconds REAL, planning_seconds REAL,
+  PRIMARY KEY (task_id, t));
 CREATE TABLE trajectories (
   task_id INTEGER NOT NULL REFERENCES runs, t INTEGER NOT NULL, kind TEXT NOT NULL, id INTEGER NOT NULL,
   x REAL NOT NULL, y REAL NOT NULL, captured INTEGER NOT NULL, PRIMARY KEY (task_id, t, kind, id));
@@ -114,7 +117,7 @@ void create(sql::Database& db, const ExperimentSpec& spec) {
   e.bind(9, std::string(build_info::version)).bind(10, std::string(build_info::git_describe));
   e.bind(11, std::string(build_info::compiler)).bind(12, std::string(build_info::build_type)).bind(13, host_name());
   e.run();
-  sql::Statement c(db, "INSERT INTO conditions VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+  sql::Statement c(db, "INSERT INTO conditions VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
   for (std::size_t i = 0; i < spec.conditions.size(); ++i) {
     const Condition& k = spec.conditions[i];
     c.bind(1, static_cast<std::int64_t>(i)).bind(2, k.label).bind(3, std::int64_t{k.problem});
@@ -123,7 +126,7 @@ void create(sql::Database& db, const ExperimentSpec& spec) {
     c.bind(8, k.scenario.world.width);
     c.bind(9, std::string(k.episode.mode == PlanningMode::centralized ? "centralized" : "decentralized"));
     c.bind(10, std::int64_t{k.episode.problem.budget_per_robot});
-    c.bind(11, k.canonical);
+    c.bind(11, k.episode.problem.screen_cost).bind(12, k.canonical);
     c.run();
   }
   sql::Statement v(db, "INSERT INTO variants VALUES (?, ?, ?, ?)");
@@ -205,15 +208,17 @@ void Store::save(const TaskResult& r) {
     path += m.path_length[i];
     ideal += m.ideal_path_length[i];
   }
-  sql::Statement run(db_, "INSERT INTO runs VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+  sql::Statement run(db_,
+                     "INSERT INTO runs VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
   run.bind(1, id).bind(2, m.tpd).bind(3, m.autd).bind(4, std::int64_t{m.success ? 1 : 0});
   run.bind(5, std::int64_t{m.captured}).bind(6, std::int64_t{m.robots}).bind(7, std::int64_t{m.steps});
   run.bind(8, std::int64_t{m.collisions_obstacle}).bind(9, std::int64_t{m.collisions_robot});
   run.bind(10, m.min_clearance_obstacle).bind(11, m.min_clearance_robot).bind(12, path).bind(13, ideal);
-  run.bind(14, static_cast<std::int64_t>(m.evaluations)).bind(15, m.planning_seconds).bind(16, r.wall_seconds);
-  run.bind(17, utc_now()).bind(18, host_name()).bind(19, std::string(build_info::version));
-  run.bind(20, std::string(build_info::git_describe)).bind(21, std::string(build_info::compiler));
-  run.bind(22, std::string(build_info::build_type));
+  run.bind(14, static_cast<std::int64_t>(m.evaluations)).bind(15, static_cast<std::int64_t>(m.screens));
+  run.bind(16, m.planning_cpu_seconds).bind(17, m.planning_seconds).bind(18, r.wall_seconds);
+  run.bind(19, utc_now()).bind(20, host_name()).bind(21, std::string(build_info::version));
+  run.bind(22, std::string(build_info::git_describe)).bind(23, std::string(build_info::compiler));
+  run.bind(24, std::string(build_info::build_type));
   run.run();
   sql::Statement robot(db_, "INSERT INTO robots VALUES (?, ?, ?, ?, ?)");
   for (int i = 0; i < m.robots; ++i) {
@@ -225,13 +230,15 @@ void Store::save(const TaskResult& r) {
     }
     robot.run();
   }
-  sql::Statement step(db_, "INSERT INTO steps VALUES (?, ?, ?, ?, ?)");
+  sql::Statement step(db_, "INSERT INTO steps VALUES (?, ?, ?, ?, ?, ?, ?)");
+  const StepCosts& c = r.step_costs;
   for (std::size_t t = 0; t < m.utd.size(); ++t) {
     step.bind(1, id).bind(2, static_cast<std::int64_t>(t)).bind(3, m.utd[t]);
-    if (t < r.step_evaluations.size()) {
-      step.bind(4, static_cast<std::int64_t>(r.step_evaluations[t])).bind(5, r.step_seconds[t]);
+    if (t < c.evaluations.size()) {
+      step.bind(4, static_cast<std::int64_t>(c.evaluations[t])).bind(5, static_cast<std::int64_t>(c.screens[t]));
+      step.bind(6, c.cpu_seconds[t]).bind(7, c.seconds[t]);
     } else {
-      step.bind_null(4).bind_null(5);
+      step.bind_null(4).bind_null(5).bind_null(6).bind_null(7);
     }
     step.run();
   }

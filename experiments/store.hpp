@@ -22,18 +22,25 @@
 
 namespace swarmbench {
 
+// What each planning step cost (t -> t+1), as the Evaluators counted it.
+struct StepCosts {
+  std::vector<std::size_t> evaluations;
+  std::vector<std::size_t> screens;
+  std::vector<double> cpu_seconds;  // thread CPU time
+  std::vector<double> seconds;      // wall clock
+};
+
 struct TaskResult {
   Task task;
   std::uint64_t world_seed = 0;
   std::uint64_t optimizer_seed = 0;
   EpisodeMetrics metrics;
-  std::vector<std::size_t> step_evaluations;
-  std::vector<double> step_seconds;
+  StepCosts step_costs;
   double wall_seconds = 0.0;
   std::optional<Recording> recording;  // stored only when trajectories are asked for
 };
 
-inline constexpr int results_schema_version = 1;
+inline constexpr int results_schema_version = 2;
 
 class Store {
  public:

@@ -1,5 +1,6 @@
 #include "scenarios/standard_functions.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -53,6 +54,35 @@ void StandardFunction::evaluate(const Eigen::Ref<const Eigen::MatrixXd>& X,
 std::string StandardFunction::name() const {
   const char* n = kind_ == Kind::sphere ? "sphere" : kind_ == Kind::rastrigin ? "rastrigin" : "rosenbrock";
   return fmt::format("{}-{}", n, dimension_);
+}
+
+double FencedFunction::fence_depth(double xi) {
+  const double offset = xi - std::floor(xi);  // in [0, 1); bands are (1/4, 3/4)
+  return std::min(offset - 0.25, 0.75 - offset) > 0.0 ? std::min(offset - 0.25, 0.75 - offset) : -1.0;
+}
+
+void FencedFunction::evaluate(const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::Ref<Eigen::VectorXd> f) const {
+  for (Eigen::Index j = 0; j < X.cols(); ++j) {
+    double penalty = 0.0;
+    for (Eigen::Index i = 0; i < X.rows(); ++i) {
+      const double depth = fence_depth(X(i, j));
+      if (depth > 0.0) penalty += 1.0 + depth;
+    }
+    f(j) = base_.value(X.col(j)) + 1e4 * penalty;
+  }
+}
+
+bool FencedFunction::is_tabu(const Eigen::Ref<const Eigen::VectorXd>& x, std::vector<std::uint8_t>* culprits,
+                             ScreenScope /*scope*/) const {
+  if (culprits != nullptr) culprits->assign(static_cast<std::size_t>(x.size()), 0);
+  bool any = false;
+  for (Eigen::Index i = 0; i < x.size(); ++i) {
+    if (fence_depth(x(i)) <= 0.0) continue;
+    any = true;
+    if (culprits == nullptr) return true;
+    (*culprits)[static_cast<std::size_t>(i)] = 1;
+  }
+  return any;
 }
 
 StandardFunction::Kind standard_function_kind(const std::string& name) {

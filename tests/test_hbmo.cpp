@@ -76,7 +76,8 @@ class HalfTabu final : public Objective {
       seen.push_back(X.col(j));
     }
   }
-  bool is_tabu(const Eigen::Ref<const Eigen::VectorXd>& x, std::vector<std::uint8_t>* culprits) const override {
+  bool is_tabu(const Eigen::Ref<const Eigen::VectorXd>& x, std::vector<std::uint8_t>* culprits,
+               ScreenScope /*scope*/) const override {
     if (culprits != nullptr) culprits->assign({static_cast<std::uint8_t>(x(0) > 0 ? 1 : 0), 0, 0});
     return x(0) > 0;
   }

@@ -115,7 +115,7 @@ TEST(Spec, ErrorsNameTheLineColumnAndField) {
       {std::string(minimal).replace(std::string(minimal).find("robots = 3"), 10, "robtos = 3"),
        "world.robtos: unknown key; did you mean 'robots'?"},
       {std::string(minimal).replace(std::string(minimal).find("\"random\""), 8, "\"randon\""), "did you mean 'random'"},
-      {std::string(minimal) + "params = { alpah = 1 }\n", "t.toml:8:20: algorithms[0]: random: unknown parameter 'alpah'; random has no parameters"},
+      {std::string(minimal) + "params = { alpah = 1 }\n", "t.toml:8:20: algorithms[0]: random: unknown parameter 'alpah'; did you mean"},
       {std::string(minimal).replace(std::string(minimal).find("robots = 3"), 10, "robots = 2.5"), "not an integer"},
       {std::string(minimal).replace(std::string(minimal).find("obstacles = 2"), 13, "speed = nan"),
        "world.speed: 'nan' is not a finite number"},

@@ -1,0 +1,62 @@
+#include "algorithms/es.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "algorithms/sampling.hpp"
+
+namespace swarmbench {
+
+void EsOptimizer::minimize(Evaluator& ev, const Eigen::MatrixXd& warm_start, Rng& rng) {
+  const Eigen::Index d = ev.dimension();
+  const Eigen::VectorXd width = ev.upper() - ev.lower();
+  TabuScreen screen(settings_.tabu, ev, rng);
+  Eigen::VectorXd parent(d);
+  double parent_f = 0.0;
+  Eigen::VectorXd f;
+  if (warm_start.cols() > 0 && ev.evaluate(warm_start, f) > 0) {
+    Eigen::Index best = 0;
+    f.minCoeff(&best);
+    parent = warm_start.col(best);
+    parent_f = f(best);
+  } else {
+    do {
+      uniform_in_box(rng, ev.lower(), ev.upper(), parent);
+    } while (!screen.admit(parent));
+    if (!ev.evaluate(parent, parent_f)) return;
+  }
+  const double damping = settings_.damping * (1.0 + static_cast<double>(d) / 2.0);
+  double sigma = settings_.sigma0;
+  Eigen::VectorXd child(d);
+  while (ev.remaining() > 0) {
+    for (Eigen::Index i = 0; i < d; ++i) child(i) = parent(i) + sigma * width(i) * rng.normal();
+    reflect_into_box(child, ev.lower(), ev.upper());
+    if (!screen.admit(child)) continue;
+    double child_f = 0.0;
+    if (!ev.evaluate(child, child_f)) return;
+    const bool success = child_f <= parent_f;
+    if (success) {
+      parent = child;
+      parent_f = child_f;
+    }
+    sigma = std::clamp(sigma * std::exp(((success ? 1.0 : 0.0) - 0.2) / (0.8 * damping)), 1e-12, 1.0);
+  }
+}
+
+AlgorithmInfo es_info(bool tabu) {
+  AlgorithmInfo info;
+  info.name = tabu ? "es-tabu" : "es";
+  info.description = std::string("(1+1)-ES with the 1/5th success rule") + (tabu ? ", with the tabu screen" : "");
+  info.params = {
+      {"sigma0", 0.1, 0, 1, true, false, false, "initial step size as a fraction of the box width"},
+      {"damping", 1.0, 0, 100, true, false, false, "step-size damping, a multiple of 1 + D/2"},
+  };
+  const std::vector<ParamSpec> screen = tabu_params(tabu);
+  info.params.insert(info.params.end(), screen.begin(), screen.end());
+  info.make = [](const Params& p) -> OptimizerPtr {
+    return std::make_unique<EsOptimizer>(EsSettings{p.algorithm(), p["sigma0"], p["damping"], tabu_settings(p)});
+  };
+  return info;
+}
+
+}  // namespace swarmbench

@@ -1,0 +1,80 @@
+#include "algorithms/tabu_screen.hpp"
+
+#include "algorithms/sampling.hpp"
+
+namespace swarmbench {
+
+std::vector<ParamSpec> tabu_params(bool enabled) {
+  return {
+      {"tabu", enabled ? 1.0 : 0.0, 0, 1, false, false, true,
+       "1: screen every new candidate with the tabu lists before it is evaluated (charged screen_cost)"},
+      {"tabu_redraws", 10, 0, 1000, false, false, true,
+       "redraws of the coordinates the screen blames before the candidate is kept or dropped"},
+      {"tabu_revisits", 0, 0, 1, false, false, true,
+       "1: revisits (soft) are tabu too; 0: the screen consults the hard constraints, F scores revisits"},
+      {"tabu_keep", 1, 0, 1, false, false, true,
+       "1: a candidate still tabu after the redraws is evaluated; 0: it is dropped unevaluated"},
+  };
+}
+
+TabuSettings tabu_settings(const Params& p) {
+  TabuSettings s;
+  s.enabled = p.integer("tabu") == 1;
+  s.redraws = p.integer("tabu_redraws");
+  s.scope = p.integer("tabu_revisits") == 1 ? ScreenScope::hard_and_soft : ScreenScope::hard;
+  s.keep = p.integer("tabu_keep") == 1;
+  return s;
+}
+
+TabuScreen::TabuScreen(const TabuSettings& settings, Evaluator& evaluator, Rng& rng)
+    : settings_(settings), ev_(evaluator), rng_(rng) {}
+
+bool TabuScreen::admit(Eigen::Ref<Eigen::VectorXd> x) {
+  if (!settings_.enabled || !ev_.has_screen()) return true;
+  // A screen call the budget cannot afford leaves no evaluation either (screen_cost <= 1):
+  // the candidate passes and the Evaluator cuts it.
+  for (int attempt = 0; attempt < settings_.redraws; ++attempt) {
+    if (!ev_.can_screen() || !ev_.is_tabu(x, &culprits_, settings_.scope)) return true;
+    for (Eigen::Index i = 0; i < x.size(); ++i) {
+      if (culprits_[static_cast<std::size_t>(i)] != 0) x(i) = rng_.uniform(ev_.lower()(i), ev_.upper()(i));
+    }
+  }
+  if (!ev_.can_screen() || !ev_.is_tabu(x, nullptr, settings_.scope)) return true;
+  if (settings_.keep || dropped_ >= ev_.budget()) return true;
+  ++dropped_;
+  return false;
+}
+
+Eigen::Index TabuScreen::admit_columns(Eigen::Ref<Eigen::MatrixXd> X, std::vector<Eigen::Index>& kept) {
+  kept.clear();
+  for (Eigen::Index j = 0; j < X.cols(); ++j) {
+    if (!admit(X.col(j))) continue;
+    const auto k = static_cast<Eigen::Index>(kept.size());
+    if (k != j) X.col(k) = X.col(j);
+    kept.push_back(j);
+  }
+  return static_cast<Eigen::Index>(kept.size());
+}
+
+Eigen::Index initial_population(Evaluator& ev, TabuScreen& screen, Rng& rng, const Eigen::MatrixXd& warm_start,
+                                Eigen::MatrixXd& X, Eigen::VectorXd& f) {
+  const Eigen::Index k = X.cols();
+  const Eigen::Index warm = std::min<Eigen::Index>(warm_start.cols(), k);
+  X.leftCols(warm) = warm_start.leftCols(warm);
+  Eigen::VectorXd warm_f;
+  const auto warm_done = static_cast<Eigen::Index>(ev.evaluate(X.leftCols(warm), warm_f));
+  for (Eigen::Index j = warm; j < k; ++j) {
+    do {
+      uniform_in_box(rng, ev.lower(), ev.upper(), X.col(j));
+    } while (!screen.admit(X.col(j)));
+  }
+  Eigen::VectorXd rest_f;
+  const auto rest_done =
+      warm_done < warm ? Eigen::Index{0} : static_cast<Eigen::Index>(ev.evaluate(X.rightCols(k - warm), rest_f));
+  f.resize(warm_done + rest_done);
+  f.head(warm_done) = warm_f;
+  f.tail(rest_done) = rest_f;
+  return warm_done + rest_done;
+}
+
+}  // namespace swarmbench
