@@ -3,5 +3,6 @@
 swarmbench_embed(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/paper_data.cpp FUNCTION paper_data
                  FILES ${CMAKE_CURRENT_SOURCE_DIR}/data/table1.csv)
 add_library(swarmbench_analysis episode_svg.cpp export.cpp paper_table1.cpp results_table.cpp trajectory_csv.cpp
+            tuning.cpp
             ${CMAKE_CURRENT_BINARY_DIR}/paper_data.cpp)
 target_link_libraries(swarmbench_analysis PUBLIC swarmbench_core swarmbench_experiments PRIVATE swarmbench_options)

@@ -9,6 +9,7 @@
 
 #include "analysis/export.hpp"
 #include "analysis/results_table.hpp"
+#include "analysis/tuning.hpp"
 #include "cli/commands.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
@@ -112,6 +113,22 @@ void add_experiments(CLI::App& app, int& exit_code) {
   table->callback([tf] {
     sql::Database db = open_results(tf->db);
     print_table(db, tf->pooled, std::cout);
+  });
+
+  struct TuneFlags {
+    std::string db;
+    std::size_t top = 10;
+  };
+  auto tu = std::make_shared<TuneFlags>();
+  CLI::App* tune = app.add_subcommand("tune", "Rank the settings of a tuning sweep (mean rank over conditions and "
+                                               "{ATPD, AUTD})");
+  tune->add_option("db", tu->db, "Results database of a sweep")->required();
+  tune->add_option("--top", tu->top, "How many settings to print (the defaults are always shown)")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+  tune->callback([tu] {
+    sql::Database db = open_results(tu->db);
+    print_ranking(rank_variants(db), tu->top, std::cout);
   });
 
   struct ExportFlags {

@@ -22,6 +22,7 @@ add_executable(swarmbench_tests
   test_store.cpp
   test_step_problem.cpp
   test_tabu.cpp
+  test_tabu_screen.cpp
   test_world.cpp)
 target_link_libraries(swarmbench_tests PRIVATE swarmbench_experiments swarmbench_analysis GTest::gtest_main swarmbench_options)
 gtest_discover_tests(swarmbench_tests DISCOVERY_TIMEOUT 120)

@@ -40,7 +40,7 @@ std::vector<std::string> all_names() {
 }
 
 std::vector<std::string> searching_names() {
-  return {"hbmo-tabu", "hbmo", "aco", "pso", "random"};
+  return {"hbmo-tabu", "hbmo", "aco", "aco-tabu", "pso", "pso-tabu", "es", "es-tabu", "random", "random-tabu"};
 }
 
 TEST(Algorithms, TheBudgetIsNeverExceeded) {
@@ -117,6 +117,78 @@ TEST(Algorithms, EveryAlgorithmPlansCentralizedAndDecentralized) {
   }
 }
 
+// FencedFunction(rastrigin) counting what it is asked: evaluated columns and screen calls.
+class CountingFenced final : public Objective {
+ public:
+  explicit CountingFenced(int d) : fn_(StandardFunction(StandardFunction::Kind::rastrigin, d)) {}
+  int dimension() const override { return fn_.dimension(); }
+  Eigen::VectorXd lower_bounds() const override { return fn_.lower_bounds(); }
+  Eigen::VectorXd upper_bounds() const override { return fn_.upper_bounds(); }
+  void evaluate(const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::Ref<Eigen::VectorXd> f) const override {
+    fn_.evaluate(X, f);
+    count += static_cast<std::size_t>(X.cols());
+  }
+  bool has_tabu_screen() const override { return fn_.has_tabu_screen(); }
+  bool is_tabu(const Eigen::Ref<const Eigen::VectorXd>& x, std::vector<std::uint8_t>* culprits,
+               ScreenScope scope) const override {
+    ++screens;
+    return fn_.is_tabu(x, culprits, scope);
+  }
+  mutable std::size_t count = 0;
+  mutable std::size_t screens = 0;
+
+ private:
+  FencedFunction fn_;
+};
+
+TEST(Algorithms, EvaluationsPlusChargedScreensNeverExceedTheBudget) {
+  for (const double cost : {0.0, 1.0}) {
+    for (const auto& name : all_names()) {
+      for (const std::size_t budget : {1U, 2U, 7U, 31U, 80U, 333U}) {
+        CountingFenced fn(4);
+        Evaluator ev(fn, budget, cost);
+        Rng rng(3);
+        make_optimizer(name)->minimize(ev, Eigen::MatrixXd::Constant(4, 2, 2.5), rng);
+        EXPECT_LE(static_cast<double>(fn.count) + cost * static_cast<double>(fn.screens), static_cast<double>(budget))
+            << name << " at " << budget << ", cost " << cost;
+        EXPECT_EQ(fn.count, ev.used()) << name;
+        EXPECT_EQ(fn.screens, ev.screened()) << name;
+        EXPECT_GE(ev.used(), 1U) << name;
+      }
+    }
+    // A real episode: per step, evaluations + cost * screens within 80 per active robot.
+    ScenarioParams params = paper_problem(2);
+    params.world.horizon = 12;
+    const World w = seeded_world(params, 1, 2, 1);
+    for (const auto& a : algorithms()) {
+      for (const PlanningMode mode : {PlanningMode::centralized, PlanningMode::decentralized}) {
+        EpisodeOptions options;
+        options.mode = mode;
+        options.oracle = a.oracle_episode;
+        options.problem.screen_cost = cost;
+        auto optimizer = make_optimizer(a.name);
+        Rng rng(9);
+        const Recording rec = run_episode(w, *optimizer, options, rng);
+        ASSERT_GT(rec.steps(), 0) << a.name;
+        ASSERT_EQ(rec.screens.size(), rec.evaluations.size());
+        std::size_t screens = 0;
+        for (int t = 0; t < rec.steps(); ++t) {
+          unsigned active = 0;
+          for (const auto c : rec.frames[t].captured) active += c == 0 ? 1U : 0U;
+          EXPECT_LE(static_cast<double>(rec.evaluations[t]) + cost * static_cast<double>(rec.screens[t]), 80.0 * active)
+              << a.name << " step " << t << ", cost " << cost;
+          screens += rec.screens[t];
+        }
+        if (a.name.ends_with("-tabu")) {
+          EXPECT_GT(screens, 0U) << a.name << ", cost " << cost;
+        } else {
+          EXPECT_EQ(screens, 0U) << a.name;
+        }
+      }
+    }
+  }
+}
+
 // One planning step in `world` (after `warmup` observed steps in which robots stay),
 // then the true world's verdict on the chosen moves.
 std::vector<Collision> chosen_move_collisions(World world, const std::string& algorithm, int warmup,
@@ -144,6 +216,13 @@ TEST(Algorithms, FindTheGapInAWallOfBoxes) {
   const World w = make_world({{Vec2(250, 100), Vec2(250, 400)}}, wall);
   ASSERT_FALSE(chosen_move_collisions(w, "greedy", 0).empty());  // the trap is real
   for (const auto& name : searching_names()) {
+    // The plain (1+1)-ES is the measured exception: every heading within ~0.9 rad of
+    // straight carries the same penalty, its first steps rarely jump that far, and its
+    // step size then shrinks at x = 0 (it collides on 183 of 200 seeds; es-tabu on 0).
+    if (name == "es") {
+      EXPECT_FALSE(chosen_move_collisions(w, name, 0).empty()) << "es now finds the gap: include it";
+      continue;
+    }
     EXPECT_TRUE(chosen_move_collisions(w, name, 0).empty()) << name;
   }
 }

@@ -1,8 +1,11 @@
 #include "core/evaluator.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 #include <gtest/gtest.h>
+
+#include "core/error.hpp"
 
 namespace swarmbench {
 namespace {
@@ -59,6 +62,90 @@ TEST(Evaluator, RejectsCandidatesOutsideTheBox) {
   EXPECT_THROW(e.evaluate(Eigen::MatrixXd::Constant(2, 1, std::nan("")), f), std::logic_error);
   EXPECT_THROW(e.evaluate(Eigen::MatrixXd::Zero(3, 1), f), std::logic_error);
   EXPECT_EQ(e.used(), 0U);
+}
+
+// Sphere with a screen that forbids x0 > 0 and counts its calls.
+class ScreenedSphere final : public Objective {
+ public:
+  int dimension() const override { return 2; }
+  Eigen::VectorXd lower_bounds() const override { return Eigen::VectorXd::Constant(2, -1); }
+  Eigen::VectorXd upper_bounds() const override { return Eigen::VectorXd::Constant(2, 1); }
+  void evaluate(const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::Ref<Eigen::VectorXd> f) const override {
+    f = X.colwise().squaredNorm().transpose();
+  }
+  bool has_tabu_screen() const override { return true; }
+  bool is_tabu(const Eigen::Ref<const Eigen::VectorXd>& x, std::vector<std::uint8_t>* culprits,
+               ScreenScope /*scope*/) const override {
+    ++calls;
+    if (culprits != nullptr) culprits->assign({static_cast<std::uint8_t>(x(0) > 0 ? 1 : 0), 0});
+    return x(0) > 0;
+  }
+  mutable int calls = 0;
+};
+
+TEST(Evaluator, ScreenCallsAreChargedScreenCost) {
+  ScreenedSphere s;
+  Evaluator e(s, 10, 0.5);
+  EXPECT_TRUE(e.has_screen());
+  std::vector<std::uint8_t> c;
+  EXPECT_TRUE(e.is_tabu(Eigen::Vector2d(0.5, 0), &c));
+  EXPECT_EQ(c, (std::vector<std::uint8_t>{1, 0}));
+  EXPECT_FALSE(e.is_tabu(Eigen::Vector2d(-0.5, 0)));
+  for (int k = 0; k < 2; ++k) e.is_tabu(Eigen::Vector2d::Zero());
+  EXPECT_EQ(e.screened(), 4U);
+  EXPECT_EQ(s.calls, 4);
+  EXPECT_DOUBLE_EQ(e.charged(), 2.0);
+  EXPECT_EQ(e.remaining(), 8U);
+  Eigen::VectorXd f;
+  EXPECT_EQ(e.evaluate(Eigen::MatrixXd::Zero(2, 20), f), 8U);  // the batch is cut at 8
+  EXPECT_EQ(e.used(), 8U);
+  EXPECT_FALSE(e.can_screen());
+  EXPECT_THROW(e.is_tabu(Eigen::Vector2d::Zero()), std::logic_error);
+  EXPECT_EQ(s.calls, 4);  // the refused call never reached the objective
+}
+
+TEST(Evaluator, CannotScreenOnceTheNextCallExceedsTheBudget) {
+  ScreenedSphere s;
+  Evaluator e(s, 3, 0.75);
+  Eigen::VectorXd f;
+  e.evaluate(Eigen::MatrixXd::Zero(2, 1), f);
+  e.is_tabu(Eigen::Vector2d::Zero());
+  e.is_tabu(Eigen::Vector2d::Zero());  // charged 2.5
+  EXPECT_EQ(e.remaining(), 0U);
+  EXPECT_FALSE(e.can_screen());  // 2.5 + 0.75 > 3
+  EXPECT_THROW(e.is_tabu(Eigen::Vector2d::Zero()), std::logic_error);
+  EXPECT_EQ(e.screened(), 2U);
+  EXPECT_LE(e.charged(), 3.0);
+}
+
+TEST(Evaluator, FreeScreensNeverReduceTheBudget) {
+  ScreenedSphere s;
+  Evaluator e(s, 3, 0.0);
+  for (int k = 0; k < 1000; ++k) {
+    ASSERT_TRUE(e.can_screen());
+    e.is_tabu(Eigen::Vector2d::Zero());
+  }
+  EXPECT_EQ(e.remaining(), 3U);
+  Eigen::VectorXd f;
+  EXPECT_EQ(e.evaluate(Eigen::MatrixXd::Zero(2, 5), f), 3U);
+  EXPECT_TRUE(e.can_screen());  // still free with the evaluations spent
+  EXPECT_NO_THROW(e.is_tabu(Eigen::Vector2d::Zero()));
+}
+
+TEST(Evaluator, ScreenCostOutsideZeroToOneIsRefused) {
+  ScreenedSphere s;
+  EXPECT_THROW(Evaluator(s, 10, -0.1), Error);
+  EXPECT_THROW(Evaluator(s, 10, 1.5), Error);
+  EXPECT_THROW(Evaluator(s, 10, std::nan("")), Error);
+  EXPECT_NO_THROW(Evaluator(s, 10, 1.0));
+  EXPECT_DOUBLE_EQ(Evaluator(s, 10).screen_cost(), 1.0);  // the default
+}
+
+TEST(Evaluator, AnObjectiveWithoutAScreenHasNone) {
+  Sphere s;
+  Evaluator e(s, 10, 0.5);
+  EXPECT_FALSE(e.has_screen());
+  EXPECT_FALSE(e.is_tabu(Eigen::Vector2d(0.5, 0)));  // the default screen forbids nothing
 }
 
 }  // namespace

@@ -64,47 +64,6 @@ TEST(Hbmo, TheFinalQueenIsTheBestEverEvaluated) {
   }
 }
 
-// Half the box is tabu (x0 > 0); records everything it is asked to evaluate.
-class HalfTabu final : public Objective {
- public:
-  int dimension() const override { return 3; }
-  Eigen::VectorXd lower_bounds() const override { return Eigen::VectorXd::Constant(3, -1); }
-  Eigen::VectorXd upper_bounds() const override { return Eigen::VectorXd::Constant(3, 1); }
-  void evaluate(const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::Ref<Eigen::VectorXd> f) const override {
-    for (Eigen::Index j = 0; j < X.cols(); ++j) {
-      f(j) = (X.col(j) - Eigen::Vector3d(0.5, 0.2, -0.1)).squaredNorm();  // optimum inside the tabu half
-      seen.push_back(X.col(j));
-    }
-  }
-  bool is_tabu(const Eigen::Ref<const Eigen::VectorXd>& x, std::vector<std::uint8_t>* culprits,
-               ScreenScope /*scope*/) const override {
-    if (culprits != nullptr) culprits->assign({static_cast<std::uint8_t>(x(0) > 0 ? 1 : 0), 0, 0});
-    return x(0) > 0;
-  }
-  mutable std::vector<Eigen::VectorXd> seen;
-};
-
-TEST(Hbmo, TabuCandidatesAreNeverEvaluated) {
-  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
-    HalfTabu fn;
-    auto opt = make_optimizer("hbmo-tabu");
-    Evaluator ev(fn, 500);
-    Rng rng(seed);
-    opt->minimize(ev, Eigen::MatrixXd::Constant(3, 1, -0.5), rng);
-    ASSERT_GT(fn.seen.size(), 100U);
-    EXPECT_GT(ev.screened(), fn.seen.size());
-    for (const auto& x : fn.seen) ASSERT_LE(x(0), 0.0) << "seed " << seed;
-  }
-  // Without tabu lists the same search does evaluate the tabu half: the check can fail.
-  HalfTabu fn;
-  auto opt = make_optimizer("hbmo");
-  Evaluator ev(fn, 500);
-  Rng rng(1);
-  opt->minimize(ev, Eigen::MatrixXd::Constant(3, 1, -0.5), rng);
-  EXPECT_TRUE(std::any_of(fn.seen.begin(), fn.seen.end(), [](const auto& x) { return x(0) > 0; }));
-  EXPECT_EQ(ev.screened(), 0U);
-}
-
 TEST(Hbmo, SpermathecaLargerThanTheBudgetAllowsIsRefused) {
   auto opt = make_optimizer("hbmo-tabu", {{"spermatheca", 70}});
   try {

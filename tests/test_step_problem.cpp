@@ -134,6 +134,88 @@ TEST(StepProblem, BatchEvaluationMatchesAndIsCounted) {
   EXPECT_EQ(p.evaluations(), 5U);
 }
 
+// The tabu screen, checked with and without culprits (the two must agree).
+bool tabu(const StepProblem& p, const Eigen::VectorXd& x, std::vector<std::uint8_t>& culprits,
+          ScreenScope scope = ScreenScope::hard_and_soft) {
+  const bool with = p.is_tabu(x, &culprits, scope);
+  EXPECT_EQ(with, p.is_tabu(x, nullptr, scope));
+  EXPECT_EQ(culprits.size(), static_cast<std::size_t>(x.size()));
+  return with;
+}
+
+using Flags = std::vector<std::uint8_t>;
+
+TEST(StepProblem, IsTabuBlamesTheRobotWhoseMoveCrossesItsLocalList) {
+  Step s({Vec2(100, 100), Vec2(300, 300)}, {Vec2(200, 100), Vec2(300, 200)});
+  const Box box{Vec2(110, 95), Vec2(130, 105)};  // on robot 0's straight path only
+  s.local[0].regions.push_back(box);
+  s.local[1].regions.push_back(box);  // robot 1 knows it too, but its path is far
+  const StepProblem p = s.problem({0, 1});
+  Flags c;
+  EXPECT_TRUE(tabu(p, vec({0.0, 0.0}), c));
+  EXPECT_EQ(c, (Flags{1, 0}));
+  EXPECT_TRUE(tabu(p, vec({0.0, 0.0}), c, ScreenScope::hard));  // a hard constraint
+  EXPECT_EQ(c, (Flags{1, 0}));
+  EXPECT_FALSE(tabu(p, vec({std::numbers::pi / 2, 0.0}), c));  // to (100, 116): 10 from the box
+  EXPECT_EQ(c, (Flags{0, 0}));
+  EXPECT_FALSE(tabu(p, vec({std::numbers::pi, 1.0}), c));
+  // Culprits are per decision slot, not per robot index.
+  const StepProblem swapped = s.problem({1, 0});
+  EXPECT_TRUE(tabu(swapped, vec({0.0, 0.0}), c));
+  EXPECT_EQ(c, (Flags{0, 1}));
+  EXPECT_TRUE(tabu(s.problem({0}), vec({0.0}), c));
+  EXPECT_FALSE(tabu(s.problem({1}), vec({0.0}), c));
+}
+
+TEST(StepProblem, IsTabuFlagsRevisitsOnlyWithTheSoftScope) {
+  Step s({Vec2(100, 100)}, {Vec2(200, 100)});
+  s.global.visit(0, Vec2(100, 100));      // the current position
+  s.global.visit(0, Vec2(116, 104.5));    // 4.5 from p' = (116, 100): outside rho = 4
+  const StepProblem p = s.problem({0});
+  Flags c;
+  EXPECT_FALSE(tabu(p, vec({0.0}), c));
+  s.global.visit(0, Vec2(117, 101));  // sqrt(2) from p'
+  EXPECT_TRUE(tabu(p, vec({0.0}), c));
+  EXPECT_EQ(c, (Flags{1}));
+  EXPECT_FALSE(tabu(p, vec({0.0}), c, ScreenScope::hard));
+  EXPECT_EQ(c, (Flags{0}));
+  EXPECT_FALSE(tabu(p, vec({std::numbers::pi / 2}), c));  // another landing point
+}
+
+TEST(StepProblem, IsTabuIgnoresARegionTheRobotAlreadyStandsIn) {
+  Step s({Vec2(100, 100), Vec2(300, 300)}, {Vec2(200, 100), Vec2(300, 200)});
+  s.local[0].regions.push_back(Box{Vec2(103, 95), Vec2(113, 105)});   // 3 from robot 0 (< r + margin)
+  s.local[1].regions.push_back(Box{Vec2(295, 280), Vec2(305, 290)});  // 10 from robot 1, on its path
+  const StepProblem p = s.problem({0, 1});
+  Flags c;
+  EXPECT_TRUE(tabu(p, vec({0.0, 0.0}), c));
+  EXPECT_EQ(c, (Flags{0, 1}));
+  EXPECT_FALSE(tabu(p, vec({0.0, std::numbers::pi}), c));
+  EXPECT_EQ(p.terms(vec({0.0, 0.0})).hard_count, 2);  // F still penalizes both
+  // Any other region on robot 0's path still counts.
+  s.local[0].regions.push_back(Box{Vec2(108, 112), Vec2(116, 122)});
+  EXPECT_FALSE(tabu(s.problem({0}), vec({0.0}), c));  // not on the straight path
+  EXPECT_TRUE(tabu(s.problem({0}), vec({std::numbers::pi / 3}), c));  // towards the new box
+}
+
+TEST(StepProblem, IsTabuNeverBlamesTheCurrentPosition) {
+  // The goal is 2 away: the move is short and lands within rho of where the robot is.
+  Step s({Vec2(100, 100)}, {Vec2(102, 100)});
+  s.global.visit(0, Vec2(100, 100));
+  Flags c;
+  EXPECT_FALSE(tabu(s.problem({0}), vec({0.0}), c));
+  s.global.visit(0, Vec2(103, 100));  // an earlier visit 1 from p': that one is tabu
+  EXPECT_TRUE(tabu(s.problem({0}), vec({0.0}), c));
+
+  // rho = 160: every landing point is within rho of the current position, the only entry.
+  Step far({Vec2(100, 100)}, {Vec2(200, 100)});
+  far.params.revisit_radius_per_v = 10.0;
+  far.global.visit(0, Vec2(100, 100));
+  const StepProblem p = far.problem({0});
+  for (const double d : {-3.0, -1.0, 0.0, 0.5, 2.0, 3.1}) EXPECT_FALSE(tabu(p, vec({d}), c)) << d;
+  EXPECT_EQ(p.terms(vec({0.0})).soft_hits, 1);  // F still counts it
+}
+
 TEST(StepProblemParams, ValidationNamesTheField) {
   StepProblemParams bad;
   bad.budget_per_robot = 0;

@@ -1,0 +1,31 @@
+#pragma once
+// Ranking the settings of a tuning sweep, from a results database alone.
+//
+// For every condition and metric (ATPD, AUTD), the variants are ranked by their mean
+// over runs (1 = lowest; ties share the mean rank). A variant's score is its mean rank
+// over all (condition, metric) pairs, so each problem counts equally whatever its
+// scale. The same rule ranks every algorithm's sweep (BENCHMARKS.md, "Tuning parity").
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "experiments/sqlite.hpp"
+
+namespace swarmbench {
+
+struct TunedVariant {
+  std::string label;
+  std::string algorithm;
+  std::string params_json;
+  bool is_default = false;  // every parameter at the registry's current default
+  double score = 0.0;       // mean rank
+  double atpd = 0.0;        // mean over conditions of the mean over runs
+  double autd = 0.0;
+  int runs = 0;
+};
+
+// Best first. Throws Error when some variant has no stored run.
+std::vector<TunedVariant> rank_variants(sql::Database& db);
+void print_ranking(const std::vector<TunedVariant>& ranking, std::size_t top, std::ostream& out);
+
+}  // namespace swarmbench
