@@ -4,9 +4,12 @@
 
 #include <fcntl.h>
 
+#include <algorithm>
 #include <chrono>
 #include <random>
+#include <sstream>
 #include <thread>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -175,7 +178,8 @@ TEST_F(CliExperiments, ExportHasOneRowPerRunAndEveryColumnNamed) {
         "horizon", "mode", "budget_per_robot", "algorithm", "variant_label", "param_particles", "param_chi", "param_c1",
         "world_seed", "optimizer_seed", "tpd", "autd", "success", "captured", "steps", "collisions_obstacle",
         "collisions_robot", "min_clearance_obstacle", "min_clearance_robot", "path_length", "ideal_path_length",
-        "evaluations", "planning_seconds", "wall_seconds", "host", "git_describe", "compiler"}) {
+        "evaluations", "screen_calls", "planning_cpu_seconds", "planning_seconds", "wall_seconds", "host",
+        "git_describe", "compiler", "screen_cost"}) {
     EXPECT_NE(("," + header + ",").find("," + std::string(column) + ","), std::string::npos) << column;
   }
   const Result json = run("export " + db + " --format json --output " + path("runs.json").string());
@@ -186,6 +190,62 @@ TEST_F(CliExperiments, ExportHasOneRowPerRunAndEveryColumnNamed) {
   EXPECT_EQ(objects, static_cast<std::size_t>(tasks));
   const Result steps = run("export " + db + " --table steps");
   EXPECT_EQ(std::count(steps.out.begin(), steps.out.end(), '\n'), 1 + tasks * 61);  // t = 0..H
+}
+
+// Per-run costs: evaluations, screen calls and CPU time in the export, within the metered
+// budget at both screen costs; the pooled table and the tuning ranking show them.
+TEST_F(CliExperiments, CostsAreStoredExportedAndShown) {
+  std::ofstream(path("costs.toml")) << R"(name = "costs"
+runs = 2
+master_seed = 3
+[world]
+robots = 4
+obstacles = 8
+horizon = 30
+[planner]
+screen_cost = [0, 1]
+[[algorithms]]
+name = "pso-tabu"
+params = { particles = [8, 16] }
+[[algorithms]]
+name = "random"
+)";
+  const std::string db = path("costs.db").string();
+  ASSERT_EQ(run("run " + path("costs.toml").string() + " --db " + db + " --quiet").code, 0);
+  const Result csv = run("export " + db);
+  ASSERT_EQ(csv.code, 0) << csv.err;
+  std::vector<std::vector<std::string>> rows;
+  std::stringstream lines(csv.out);
+  for (std::string line; std::getline(lines, line);) {
+    std::vector<std::string> cells;
+    std::stringstream cs(line);
+    for (std::string c; std::getline(cs, c, ',');) cells.push_back(c);
+    rows.push_back(cells);
+  }
+  ASSERT_EQ(rows.size(), 1U + 12U);  // 2 costs x 3 variants x 2 runs
+  auto column = [&](const std::string& name) {
+    const auto at = std::find(rows[0].begin(), rows[0].end(), name);
+    EXPECT_NE(at, rows[0].end()) << name;
+    return static_cast<std::size_t>(at - rows[0].begin());
+  };
+  const std::size_t algorithm = column("algorithm"), cost = column("screen_cost"), screens = column("screen_calls"),
+                    evaluations = column("evaluations"), steps = column("steps"), cpu = column("planning_cpu_seconds");
+  for (std::size_t r = 1; r < rows.size(); ++r) {
+    const auto& row = rows[r];
+    const double s = std::stod(row[screens]);
+    EXPECT_EQ(s > 0, row[algorithm] == "pso-tabu") << csv.out;
+    EXPECT_LE(std::stod(row[evaluations]) + std::stod(row[cost]) * s, 80.0 * 4 * std::stod(row[steps]));
+    EXPECT_GT(std::stod(row[cpu]), 0.0);
+  }
+  const Result pooled = run("table " + db + " --pooled");
+  ASSERT_EQ(pooled.code, 0) << pooled.err;
+  for (const char* text : {"screen_cost=0", "screen_cost=1", "screens", "cpu ms", "pso-tabu particles=16"}) {
+    EXPECT_NE(pooled.out.find(text), std::string::npos) << text << " in\n" << pooled.out;
+  }
+  const Result tune = run("tune " + db + " --top 2");
+  ASSERT_EQ(tune.code, 0) << tune.err;
+  EXPECT_NE(tune.out.find("   1 "), std::string::npos) << tune.out;
+  EXPECT_NE(tune.out.find("random *"), std::string::npos) << tune.out;  // the defaults are always shown
 }
 
 TEST_F(CliExperiments, BadSpecsAreRefusedWithTheirLine) {
