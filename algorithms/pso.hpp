@@ -29,7 +29,7 @@ struct PsoSettings {
   double c1 = 1.49618;
   double c2 = 1.49618;
   int neighbours = 2;
-  double vmax = 0.5;
+  double vmax = 0.05;
   bool synchronous = true;
   TabuSettings tabu;  // the tabu operator on every moved particle (off for "pso")
 };

@@ -85,10 +85,15 @@ int main(int argc, char** argv) {
       bool gating;
     };
     // pagmo's pso moves and evaluates one particle at a time: the gating comparison uses
-    // the same schedule; our batch-synchronous default is shown beside it.
-    const std::vector<Pairing> pairings{{"pso", {{"synchronous", 0}}, "pso/async", "pso", true},
-                                        {"pso", {}, "pso/sync", "pso", false},
-                                        {"aco", {}, "aco", "gaco", true}};
+    // the same schedule; our batch-synchronous default is shown beside it. Our settings
+    // are pinned to pagmo's (vmax 0.5) and to the ACO_R textbook ones (archive 30, q 0.1),
+    // so defaults tuned for the robot problem do not change this comparison.
+    const ParamValues pso_like{{"vmax", 0.5}};
+    ParamValues pso_async = pso_like;
+    pso_async["synchronous"] = 0;
+    const std::vector<Pairing> pairings{{"pso", pso_async, "pso/async", "pso", true},
+                                        {"pso", pso_like, "pso/sync", "pso", false},
+                                        {"aco", {{"archive", 30}, {"q", 0.1}}, "aco", "gaco", true}};
     for (const auto& [ours, params, label, theirs, gating] : pairings) {
       std::vector<double> mine;
       std::vector<double> reference;

@@ -1,11 +1,17 @@
-// Acceptance of the optimizers on standard functions: at 1000 evaluations per dimension,
-// the median best over 21 seeds reaches a stated target, and beats random search at
-// the same budget by at least a factor of 2 (where random's median is above 1e-9).
-// Targets are the medians measured by bench/optimizer_targets (BENCHMARKS.md) with a
-// margin of about 1.5x on the rugged functions and many orders of magnitude on the
-// sphere; the seeds are fixed, so the test cannot flake, and the margin keeps it
-// honest across compilers.
+// Acceptance of the optimizers on standard functions, plain and fenced (a hard
+// constraint with a tabu screen, FencedFunction): at 1000 evaluations per dimension,
+// each screen call charged one evaluation (the default, equal accounting), the median
+// best over 21 seeds reaches a stated target; on the plain functions hbmo, aco and pso
+// also beat random search at the same budget by at least a factor of 2 (where random's
+// median is above 1e-9). Targets are the medians measured by bench/optimizer_targets
+// (BENCHMARKS.md) times 1.5, rounded up to two digits, and at least 1e-6; the seeds are
+// fixed, so the test cannot flake, and the margin keeps it honest across compilers.
+// On a plain function a -tabu searcher is its plain self (no screen to ask), so only
+// the fenced functions list both; there hbmo-tabu and hbmo have targets of their own.
 #include <algorithm>
+#include <map>
+#include <memory>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -19,18 +25,18 @@ namespace {
 
 using Kind = StandardFunction::Kind;
 
-double median_best(const std::string& algorithm, const StandardFunction& fn, std::size_t budget) {
+double median_best(const std::string& algorithm, const Objective& fn, std::size_t budget) {
   std::vector<double> best;
   for (int s = 0; s < 21; ++s) {
     OptimizerPtr opt = make_optimizer(algorithm);
-    Evaluator ev(fn, budget);
+    Evaluator ev(fn, budget, 1.0);
     Rng rng(1000 + static_cast<std::uint64_t>(s));
     Eigen::MatrixXd warm(fn.dimension(), 1);
     for (Eigen::Index i = 0; i < fn.dimension(); ++i) {
       warm(i, 0) = rng.uniform(fn.lower_bounds()(i), fn.upper_bounds()(i));
     }
     opt->minimize(ev, warm, rng);
-    EXPECT_LE(ev.used(), budget);
+    EXPECT_LE(ev.charged(), static_cast<double>(budget));
     best.push_back(ev.best_f());
   }
   std::nth_element(best.begin(), best.begin() + 10, best.end());
@@ -40,51 +46,64 @@ double median_best(const std::string& algorithm, const StandardFunction& fn, std
 struct Target {
   Kind kind;
   int dimension;
-  double hbmo;  // hbmo and hbmo-tabu (identical without a tabu screen)
-  double aco;
-  double pso;
+  bool fenced;
+  std::map<std::string, double> targets;  // algorithm -> target median
 };
 
-// Measured medians (BENCHMARKS.md), for reference:
-//   sphere-2/10/30: all <= 1e-9; rastrigin-2: <= 2e-5
-//   rastrigin-10: hbmo 25.9, aco 8.96, pso 5.97;  rastrigin-30: 86.6, 43.8, 57.7
-//   rosenbrock-2: 0.018, 3e-5, 7e-4;  rosenbrock-10: 7.71, 4.68, 5.25;  rosenbrock-30: 71.0, 24.1, 25.9
+// Measured medians: BENCHMARKS.md, "Optimizers on standard functions".
 const std::vector<Target> targets{
-    {Kind::sphere, 2, 1e-6, 1e-6, 1e-6},
-    {Kind::sphere, 10, 1e-6, 1e-6, 1e-6},
-    {Kind::sphere, 30, 1e-6, 1e-6, 1e-6},
-    {Kind::rastrigin, 2, 1e-2, 1e-2, 1e-2},
-    {Kind::rastrigin, 10, 40, 14, 10},
-    {Kind::rastrigin, 30, 130, 66, 87},
-    {Kind::rosenbrock, 2, 0.05, 1e-3, 5e-3},
-    {Kind::rosenbrock, 10, 12, 8, 8},
-    {Kind::rosenbrock, 30, 110, 40, 40},
+    {Kind::sphere, 2, false, {{"hbmo", 1e-06}, {"aco", 1e-06}, {"pso", 1e-06}, {"es", 1e-06}}},
+    {Kind::sphere, 10, false, {{"hbmo", 1e-06}, {"aco", 1e-06}, {"pso", 1e-06}, {"es", 1e-06}}},
+    {Kind::sphere, 30, false, {{"hbmo", 1e-06}, {"aco", 1e-06}, {"pso", 1e-06}, {"es", 1e-06}}},
+    {Kind::rastrigin, 2, false, {{"hbmo", 1e-06}, {"aco", 1e-06}, {"pso", 1e-06}, {"es", 6.0}}},
+    {Kind::rastrigin, 10, false, {{"hbmo", 30.0}, {"aco", 7.5}, {"pso", 15.0}, {"es", 89.0}}},
+    {Kind::rastrigin, 30, false, {{"hbmo", 140.0}, {"aco", 55.0}, {"pso", 51.0}, {"es", 280.0}}},
+    {Kind::rosenbrock, 2, false, {{"hbmo", 0.017}, {"aco", 0.00092}, {"pso", 0.00019}, {"es", 3.1}}},
+    {Kind::rosenbrock, 10, false, {{"hbmo", 9.5}, {"aco", 12.0}, {"pso", 6.0}, {"es", 3.2}}},
+    {Kind::rosenbrock, 30, false, {{"hbmo", 120.0}, {"aco", 98.0}, {"pso", 1.5}, {"es", 30.0}}},
+    {Kind::sphere, 2, true, {{"hbmo-tabu", 1e-06}, {"hbmo", 1e-06}, {"aco", 1e-06}, {"aco-tabu", 1e-06}, {"pso", 1e-06}, {"pso-tabu", 0.013}, {"es", 4.7}, {"es-tabu", 1e-06}}},
+    {Kind::sphere, 10, true, {{"hbmo-tabu", 1e-06}, {"hbmo", 46.0}, {"aco", 57.0}, {"aco-tabu", 8.1}, {"pso", 6.2}, {"pso-tabu", 27.0}, {"es", 130.0}, {"es-tabu", 1e-06}}},
+    {Kind::sphere, 30, true, {{"hbmo-tabu", 1e-06}, {"hbmo", 270.0}, {"aco", 52000.0}, {"aco-tabu", 140.0}, {"pso", 110.0}, {"pso-tabu", 180.0}, {"es", 370.0}, {"es-tabu", 1e-06}}},
+    {Kind::rastrigin, 2, true, {{"hbmo-tabu", 1.5}, {"hbmo", 1e-06}, {"aco", 1e-06}, {"aco-tabu", 1e-06}, {"pso", 1e-06}, {"pso-tabu", 2.0}, {"es", 20.0}, {"es-tabu", 3.0}}},
+    {Kind::rastrigin, 10, true, {{"hbmo-tabu", 14.0}, {"hbmo", 83.0}, {"aco", 120.0}, {"aco-tabu", 51.0}, {"pso", 30.0}, {"pso-tabu", 69.0}, {"es", 150.0}, {"es-tabu", 36.0}}},
+    {Kind::rastrigin, 30, true, {{"hbmo-tabu", 84.0}, {"hbmo", 300.0}, {"aco", 53000.0}, {"aco-tabu", 280.0}, {"pso", 140.0}, {"pso-tabu", 330.0}, {"es", 390.0}, {"es-tabu", 170.0}}},
+    {Kind::rosenbrock, 2, true, {{"hbmo-tabu", 0.0078}, {"hbmo", 0.85}, {"aco", 0.85}, {"aco-tabu", 0.03}, {"pso", 0.00057}, {"pso-tabu", 1.5}, {"es", 20.0}, {"es-tabu", 4.9}}},
+    {Kind::rosenbrock, 10, true, {{"hbmo-tabu", 140.0}, {"hbmo", 9500.0}, {"aco", 970.0}, {"aco-tabu", 4800.0}, {"pso", 1500.0}, {"pso-tabu", 23000.0}, {"es", 24000.0}, {"es-tabu", 130.0}}},
+    {Kind::rosenbrock, 30, true, {{"hbmo-tabu", 510.0}, {"hbmo", 140000.0}, {"aco", 45000.0}, {"aco-tabu", 380000.0}, {"pso", 38000.0}, {"pso-tabu", 810000.0}, {"es", 170000.0}, {"es-tabu", 390.0}}},
 };
 
-void PrintTo(const Target& t, std::ostream* os) {
-  *os << StandardFunction(t.kind, t.dimension).name();
+std::string name_of(const Target& t) {
+  const StandardFunction base(t.kind, t.dimension);
+  return t.fenced ? FencedFunction(base).name() : base.name();
 }
+
+void PrintTo(const Target& t, std::ostream* os) { *os << name_of(t); }
 
 class OptimizerQuality : public ::testing::TestWithParam<Target> {};
 
 TEST_P(OptimizerQuality, ReachesTargetAndBeatsRandom) {
   const Target& t = GetParam();
-  const StandardFunction fn(t.kind, t.dimension);
+  const StandardFunction base(t.kind, t.dimension);
+  std::unique_ptr<Objective> fn;
+  if (t.fenced) {
+    fn = std::make_unique<FencedFunction>(base);
+  } else {
+    fn = std::make_unique<StandardFunction>(base);
+  }
   const auto budget = static_cast<std::size_t>(1000 * t.dimension);
-  const double random = median_best("random", fn, budget);
-  for (const auto& [name, target] : {std::pair{"hbmo-tabu", t.hbmo}, std::pair{"hbmo", t.hbmo},
-                                     std::pair{"aco", t.aco}, std::pair{"pso", t.pso}}) {
-    const double m = median_best(name, fn, budget);
-    EXPECT_LE(m, target) << name << " on " << fn.name();
-    if (random > 1e-9) {
-      EXPECT_LE(m, 0.5 * random) << name << " vs random on " << fn.name();
+  const double random = t.fenced ? 0.0 : median_best("random", *fn, budget);
+  for (const auto& [name, target] : t.targets) {
+    const double m = median_best(name, *fn, budget);
+    EXPECT_LE(m, target) << name << " on " << name_of(t);
+    if (!t.fenced && name != "es" && random > 1e-9) {
+      EXPECT_LE(m, 0.5 * random) << name << " vs random on " << name_of(t);
     }
   }
 }
 
 INSTANTIATE_TEST_SUITE_P(StandardFunctions, OptimizerQuality, ::testing::ValuesIn(targets),
                          [](const auto& param_info) {
-                           std::string n = StandardFunction(param_info.param.kind, param_info.param.dimension).name();
+                           std::string n = name_of(param_info.param);
                            std::replace(n.begin(), n.end(), '-', '_');
                            return n;
                          });
