@@ -94,29 +94,6 @@ TEST(Algorithms, PopulationsLargerThanTheBudgetAreRefused) {
   }
 }
 
-TEST(Algorithms, EveryAlgorithmPlansCentralizedAndDecentralized) {
-  ScenarioParams params = paper_problem(2);
-  params.world.horizon = 12;
-  const World w = seeded_world(params, 1, 2, 1);
-  for (const auto& a : algorithms()) {
-    for (const PlanningMode mode : {PlanningMode::centralized, PlanningMode::decentralized}) {
-      EpisodeOptions options;
-      options.mode = mode;
-      options.oracle = a.oracle_episode;
-      auto optimizer = make_optimizer(a.name);
-      Rng rng(9);
-      const Recording rec = run_episode(w, *optimizer, options, rng);
-      ASSERT_GT(rec.steps(), 0) << a.name;
-      for (int t = 0; t < rec.steps(); ++t) {
-        unsigned active = 0;
-        for (const auto c : rec.frames[t].captured) active += c == 0 ? 1U : 0U;
-        EXPECT_LE(rec.evaluations[t], 80U * active) << a.name << " step " << t;
-        EXPECT_GE(rec.evaluations[t], mode == PlanningMode::centralized ? 1U : active) << a.name;
-      }
-    }
-  }
-}
-
 // FencedFunction(rastrigin) counting what it is asked: evaluated columns and screen calls.
 class CountingFenced final : public Objective {
  public:
@@ -141,7 +118,7 @@ class CountingFenced final : public Objective {
   FencedFunction fn_;
 };
 
-TEST(Algorithms, EvaluationsPlusChargedScreensNeverExceedTheBudget) {
+TEST(Algorithms, EvaluationsPlusChargedScreensNeverExceedTheBudgetOnEveryStep) {
   for (const double cost : {0.0, 1.0}) {
     for (const auto& name : all_names()) {
       for (const std::size_t budget : {1U, 2U, 7U, 31U, 80U, 333U}) {
@@ -156,7 +133,9 @@ TEST(Algorithms, EvaluationsPlusChargedScreensNeverExceedTheBudget) {
         EXPECT_GE(ev.used(), 1U) << name;
       }
     }
-    // A real episode: per step, evaluations + cost * screens within 80 per active robot.
+    // Every algorithm plans real episodes, centralized and decentralized: per step at
+    // least one evaluation (one per robot when decentralized), and evaluations + cost *
+    // screens within 80 per active robot.
     ScenarioParams params = paper_problem(2);
     params.world.horizon = 12;
     const World w = seeded_world(params, 1, 2, 1);
@@ -177,6 +156,7 @@ TEST(Algorithms, EvaluationsPlusChargedScreensNeverExceedTheBudget) {
           for (const auto c : rec.frames[t].captured) active += c == 0 ? 1U : 0U;
           EXPECT_LE(static_cast<double>(rec.evaluations[t]) + cost * static_cast<double>(rec.screens[t]), 80.0 * active)
               << a.name << " step " << t << ", cost " << cost;
+          EXPECT_GE(rec.evaluations[t], mode == PlanningMode::centralized ? 1U : active) << a.name;
           screens += rec.screens[t];
         }
         if (a.name.ends_with("-tabu")) {

@@ -15,7 +15,7 @@ TEST_F(Cli, HelpExplainsEveryFlag) {
   EXPECT_EQ(sim.code, 0);
   for (const char* flag : {"--problem", "--run", "--algorithm", "--seed", "--mode", "--trajectory",
                            "--svg", "--scenario", "--save-scenario", "--robots", "--obstacles",
-                           "--speed", "--horizon", "--budget-per-robot"}) {
+                           "--speed", "--horizon", "--budget-per-robot", "--screen-cost"}) {
     EXPECT_NE(sim.out.find(flag), std::string::npos) << flag;
   }
 }
@@ -27,6 +27,17 @@ TEST_F(Cli, SimulatePrintsItsMetrics) {
                            "TPD", "AUTD", "collisions", "evaluations"}) {
     EXPECT_NE(r.out.find(what), std::string::npos) << what << "\n" << r.out;
   }
+}
+
+TEST_F(Cli, SimulatePrintsWhatThePlanningCost) {
+  const Result r = run("simulate --problem 7 --run 2 --algorithm hbmo-tabu --screen-cost 0.5");
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* what : {"screen calls", "each charged 0.5 of an evaluation", "thread CPU", "wall clock"}) {
+    EXPECT_NE(r.out.find(what), std::string::npos) << what << "\n" << r.out;
+  }
+  const Result free = run("simulate --problem 7 --run 2 --algorithm aco");
+  ASSERT_EQ(free.code, 0) << free.err;
+  EXPECT_NE(free.out.find("screen calls 0 "), std::string::npos) << free.out;
 }
 
 TEST_F(Cli, SameSeedSameTrajectoryBytes) {
@@ -59,6 +70,8 @@ TEST_F(Cli, WritesAReadableSvg) {
 }
 
 TEST_F(Cli, BadNumbersAreRefused) {
+  expect_refused("simulate --screen-cost 1.5", "--screen-cost");
+  expect_refused("simulate --screen-cost -0.1", "--screen-cost");
   expect_refused("simulate --speed -1", "world.robot_speed");
   expect_refused("simulate --speed nan", "world.robot_speed");
   expect_refused("simulate --speed inf", "world.robot_speed");

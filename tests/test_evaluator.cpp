@@ -10,7 +10,8 @@
 namespace swarmbench {
 namespace {
 
-class Sphere final : public Objective {
+// The 2-D sphere; counts evaluated columns.
+class Sphere : public Objective {
  public:
   int dimension() const override { return 2; }
   Eigen::VectorXd lower_bounds() const override { return Eigen::VectorXd::Constant(2, -1); }
@@ -20,6 +21,19 @@ class Sphere final : public Objective {
     calls += X.cols();
   }
   mutable Eigen::Index calls = 0;
+};
+
+// The sphere with a screen that forbids x0 > 0; counts screen calls.
+class ScreenedSphere final : public Sphere {
+ public:
+  bool has_tabu_screen() const override { return true; }
+  bool is_tabu(const Eigen::Ref<const Eigen::VectorXd>& x, std::vector<std::uint8_t>* culprits,
+               ScreenScope /*scope*/) const override {
+    ++screens;
+    if (culprits != nullptr) culprits->assign({static_cast<std::uint8_t>(x(0) > 0 ? 1 : 0), 0});
+    return x(0) > 0;
+  }
+  mutable int screens = 0;
 };
 
 TEST(Evaluator, CutsBatchesAtTheBudget) {
@@ -64,25 +78,6 @@ TEST(Evaluator, RejectsCandidatesOutsideTheBox) {
   EXPECT_EQ(e.used(), 0U);
 }
 
-// Sphere with a screen that forbids x0 > 0 and counts its calls.
-class ScreenedSphere final : public Objective {
- public:
-  int dimension() const override { return 2; }
-  Eigen::VectorXd lower_bounds() const override { return Eigen::VectorXd::Constant(2, -1); }
-  Eigen::VectorXd upper_bounds() const override { return Eigen::VectorXd::Constant(2, 1); }
-  void evaluate(const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::Ref<Eigen::VectorXd> f) const override {
-    f = X.colwise().squaredNorm().transpose();
-  }
-  bool has_tabu_screen() const override { return true; }
-  bool is_tabu(const Eigen::Ref<const Eigen::VectorXd>& x, std::vector<std::uint8_t>* culprits,
-               ScreenScope /*scope*/) const override {
-    ++calls;
-    if (culprits != nullptr) culprits->assign({static_cast<std::uint8_t>(x(0) > 0 ? 1 : 0), 0});
-    return x(0) > 0;
-  }
-  mutable int calls = 0;
-};
-
 TEST(Evaluator, ScreenCallsAreChargedScreenCost) {
   ScreenedSphere s;
   Evaluator e(s, 10, 0.5);
@@ -93,7 +88,7 @@ TEST(Evaluator, ScreenCallsAreChargedScreenCost) {
   EXPECT_FALSE(e.is_tabu(Eigen::Vector2d(-0.5, 0)));
   for (int k = 0; k < 2; ++k) e.is_tabu(Eigen::Vector2d::Zero());
   EXPECT_EQ(e.screened(), 4U);
-  EXPECT_EQ(s.calls, 4);
+  EXPECT_EQ(s.screens, 4);
   EXPECT_DOUBLE_EQ(e.charged(), 2.0);
   EXPECT_EQ(e.remaining(), 8U);
   Eigen::VectorXd f;
@@ -101,7 +96,7 @@ TEST(Evaluator, ScreenCallsAreChargedScreenCost) {
   EXPECT_EQ(e.used(), 8U);
   EXPECT_FALSE(e.can_screen());
   EXPECT_THROW(e.is_tabu(Eigen::Vector2d::Zero()), std::logic_error);
-  EXPECT_EQ(s.calls, 4);  // the refused call never reached the objective
+  EXPECT_EQ(s.screens, 4);  // the refused call never reached the objective
 }
 
 TEST(Evaluator, CannotScreenOnceTheNextCallExceedsTheBudget) {
