@@ -67,6 +67,44 @@ TEST(Algorithms, SearchingAlgorithmsSpendTheirBudget) {
   }
 }
 
+// Rastrigin where every candidate is tabu (all coordinates blamed).
+class AllTabu final : public Objective {
+ public:
+  int dimension() const override { return fn_.dimension(); }
+  Eigen::VectorXd lower_bounds() const override { return fn_.lower_bounds(); }
+  Eigen::VectorXd upper_bounds() const override { return fn_.upper_bounds(); }
+  void evaluate(const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::Ref<Eigen::VectorXd> f) const override {
+    fn_.evaluate(X, f);
+  }
+  bool has_tabu_screen() const override { return true; }
+  bool is_tabu(const Eigen::Ref<const Eigen::VectorXd>& x, std::vector<std::uint8_t>* culprits,
+               ScreenScope /*scope*/) const override {
+    if (culprits != nullptr) culprits->assign(static_cast<std::size_t>(x.size()), 1);
+    return true;
+  }
+
+ private:
+  StandardFunction fn_{StandardFunction::Kind::rastrigin, 4};
+};
+
+// No rule ends a search early, even when the screen forbids everything and still-tabu
+// candidates are dropped: the whole budget is spent, and the search ends.
+TEST(Algorithms, SearchingAlgorithmsSpendTheirBudgetWhenEverythingIsTabu) {
+  for (const double cost : {0.0, 0.25, 1.0}) {
+    for (const auto& name : searching_names()) {
+      for (const double keep : {0.0, 1.0}) {
+        AllTabu fn;
+        Evaluator ev(fn, 500, cost);
+        Rng rng(3);
+        make_optimizer(name, {{"tabu_keep", keep}})->minimize(ev, Eigen::MatrixXd::Constant(4, 2, 2.5), rng);
+        EXPECT_EQ(ev.remaining(), 0U) << name << ", cost " << cost << ", keep " << keep;
+        EXPECT_LE(ev.charged(), 500.0) << name;
+        EXPECT_GE(ev.used(), 1U) << name;
+      }
+    }
+  }
+}
+
 std::pair<Eigen::VectorXd, double> best_found(const std::string& name, std::uint64_t seed) {
   Counting fn(6);
   Evaluator ev(fn, 400);
