@@ -10,5 +10,7 @@ void add_listings(CLI::App& app);  // `algorithms`, `problems`, `specs`
 // `run`, `reproduce`, `table`, `export`; a callback may set a non-zero exit code
 // (130 after Ctrl-C) without it being an error.
 void add_experiments(CLI::App& app, int& exit_code);
+// `replay DB TASK` / `replay DB --all`: fails (Error) when a value differs.
+void add_replay(CLI::App& app, int& exit_code);
 
 }  // namespace swarmbench::cli

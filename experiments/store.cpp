@@ -68,6 +68,17 @@ std::string utc_now() {
                      tm.tm_hour, tm.tm_min, tm.tm_sec);
 }
 
+// Sum of L_i and of P_ideal_i over robots, in robot order.
+std::pair<double, double> path_totals(const EpisodeMetrics& m) {
+  double path = 0.0;
+  double ideal = 0.0;
+  for (int i = 0; i < m.robots; ++i) {
+    path += m.path_length[i];
+    ideal += m.ideal_path_length[i];
+  }
+  return {path, ideal};
+}
+
 std::string hex(std::uint64_t v) { return fmt::format("{:016x}", v); }
 
 std::string params_json(const ParamValues& params) {
@@ -157,6 +168,25 @@ void create(sql::Database& db, const ExperimentSpec& spec) {
 
 }  // namespace
 
+std::vector<std::pair<std::string, double>> reproducible_run_values(const TaskResult& r) {
+  const EpisodeMetrics& m = r.metrics;
+  const auto [path, ideal] = path_totals(m);
+  return {{"tpd", m.tpd},
+          {"autd", m.autd},
+          {"success", m.success ? 1.0 : 0.0},
+          {"captured", m.captured},
+          {"robots", m.robots},
+          {"steps", m.steps},
+          {"collisions_obstacle", m.collisions_obstacle},
+          {"collisions_robot", m.collisions_robot},
+          {"min_clearance_obstacle", m.min_clearance_obstacle},
+          {"min_clearance_robot", m.min_clearance_robot},
+          {"path_length", path},
+          {"ideal_path_length", ideal},
+          {"evaluations", static_cast<double>(m.evaluations)},
+          {"screen_calls", static_cast<double>(m.screens)}};
+}
+
 std::string host_name() {
   char name[256] = {};
   if (gethostname(name, sizeof(name) - 1) != 0) return "unknown";
@@ -202,12 +232,7 @@ void Store::save(const TaskResult& r) {
   const EpisodeMetrics& m = r.metrics;
   const auto id = static_cast<std::int64_t>(r.task.id);
   sql::Transaction tx(db_);
-  double path = 0.0;
-  double ideal = 0.0;
-  for (int i = 0; i < m.robots; ++i) {
-    path += m.path_length[i];
-    ideal += m.ideal_path_length[i];
-  }
+  const auto [path, ideal] = path_totals(m);
   sql::Statement run(db_,
                      "INSERT INTO runs VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
   run.bind(1, id).bind(2, m.tpd).bind(3, m.autd).bind(4, std::int64_t{m.success ? 1 : 0});

@@ -13,6 +13,7 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/metrics.hpp"
@@ -41,6 +42,10 @@ struct TaskResult {
 };
 
 inline constexpr int results_schema_version = 2;
+
+// The reproducible values of a run's row in `runs`, by column, in schema order: what
+// replay compares (wall and CPU times are measurements and left out).
+std::vector<std::pair<std::string, double>> reproducible_run_values(const TaskResult& result);
 
 class Store {
  public:

@@ -17,6 +17,7 @@ add_executable(swarmbench_tests
   test_perception.cpp
   test_random.cpp
   test_registry.cpp
+  test_replay.cpp
   test_scenario_file.cpp
   test_spec.cpp
   test_store.cpp
@@ -40,6 +41,12 @@ target_link_libraries(swarmbench_cli_tests PRIVATE swarmbench_experiments GTest:
 target_compile_definitions(swarmbench_cli_tests PRIVATE SWARMBENCH_BIN="$<TARGET_FILE:swarmbench>")
 add_dependencies(swarmbench_cli_tests swarmbench)
 gtest_discover_tests(swarmbench_cli_tests DISCOVERY_TIMEOUT 120)
+# Replaying shipped specs through the command line. Label "long": release presets only.
+add_executable(swarmbench_replay_tests test_replay_shipped.cpp)
+target_link_libraries(swarmbench_replay_tests PRIVATE swarmbench_experiments GTest::gtest_main swarmbench_options)
+target_compile_definitions(swarmbench_replay_tests PRIVATE SWARMBENCH_BIN="$<TARGET_FILE:swarmbench>")
+add_dependencies(swarmbench_replay_tests swarmbench)
+gtest_discover_tests(swarmbench_replay_tests DISCOVERY_TIMEOUT 120 PROPERTIES LABELS long)
 # GCC 12 reports a false -Wrestrict inside std::string at -O3 (GCC bug 105651).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   set_source_files_properties(test_cli_experiments.cpp PROPERTIES COMPILE_OPTIONS -Wno-restrict)

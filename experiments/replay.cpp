@@ -1,0 +1,111 @@
+#include "experiments/replay.hpp"
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+#include "experiments/runner.hpp"
+#include "experiments/spec.hpp"
+
+namespace swarmbench {
+namespace {
+
+constexpr double null_value = std::numeric_limits<double>::quiet_NaN();
+
+bool same_bits(double a, double b) {
+  if (std::isnan(a) || std::isnan(b)) return std::isnan(a) && std::isnan(b);
+  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+}
+
+double column_value(const sql::Statement& q, int c) { return q.is_null(c) ? null_value : q.real(c); }
+
+ExperimentSpec stored_spec(sql::Database& db) {
+  sql::Statement q(db, "SELECT spec_text, spec_hash, name FROM experiment WHERE id = 1");
+  if (!q.step()) throw Error(fmt::format("replay: {} holds no experiment", db.path()));
+  const ExperimentSpec spec = parse_spec(q.text(0), fmt::format("{} (its stored spec)", db.path()));
+  if (spec.hash != q.text(1)) {
+    throw Error(fmt::format("replay: {} was made by spec '{}' with hash {}; this build expands it to hash {} (code or "
+                            "defaults changed since), so its runs are not this build's to reproduce",
+                            db.path(), q.text(2), q.text(1), spec.hash));
+  }
+  return spec;
+}
+
+}  // namespace
+
+std::size_t ReplayReport::differing() const {
+  std::size_t n = 0;
+  for (const auto& v : values) n += v.equal ? 0 : 1;
+  return n;
+}
+
+ReplayReport replay_task(sql::Database& db, std::size_t task_id) {
+  const ExperimentSpec spec = stored_spec(db);
+  if (task_id >= spec.task_count()) {
+    throw Error(fmt::format("replay: task {} is out of range; allowed [0, {}]", task_id, spec.task_count() - 1));
+  }
+  const auto id = static_cast<std::int64_t>(task_id);
+  ReplayReport rep;
+  rep.task_id = task_id;
+  const Task task = spec.task(task_id);
+  rep.label = fmt::format("{}, {}, run {}", spec.conditions[static_cast<std::size_t>(task.condition)].label,
+                          spec.variants[static_cast<std::size_t>(task.variant)].label, task.run);
+  const std::vector<std::pair<std::string, double>> expected_runs = reproducible_run_values(TaskResult{});
+  std::string columns;
+  for (const auto& [name, value] : expected_runs) columns += (columns.empty() ? "" : ", ") + name;
+  sql::Statement run(db, "SELECT " + columns + " FROM runs WHERE task_id = ?");
+  run.bind(1, id);
+  if (!run.step()) {
+    throw Error(fmt::format("replay: task {} has no stored run in {}; run its spec again to finish it", task_id,
+                            db.path()));
+  }
+  rep.result = run_task(spec, task_id, /*trajectories=*/true);
+  auto add = [&rep](std::string name, double stored, double replayed) {
+    rep.values.push_back({std::move(name), stored, replayed, same_bits(stored, replayed)});
+  };
+  const auto replayed_runs = reproducible_run_values(rep.result);
+  for (int c = 0; c < static_cast<int>(replayed_runs.size()); ++c) {
+    add("runs." + replayed_runs[static_cast<std::size_t>(c)].first, column_value(run, c),
+        replayed_runs[static_cast<std::size_t>(c)].second);
+  }
+
+  const EpisodeMetrics& m = rep.result.metrics;
+  sql::Statement robots(db,
+                        "SELECT robot, path_length, ideal_path_length, capture_step FROM robots WHERE task_id = ? "
+                        "ORDER BY robot");
+  robots.bind(1, id);
+  int stored_robots = 0;
+  while (robots.step()) {
+    const auto i = static_cast<std::size_t>(robots.integer(0));
+    ++stored_robots;
+    const bool have = i < m.path_length.size();
+    const std::string at = fmt::format("robots[{}].", i);
+    add(at + "path_length", column_value(robots, 1), have ? m.path_length[i] : null_value);
+    add(at + "ideal_path_length", column_value(robots, 2), have ? m.ideal_path_length[i] : null_value);
+    add(at + "capture_step", robots.is_null(3) ? -1.0 : robots.real(3), have ? m.capture_step[i] : null_value);
+  }
+  add("robots.count", stored_robots, static_cast<double>(m.path_length.size()));
+
+  const StepCosts& costs = rep.result.step_costs;
+  sql::Statement steps(db, "SELECT t, utd, evaluations, screen_calls FROM steps WHERE task_id = ? ORDER BY t");
+  steps.bind(1, id);
+  int stored_steps = 0;
+  while (steps.step()) {
+    const auto t = static_cast<std::size_t>(steps.integer(0));
+    ++stored_steps;
+    const std::string at = fmt::format("steps[{}].", t);
+    add(at + "utd", column_value(steps, 1), t < m.utd.size() ? m.utd[t] : null_value);
+    const bool planned = t < costs.evaluations.size();
+    add(at + "evaluations", column_value(steps, 2),
+        planned ? static_cast<double>(costs.evaluations[t]) : null_value);
+    add(at + "screen_calls", column_value(steps, 3), planned ? static_cast<double>(costs.screens[t]) : null_value);
+  }
+  add("steps.count", stored_steps, static_cast<double>(m.utd.size()));
+  return rep;
+}
+
+}  // namespace swarmbench

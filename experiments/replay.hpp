@@ -1,0 +1,36 @@
+#pragma once
+// Replaying a stored run: the task is run again from the database's own spec and every
+// reproducible value it stored (the run's metrics and costs, each robot's, each step's)
+// is compared with the new one bit for bit. Any task of any spec can be replayed,
+// explicit worlds included, because a task is a pure function of (spec, task id).
+// Wall and CPU times are not compared: they are measurements, not results.
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "experiments/sqlite.hpp"
+#include "experiments/store.hpp"
+
+namespace swarmbench {
+
+struct ReplayedValue {
+  std::string name;  // "runs.tpd", "robots[3].path_length", "steps[17].utd"
+  double stored = 0.0;
+  double replayed = 0.0;
+  bool equal = false;  // bitwise (both NULL counts as equal; NULL is stored as NaN here)
+};
+
+struct ReplayReport {
+  std::size_t task_id = 0;
+  std::string label;  // condition, variant and run
+  TaskResult result;  // the replayed run, with its recording
+  std::vector<ReplayedValue> values;
+  std::size_t differing() const;
+};
+
+// Throws Error when the task is out of range or has no stored run, or when this build
+// expands the stored spec to another canonical form (another hash: code or defaults
+// changed since the run, so its values are not this build's to reproduce).
+ReplayReport replay_task(sql::Database& db, std::size_t task_id);
+
+}  // namespace swarmbench
