@@ -248,7 +248,7 @@ AlgorithmInfo hbmo_info(bool tabu) {
   info.description = tabu ? "Honey Bee Mating Optimization with the paper's tabu lists (the hybrid)"
                           : "Honey Bee Mating Optimization without the tabu screen (ablation)";
   info.params = hbmo_params(tabu);
-  info.make = [tabu](const Params& p) -> OptimizerPtr {
+  info.make = [](const Params& p) -> OptimizerPtr {
     require_order(p, "speed_min", "speed_max");
     require_order(p, "energy_min", "energy_max");
     if (p["energy_threshold"] >= p["energy_min"]) {
