@@ -122,7 +122,7 @@ void write_episode_svg(const Recording& rec, const EpisodeMetrics& m, const std:
   }
   for (const Collision& c : rec.collisions) {
     const Frame& at = rec.frames[static_cast<std::size_t>(c.step)];
-    if (c.kind == CollisionKind::obstacle) {
+    if (c.is_box()) {
       plot.box(at.boxes[c.other], rec.box_sides[c.other],
                R"(fill="none" stroke="#e00000" stroke-width="0.8" stroke-opacity="0.6")");
     }

@@ -53,7 +53,14 @@ std::string query_for(sql::Database& db, const std::string& table) {
            "steps.screen_calls AS screen_calls, steps.planning_cpu_seconds AS planning_cpu_seconds, "
            "steps.planning_seconds AS planning_seconds FROM steps " + joins + " ORDER BY task_id, t";
   }
-  if (table != "runs") throw Error(fmt::format("--table: '{}' is not allowed; allowed runs, steps", table));
+  if (table == "robots") {
+    return "SELECT " + keys + ", robots.robot AS robot, robots.path_length AS path_length, "
+           "robots.ideal_path_length AS ideal_path_length, robots.capture_step AS capture_step, "
+           "robots.collisions_box_blocked AS collisions_box_blocked, robots.collisions_box_swept AS "
+           "collisions_box_swept, robots.collisions_robot AS collisions_robot, robots.collisions_wall AS "
+           "collisions_wall FROM robots " + joins + " ORDER BY task_id, robot";
+  }
+  if (table != "runs") throw Error(fmt::format("--table: '{}' is not allowed; allowed runs, steps, robots", table));
   std::string params;
   sql::Statement names(db, "SELECT DISTINCT name FROM variant_params ORDER BY name");
   while (names.step()) {
@@ -64,6 +71,7 @@ std::string query_for(sql::Database& db, const std::string& table) {
   return "SELECT " + keys + params +
          ", tasks.world_seed AS world_seed, tasks.optimizer_seed AS optimizer_seed, runs.tpd, runs.autd, runs.success, "
          "runs.captured, runs.robots, runs.steps, runs.collisions_obstacle, runs.collisions_robot, "
+         "runs.collisions_box_blocked, runs.collisions_box_swept, runs.collisions_wall, "
          "runs.min_clearance_obstacle, runs.min_clearance_robot, runs.path_length, runs.ideal_path_length, "
          "runs.evaluations, runs.screen_calls, runs.planning_cpu_seconds, runs.planning_seconds, runs.wall_seconds, runs.finished_utc, runs.host, "
          "runs.swarmbench_version, runs.git_describe, runs.compiler, runs.build_type FROM runs " + joins +

@@ -34,7 +34,7 @@ ResultsTable load_results_table(sql::Database& db) {
   t.cells.assign(t.rows.size(), std::vector<Cell>(t.variants.size()));
   sql::Statement q(db,
                    "SELECT tasks.condition, tasks.variant, count(*), avg(runs.tpd), avg(runs.autd), avg(runs.success), "
-                   "avg(runs.collisions_obstacle + runs.collisions_robot), total(runs.steps), total(runs.evaluations), "
+                   "avg(runs.collisions_obstacle + runs.collisions_robot + runs.collisions_wall), total(runs.steps), total(runs.evaluations), "
                    "total(runs.screen_calls), total(runs.planning_cpu_seconds) FROM runs JOIN tasks USING (task_id) "
                    "GROUP BY tasks.condition, tasks.variant");
   while (q.step()) {

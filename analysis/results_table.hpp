@@ -14,7 +14,7 @@ struct Cell {
   double atpd = 0.0;  // mean TPD over runs
   double autd = 0.0;  // mean AUTD over runs
   double success = 0.0;     // share of runs with every goal captured
-  double collisions = 0.0;  // mean robot-obstacle + robot-robot collisions
+  double collisions = 0.0;  // mean collisions of every kind (box, robot, wall) per run
   // Sums over runs, for costs per planning step (pooling adds them).
   double steps = 0.0;
   double evaluations = 0.0;

@@ -141,8 +141,9 @@ void add_experiments(CLI::App& app, int& exit_code) {
   CLI::App* exp = app.add_subcommand("export", "Export a results database as CSV or JSON");
   exp->add_option("db", ex->db, "Results database")->required();
   exp->add_option("--format", ex->format, "Output format")->check(CLI::IsMember({"csv", "json"}))->capture_default_str();
-  exp->add_option("--table", ex->table, "runs: one row per run; steps: one row per run and step")
-      ->check(CLI::IsMember({"runs", "steps"}))
+  exp->add_option("--table", ex->table,
+                  "runs: one row per run; steps: one row per run and step; robots: one row per run and robot")
+      ->check(CLI::IsMember({"runs", "steps", "robots"}))
       ->capture_default_str();
   exp->add_option("--output", ex->output, "Write to a file (atomically) instead of stdout");
   exp->callback([ex] {

@@ -104,13 +104,14 @@ void print_metrics(const SimulateRequest& rq, const SimulateResult& r) {
     fmt::print("  captured     {}/{}, capture step median {} (first {}, last {})\n", m.captured,
                m.robots, steps[steps.size() / 2], steps.front(), steps.back());
   }
-  fmt::print("  TPD          {:.3f}   sum_i |L_i - P_ideal_i|  (L = {:.1f}, P_ideal = {:.1f})\n",
+  fmt::print("  TPD          {}   sum_i |L_i - P_ideal_i|  (L = {:.1f}, P_ideal = {:.1f})\n",
              m.tpd, std::accumulate(m.path_length.begin(), m.path_length.end(), 0.0),
              std::accumulate(m.ideal_path_length.begin(), m.ideal_path_length.end(), 0.0));
-  fmt::print("  AUTD         {:.3f}   mean UTD(t) over t = 1..H\n", m.autd);
-  fmt::print("  collisions   {} robot-obstacle, {} robot-robot\n", m.collisions_obstacle,
-             m.collisions_robot);
-  fmt::print("  clearance    {:.3f} to obstacles, {:.3f} between robots (min over the episode)\n",
+  fmt::print("  AUTD         {}   mean UTD(t) over t = 1..H\n", m.autd);
+  fmt::print("  collisions   {}: {} blocked by a box, {} swept by a box, {} robot-robot, {} wall\n",
+             m.collisions.total(), m.collisions.box_blocked, m.collisions.box_swept, m.collisions.robot,
+             m.collisions.wall);
+  fmt::print("  clearance    {} to obstacles, {} between robots (min over the episode)\n",
              m.min_clearance_obstacle, m.min_clearance_robot);
   const double per = std::max(1, m.steps);
   fmt::print("  evaluations  {} ({:.1f} per step)\n", m.evaluations, static_cast<double>(m.evaluations) / per);

@@ -69,6 +69,16 @@ double segment_disc_distance(const Vec2& a, const Vec2& b, const Disc& disc) {
   return std::max(0.0, point_segment_distance(disc.center, a, b) - disc.radius);
 }
 
+double closest_approach(const Vec2& a0, const Vec2& a1, const Vec2& b0, const Vec2& b1) {
+  return point_segment_distance(Vec2::Zero(), a0 - b0, a1 - b1);
+}
+
+double swept_box_distance(const Vec2& p0, const Vec2& p1, const Box& before, const Box& after) {
+  // In the box's frame the box stands at `before` and the point moves from p0 to
+  // p1 - (after - before).
+  return segment_box_distance(p0, p1 - (after.lo - before.lo), before);
+}
+
 double bearing(const Vec2& from, const Vec2& to) {
   const Vec2 d = to - from;
   if (d.x() == 0.0 && d.y() == 0.0) return 0.0;

@@ -37,6 +37,14 @@ double segment_box_distance(const Vec2& a, const Vec2& b, const Box& box);
 // Distance from segment a-b to the solid disc; 0 when they meet.
 double segment_disc_distance(const Vec2& a, const Vec2& b, const Disc& disc);
 
+// Swept tests, exact for straight-line motion over one step (s in [0, 1]):
+// the closest approach of two points moving a0 -> a1 and b0 -> b1 at once,
+// min_s ||(a0 + s (a1 - a0)) - (b0 + s (b1 - b0))||;
+double closest_approach(const Vec2& a0, const Vec2& a1, const Vec2& b0, const Vec2& b1);
+// the distance between a point moving p0 -> p1 and a box translating from `before` to
+// `after` (the same box moved), measured along the point's path relative to the box.
+double swept_box_distance(const Vec2& p0, const Vec2& p1, const Box& before, const Box& after);
+
 // Heading of the vector from `from` to `to`, in (-pi, pi]; 0 for equal points.
 double bearing(const Vec2& from, const Vec2& to);
 // p + speed * (cos heading, sin heading): the paper's eq. (3) with dt = 1.

@@ -56,15 +56,19 @@ EpisodeMetrics compute_metrics(const Recording& rec, std::span<const double> ide
         m.path_length[i] += (f.robots[i] - rec.frames[t - 1].robots[i]).norm();
         if (f.captured[i] != 0) m.capture_step[i] = static_cast<int>(t);
       }
-      if (f.captured[i] != 0) continue;
-      if (t <= static_cast<std::size_t>(c.horizon)) m.utd[t] += (f.goals[i] - f.robots[i]).norm();
+      // A robot's landing frame still counts for its clearance (the world checks
+      // contacts there too); after it, the docked robot takes no part.
+      const bool landing = t > 0 && was_active && f.captured[i] != 0;
+      if (f.captured[i] != 0 && !landing) continue;
+      if (!landing && t <= static_cast<std::size_t>(c.horizon)) m.utd[t] += (f.goals[i] - f.robots[i]).norm();
       for (std::size_t b = 0; b < f.boxes.size(); ++b) {
         const Box box = Box::square(f.boxes[b], rec.box_sides[b]);
         m.min_clearance_obstacle =
             std::min(m.min_clearance_obstacle, signed_point_box_distance(f.robots[i], box) - r);
       }
       for (int j = i + 1; j < n; ++j) {
-        if (f.captured[j] != 0) continue;
+        const bool j_landing = t > 0 && rec.frames[t - 1].captured[j] == 0 && f.captured[j] != 0;
+        if (f.captured[j] != 0 && !j_landing) continue;
         m.min_clearance_robot =
             std::min(m.min_clearance_robot, (f.robots[i] - f.robots[j]).norm() - 2.0 * r);
       }
@@ -78,9 +82,14 @@ EpisodeMetrics compute_metrics(const Recording& rec, std::span<const double> ide
   double sum = 0.0;
   for (int t = 1; t <= c.horizon; ++t) sum += m.utd[t];
   m.autd = sum / c.horizon;
+  m.robot_collisions.assign(static_cast<std::size_t>(n), CollisionCounts{});
   for (const Collision& col : rec.collisions) {
-    (col.kind == CollisionKind::obstacle ? m.collisions_obstacle : m.collisions_robot) += 1;
+    m.collisions.add(col.kind);
+    m.robot_collisions.at(static_cast<std::size_t>(col.robot)).add(col.kind);
+    if (col.kind == CollisionKind::robot) m.robot_collisions.at(static_cast<std::size_t>(col.other)).add(col.kind);
   }
+  m.collisions_obstacle = m.collisions.box_blocked + m.collisions.box_swept;
+  m.collisions_robot = m.collisions.robot;
   for (const auto e : rec.evaluations) m.evaluations += e;
   for (const auto s : rec.screens) m.screens += s;
   for (const double s : rec.planning_seconds) m.planning_seconds += s;

@@ -16,6 +16,23 @@
 
 namespace swarmbench {
 
+// Collisions by kind (World::advance states the rules); total() is their sum.
+struct CollisionCounts {
+  int box_blocked = 0;
+  int box_swept = 0;
+  int robot = 0;
+  int wall = 0;
+  void add(CollisionKind kind) {
+    switch (kind) {
+      case CollisionKind::box_blocked: ++box_blocked; break;
+      case CollisionKind::box_swept: ++box_swept; break;
+      case CollisionKind::robot: ++robot; break;
+      case CollisionKind::wall: ++wall; break;
+    }
+  }
+  int total() const { return box_blocked + box_swept + robot + wall; }
+};
+
 struct EpisodeMetrics {
   int robots = 0;
   int steps = 0;  // T, the step at which the episode ended
@@ -27,10 +44,15 @@ struct EpisodeMetrics {
   double tpd = 0.0;
   std::vector<double> utd;  // index t = 0..H
   double autd = 0.0;
-  int collisions_obstacle = 0;
-  int collisions_robot = 0;
-  double min_clearance_obstacle = 0.0;  // min over steps, robots, boxes of (distance - r)
-  double min_clearance_robot = 0.0;     // min over steps, robot pairs of (distance - 2r)
+  CollisionCounts collisions;  // by kind
+  int collisions_obstacle = 0;  // box_blocked + box_swept
+  int collisions_robot = 0;     // robot-robot pairs
+  // Per robot, by kind; a robot-robot collision counts for both robots of the pair.
+  std::vector<CollisionCounts> robot_collisions;
+  // Min over steps (a robot's capture frame included), robots, boxes of (distance - r),
+  // and over robot pairs of (distance - 2r).
+  double min_clearance_obstacle = 0.0;
+  double min_clearance_robot = 0.0;
   std::size_t evaluations = 0;        // of F, over the episode
   std::size_t screens = 0;            // tabu-screen calls, over the episode
   double planning_seconds = 0.0;      // wall clock

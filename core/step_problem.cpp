@@ -76,12 +76,13 @@ FitnessTerms StepProblem::terms(const Eigen::Ref<const Eigen::VectorXd>& x) cons
       const double d = segment_box_distance(p, q, region);
       if (d < clearance) violate(clearance - d);
     }
+    // Teammates by the world's swept test: the closest approach of the two paths.
     for (std::size_t s2 = s + 1; s2 < next.size(); ++s2) {
-      const double d = (q - next[s2]).norm();
+      const double d = closest_approach(p, q, k.robots[input_.decision[s2]], next[s2]);
       if (d < spacing) violate(spacing - d);
     }
     for (const int j : others_) {
-      const double d = (q - input_.fixed_next[j]).norm();
+      const double d = closest_approach(p, q, k.robots[j], input_.fixed_next[j]);
       if (d < spacing) violate(spacing - d);
     }
     const double outside = (Vec2::Constant(r) - q).cwiseMax(q - Vec2::Constant(w.width - r))

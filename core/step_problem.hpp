@@ -9,8 +9,9 @@
 // Objective (eq. 4): D(x) = sum_i [v_i + ||p'_i - g_i||].
 // Hard constraints, each violation adding 1 + its depth:
 //   (a) local tabu: the segment p_i -> p'_i within r + margin of a region of robot i's
-//       local list; (b) teammates: ||p'_i - q_j|| < 2r + margin for another active
-//       robot j, q_j its decided p'_j or, outside the decision, its fixed position;
+//       local list; (b) teammates: the paths p_i -> p'_i and p_j -> q_j come closer
+//       than 2r + margin (the world's swept test) for another active robot j, q_j its
+//       decided p'_j or, outside the decision, its fixed next position;
 //   (c) workspace: p'_i outside [r, W - r]^2 (depth: the distance outside).
 // Soft constraint: p'_i within rho of one of robot i's global-tabu positions, mu each.
 // F(x) = D(x) + Lambda * (hard count + hard depth) + mu * soft hits.

@@ -86,6 +86,20 @@ int World::active_count() const {
 
 bool World::finished() const { return active_count() == 0 || state_.t >= config_.horizon; }
 
+const char* collision_kind_name(CollisionKind kind) {
+  switch (kind) {
+    case CollisionKind::box_blocked:
+      return "box_blocked";
+    case CollisionKind::box_swept:
+      return "box_swept";
+    case CollisionKind::robot:
+      return "robot";
+    case CollisionKind::wall:
+      return "wall";
+  }
+  return "?";
+}
+
 std::vector<Collision> World::advance(std::span<const Vec2> proposed, bool blocking) {
   const int n = robot_count();
   if (static_cast<int>(proposed.size()) != n) {
@@ -94,40 +108,53 @@ std::vector<Collision> World::advance(std::span<const Vec2> proposed, bool block
   const double w = config_.width;
   const double r = config_.robot_radius;
   const int next_t = state_.t + 1;
+  const auto m = static_cast<int>(state_.boxes.size());
+  std::vector<Box> before(static_cast<std::size_t>(m));
+  for (int b = 0; b < m; ++b) before[b] = state_.boxes[b].shape();
   for (auto& box : state_.boxes) advance_box(box, w);
   for (int i = 0; i < n; ++i) {
     if (state_.captured[i] == 0) advance_goal(state_.goals[i], w);
   }
+  std::vector<Box> after(static_cast<std::size_t>(m));
+  for (int b = 0; b < m; ++b) after[b] = state_.boxes[b].shape();
 
   std::vector<Collision> collisions;
-  std::vector<std::uint8_t> hit_obstacle(n, 0);
+  std::vector<std::uint8_t> box_hit(n, 0);
   std::vector<Vec2> next = state_.robots;
   for (int i = 0; i < n; ++i) {
     if (state_.captured[i] != 0) continue;
     const Vec2& from = state_.robots[i];
-    for (int b = 0; b < static_cast<int>(state_.boxes.size()); ++b) {
-      const Box shape = state_.boxes[b].shape();
-      if (point_box_distance(from, shape) < r) continue;  // already inside: may leave
-      if (segment_box_distance(from, proposed[i], shape) < r) {
-        collisions.push_back({next_t, i, b, CollisionKind::obstacle, blocking});
-        hit_obstacle[i] = 1;
+    const Vec2& to = proposed[i];
+    if (to == from) continue;  // standing still is no move to block; step 4 sees a box reach it
+    bool stopped = false;
+    for (int b = 0; b < m; ++b) {
+      if (point_box_distance(from, before[b]) < r) continue;  // in contact at t: may leave
+      if (swept_box_distance(from, to, before[b], after[b]) < r) {
+        collisions.push_back({next_t, i, b, CollisionKind::box_blocked, blocking});
+        box_hit[i] = 1;
+        stopped = true;
         break;
       }
     }
-    if (hit_obstacle[i] == 0 || !blocking) next[i] = proposed[i];
+    if (!stopped && ((to.array() < r).any() || (to.array() > w - r).any())) {
+      collisions.push_back({next_t, i, -1, CollisionKind::wall, blocking});
+      stopped = true;
+    }
+    if (!stopped || !blocking) next[i] = to;
   }
 
-  // Undo moves that bring robots within 2r, until none is left; counts each pair once.
+  // Undo both moves of a conflicting pair, until none is left; counts each pair once.
   std::vector<std::uint8_t> pair_counted(static_cast<std::size_t>(n) * n, 0);
   for (bool changed = true; changed;) {
     changed = false;
     for (int i = 0; i < n; ++i) {
       if (state_.captured[i] != 0) continue;
       for (int j = i + 1; j < n; ++j) {
-        if (state_.captured[j] != 0 || (next[i] - next[j]).norm() >= 2.0 * r) continue;
+        if (state_.captured[j] != 0) continue;
         const bool i_moved = next[i] != state_.robots[i];
         const bool j_moved = next[j] != state_.robots[j];
         if (!i_moved && !j_moved) continue;
+        if (closest_approach(state_.robots[i], next[i], state_.robots[j], next[j]) >= 2.0 * r) continue;
         auto& counted = pair_counted[static_cast<std::size_t>(i) * n + j];
         if (counted == 0) {
           collisions.push_back({next_t, i, j, CollisionKind::robot, blocking});
@@ -143,10 +170,12 @@ std::vector<Collision> World::advance(std::span<const Vec2> proposed, bool block
   }
 
   for (int i = 0; i < n; ++i) {
-    if (state_.captured[i] != 0 || hit_obstacle[i] != 0) continue;
-    for (int b = 0; b < static_cast<int>(state_.boxes.size()); ++b) {
-      if (point_box_distance(next[i], state_.boxes[b].shape()) < r) {
-        collisions.push_back({next_t, i, b, CollisionKind::obstacle, false});
+    if (state_.captured[i] != 0 || box_hit[i] != 0) continue;
+    for (int b = 0; b < m; ++b) {
+      const bool reached = point_box_distance(state_.robots[i], before[b]) >= r &&
+                           swept_box_distance(state_.robots[i], next[i], before[b], after[b]) < r;
+      if (reached || point_box_distance(next[i], after[b]) < r) {
+        collisions.push_back({next_t, i, b, CollisionKind::box_swept, false});
         break;
       }
     }

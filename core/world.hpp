@@ -2,21 +2,27 @@
 // The kinematic world of protocol §1: robots (discs), moving square boxes and moving
 // point goals in the square [0, W]^2, stepped in discrete time (dt = 1).
 //
-// Order of one step t -> t+1 (World::advance):
+// Order of one step t -> t+1 (World::advance); every test is swept, exact for
+// straight-line motion within the step (a box that bounces off a wall mid-step is taken
+// along the chord between its positions at t and t+1):
 //   1. boxes and uncaptured goals move at constant velocity, reflecting off the walls;
-//   2. each active robot's proposed move is checked against the TRUE geometry at t+1:
-//      a move whose segment comes closer than r to a box is blocked (the robot stays and
-//      an obstacle collision is counted) unless the robot already lies within r of that
-//      box, so a robot inside a box may always leave it;
-//   3. moves that bring two robots closer than 2r are undone (for every mover of the
-//      pair, until no such pair is left) and one robot-robot collision per pair is
-//      counted;
-//   4. a robot that ends the step within r of a box (a box swept over it) counts an
-//      obstacle collision, at most one per robot per step;
+//   2. each active robot's proposed move is checked against the TRUE boxes: a move
+//      whose path, relative to a moving box, comes closer than r to it is blocked (the
+//      robot stays; one box_blocked collision), unless the robot was already within r of
+//      that box at t, so a robot in contact may always leave; a move not blocked by a box
+//      that ends outside [r, W - r]^2 is blocked by the wall (one wall collision);
+//   3. two robots whose paths, relative to each other, come closer than 2r are in
+//      conflict: the moves of both are undone, until no conflict is left (undoing one
+//      move can expose another); one robot collision per pair per step;
+//   4. a robot without a box collision yet this step counts one box_swept collision when
+//      a box reached it during the step (it was clear at t and its final path, relative
+//      to the box, comes within r) or it ends the step within r of a box;
 //   5. robot i is captured when ||C_i - G_i|| <= r; it and its goal stop for good and
 //      take no further part (a captured robot docks with its target).
-// With blocking off (the oracle's ghost world) steps 2-3 never move a robot back, but
-// contacts are still counted.
+// So a robot has at most one box collision (blocked or swept) and at most one wall
+// collision per step, and one robot collision per conflicting teammate. With blocking
+// off (the oracle's ghost world) steps 2-3 never move a robot back, but contacts are
+// still counted.
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -56,14 +62,17 @@ struct WorldState {
   std::vector<MovingBox> boxes;
 };
 
-enum class CollisionKind : std::uint8_t { obstacle, robot };
+// The kinds of contact, one per event (see World::advance for the rules).
+enum class CollisionKind : std::uint8_t { box_blocked, box_swept, robot, wall };
+const char* collision_kind_name(CollisionKind kind);  // "box_blocked", ...
 
 struct Collision {
   int step = 0;   // the step t+1 at which it happened
   int robot = 0;  // for robot-robot, the lower index
-  int other = 0;  // box index or the other robot's index
-  CollisionKind kind = CollisionKind::obstacle;
+  int other = 0;  // box index, the other robot's index, or -1 for a wall
+  CollisionKind kind = CollisionKind::box_blocked;
   bool blocked = false;  // the move was undone (false: swept over, or a ghost contact)
+  bool is_box() const { return kind == CollisionKind::box_blocked || kind == CollisionKind::box_swept; }
 };
 
 // One step of motion for a box and a goal, shared with the oracle so both move alike.

@@ -1,5 +1,6 @@
 #include "experiments/replay.hpp"
 
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -75,7 +76,8 @@ ReplayReport replay_task(sql::Database& db, std::size_t task_id) {
 
   const EpisodeMetrics& m = rep.result.metrics;
   sql::Statement robots(db,
-                        "SELECT robot, path_length, ideal_path_length, capture_step FROM robots WHERE task_id = ? "
+                        "SELECT robot, path_length, ideal_path_length, capture_step, collisions_box_blocked, "
+                        "collisions_box_swept, collisions_robot, collisions_wall FROM robots WHERE task_id = ? "
                         "ORDER BY robot");
   robots.bind(1, id);
   int stored_robots = 0;
@@ -87,6 +89,13 @@ ReplayReport replay_task(sql::Database& db, std::size_t task_id) {
     add(at + "path_length", column_value(robots, 1), have ? m.path_length[i] : null_value);
     add(at + "ideal_path_length", column_value(robots, 2), have ? m.ideal_path_length[i] : null_value);
     add(at + "capture_step", robots.is_null(3) ? -1.0 : robots.real(3), have ? m.capture_step[i] : null_value);
+    const CollisionCounts k = have ? m.robot_collisions[i] : CollisionCounts{};
+    const std::array<std::pair<const char*, int>, 4> kinds{
+        {{"box_blocked", k.box_blocked}, {"box_swept", k.box_swept}, {"robot", k.robot}, {"wall", k.wall}}};
+    for (std::size_t c = 0; c < kinds.size(); ++c) {
+      add(at + "collisions_" + kinds[c].first, column_value(robots, 4 + static_cast<int>(c)),
+          have ? kinds[c].second : null_value);
+    }
   }
   add("robots.count", stored_robots, static_cast<double>(m.path_length.size()));
 

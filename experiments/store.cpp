@@ -42,6 +42,7 @@ CREATE TABLE runs (
   task_id INTEGER PRIMARY KEY REFERENCES tasks, tpd REAL NOT NULL, autd REAL NOT NULL,
   success INTEGER NOT NULL, captured INTEGER NOT NULL, robots INTEGER NOT NULL, steps INTEGER NOT NULL,
   collisions_obstacle INTEGER NOT NULL, collisions_robot INTEGER NOT NULL,
+  collisions_box_blocked INTEGER NOT NULL, collisions_box_swept INTEGER NOT NULL, collisions_wall INTEGER NOT NULL,
   min_clearance_obstacle REAL NOT NULL, min_clearance_robot REAL NOT NULL,
   path_length REAL NOT NULL, ideal_path_length REAL NOT NULL, evaluations INTEGER NOT NULL,
   screen_calls INTEGER NOT NULL, planning_cpu_seconds REAL NOT NULL,
@@ -50,7 +51,9 @@ CREATE TABLE runs (
   compiler TEXT NOT NULL, build_type TEXT NOT NULL);
 CREATE TABLE robots (
   task_id INTEGER NOT NULL REFERENCES runs, robot INTEGER NOT NULL, path_length REAL NOT NULL,
-  ideal_path_length REAL NOT NULL, capture_step INTEGER, PRIMARY KEY (task_id, robot));
+  ideal_path_length REAL NOT NULL, capture_step INTEGER, collisions_box_blocked INTEGER NOT NULL,
+  collisions_box_swept INTEGER NOT NULL, collisions_robot INTEGER NOT NULL, collisions_wall INTEGER NOT NULL,
+  PRIMARY KEY (task_id, robot));
 CREATE TABLE steps (
   task_id INTEGER NOT NULL REFERENCES runs, t INTEGER NOT NULL, utd REAL NOT NULL,
   evaluations INTEGER, screen_calls INTEGER, planning_cpu_seconds REAL, planning_seconds REAL,
@@ -179,6 +182,9 @@ std::vector<std::pair<std::string, double>> reproducible_run_values(const TaskRe
           {"steps", m.steps},
           {"collisions_obstacle", m.collisions_obstacle},
           {"collisions_robot", m.collisions_robot},
+          {"collisions_box_blocked", m.collisions.box_blocked},
+          {"collisions_box_swept", m.collisions.box_swept},
+          {"collisions_wall", m.collisions.wall},
           {"min_clearance_obstacle", m.min_clearance_obstacle},
           {"min_clearance_robot", m.min_clearance_robot},
           {"path_length", path},
@@ -234,18 +240,21 @@ void Store::save(const TaskResult& r) {
   sql::Transaction tx(db_);
   const auto [path, ideal] = path_totals(m);
   sql::Statement run(db_,
-                     "INSERT INTO runs VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+                     "INSERT INTO runs VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, "
+                     "?)");
   run.bind(1, id).bind(2, m.tpd).bind(3, m.autd).bind(4, std::int64_t{m.success ? 1 : 0});
   run.bind(5, std::int64_t{m.captured}).bind(6, std::int64_t{m.robots}).bind(7, std::int64_t{m.steps});
   run.bind(8, std::int64_t{m.collisions_obstacle}).bind(9, std::int64_t{m.collisions_robot});
-  run.bind(10, m.min_clearance_obstacle).bind(11, m.min_clearance_robot).bind(12, path).bind(13, ideal);
-  run.bind(14, static_cast<std::int64_t>(m.evaluations)).bind(15, static_cast<std::int64_t>(m.screens));
-  run.bind(16, m.planning_cpu_seconds).bind(17, m.planning_seconds).bind(18, r.wall_seconds);
-  run.bind(19, utc_now()).bind(20, host_name()).bind(21, std::string(build_info::version));
-  run.bind(22, std::string(build_info::git_describe)).bind(23, std::string(build_info::compiler));
-  run.bind(24, std::string(build_info::build_type));
+  run.bind(10, std::int64_t{m.collisions.box_blocked}).bind(11, std::int64_t{m.collisions.box_swept});
+  run.bind(12, std::int64_t{m.collisions.wall});
+  run.bind(13, m.min_clearance_obstacle).bind(14, m.min_clearance_robot).bind(15, path).bind(16, ideal);
+  run.bind(17, static_cast<std::int64_t>(m.evaluations)).bind(18, static_cast<std::int64_t>(m.screens));
+  run.bind(19, m.planning_cpu_seconds).bind(20, m.planning_seconds).bind(21, r.wall_seconds);
+  run.bind(22, utc_now()).bind(23, host_name()).bind(24, std::string(build_info::version));
+  run.bind(25, std::string(build_info::git_describe)).bind(26, std::string(build_info::compiler));
+  run.bind(27, std::string(build_info::build_type));
   run.run();
-  sql::Statement robot(db_, "INSERT INTO robots VALUES (?, ?, ?, ?, ?)");
+  sql::Statement robot(db_, "INSERT INTO robots VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)");
   for (int i = 0; i < m.robots; ++i) {
     robot.bind(1, id).bind(2, std::int64_t{i}).bind(3, m.path_length[i]).bind(4, m.ideal_path_length[i]);
     if (m.capture_step[i] >= 0) {
@@ -253,6 +262,9 @@ void Store::save(const TaskResult& r) {
     } else {
       robot.bind_null(5);
     }
+    const CollisionCounts& k = m.robot_collisions[static_cast<std::size_t>(i)];
+    robot.bind(6, std::int64_t{k.box_blocked}).bind(7, std::int64_t{k.box_swept});
+    robot.bind(8, std::int64_t{k.robot}).bind(9, std::int64_t{k.wall});
     robot.run();
   }
   sql::Statement step(db_, "INSERT INTO steps VALUES (?, ?, ?, ?, ?, ?, ?)");

@@ -41,7 +41,7 @@ struct TaskResult {
   std::optional<Recording> recording;  // stored only when trajectories are asked for
 };
 
-inline constexpr int results_schema_version = 2;
+inline constexpr int results_schema_version = 3;
 
 // The reproducible values of a run's row in `runs`, by column, in schema order: what
 // replay compares (wall and CPU times are measurements and left out).

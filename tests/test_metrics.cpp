@@ -31,8 +31,9 @@ Recording tiny_recording() {
   rec.frames.push_back(frame(2, {Vec2(6, 8), Vec2(100, 3)}, {g0, g1}, {1, 0}, {Vec2(50, 50)}));
   rec.frames.push_back(frame(3, {Vec2(6, 8), Vec2(100, 0)}, {g0, g1}, {1, 0}, {Vec2(50, 50)}));
   rec.frames.push_back(frame(4, {Vec2(6, 8), Vec2(100, 0)}, {g0, g1}, {1, 0}, {Vec2(50, 50)}));
-  rec.collisions.push_back({3, 1, 0, CollisionKind::obstacle, true});
+  rec.collisions.push_back({3, 1, 0, CollisionKind::box_blocked, true});
   rec.collisions.push_back({3, 0, 1, CollisionKind::robot, true});
+  rec.collisions.push_back({4, 1, -1, CollisionKind::wall, true});
   rec.evaluations = {2, 2, 1, 1};
   rec.planning_seconds = {0.5, 0.25, 0.125, 0.125};
   return rec;
@@ -67,12 +68,23 @@ TEST(Metrics, CollisionsClearanceAndCost) {
   const EpisodeMetrics m = compute_metrics(tiny_recording(), ideal);
   EXPECT_EQ(m.collisions_obstacle, 1);
   EXPECT_EQ(m.collisions_robot, 1);
+  EXPECT_EQ(m.collisions.box_blocked, 1);
+  EXPECT_EQ(m.collisions.box_swept, 0);
+  EXPECT_EQ(m.collisions.wall, 1);
+  EXPECT_EQ(m.collisions.total(), 3);
+  // Per robot; the robot-robot collision counts for both of the pair.
+  ASSERT_EQ(m.robot_collisions.size(), 2U);
+  EXPECT_EQ(m.robot_collisions[0].total(), 1);
+  EXPECT_EQ(m.robot_collisions[0].robot, 1);
+  EXPECT_EQ(m.robot_collisions[1].box_blocked, 1);
+  EXPECT_EQ(m.robot_collisions[1].robot, 1);
+  EXPECT_EQ(m.robot_collisions[1].wall, 1);
   EXPECT_EQ(m.evaluations, 6U);
   EXPECT_DOUBLE_EQ(m.planning_seconds, 1.0);
-  // Box [45,55]^2. Only uncaptured robots count: robot 0's nearest is (3,4) at t = 1
-  // (at t = 2 it is captured), to the corner (45,45), minus r.
-  EXPECT_DOUBLE_EQ(m.min_clearance_obstacle, std::hypot(42.0, 41.0) - 5.0);
-  EXPECT_DOUBLE_EQ(m.min_clearance_robot, std::hypot(97.0, 4.0) - 10.0);
+  // Box [45,55]^2. Robot 0's capture frame counts (the world checks contacts there):
+  // its nearest is (6,8) at t = 2, to the corner (45,45), minus r; after it, none.
+  EXPECT_DOUBLE_EQ(m.min_clearance_obstacle, std::hypot(39.0, 37.0) - 5.0);
+  EXPECT_DOUBLE_EQ(m.min_clearance_robot, std::hypot(94.0, 5.0) - 10.0);
 }
 
 TEST(Metrics, MeansOverRuns) {

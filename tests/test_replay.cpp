@@ -61,8 +61,8 @@ TEST_F(Replay, EveryStoredTaskReproducesBitForBit) {
   for (std::size_t id = 0; id < 8; ++id) {
     const ReplayReport rep = replay_task(db, id);
     EXPECT_EQ(rep.differing(), 0U) << rep.label;
-    // runs (14), robots (3 x 3 + count), steps (31 x 3 + count)
-    EXPECT_EQ(rep.values.size(), 14U + 10U + 94U) << rep.label;
+    // runs (17), robots (3 x 7 + count), steps (31 x 3 + count)
+    EXPECT_EQ(rep.values.size(), 17U + 22U + 94U) << rep.label;
     ASSERT_TRUE(rep.result.recording.has_value());
   }
 }

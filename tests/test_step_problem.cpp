@@ -102,6 +102,23 @@ TEST(StepProblem, TeammatesTooCloseViolate) {
   EXPECT_EQ(one.terms(vec({0.0})).hard_count, 0);  // p'_1 = 154: 24 from 130
 }
 
+TEST(StepProblem, TeammatesSwappingPlacesViolateLikeInTheWorld) {
+  // End positions 16 apart (>= 11), but the paths pass through each other: the swept
+  // test, the world's own, sees them meet (depth: 11 - 0).
+  const Step s({Vec2(100, 100), Vec2(116, 100)}, {Vec2(200, 100), Vec2(0, 100)});
+  const StepProblem both = s.problem({0, 1});
+  const Eigen::VectorXd x = vec({0.0, 0.0});
+  const std::vector<Vec2> next = both.next_positions(x);
+  ASSERT_NEAR((next[0] - Vec2(116, 100)).norm(), 0.0, 1e-12);
+  ASSERT_NEAR((next[1] - Vec2(100, 100)).norm(), 0.0, 1e-12);
+  const FitnessTerms t = both.terms(x);
+  EXPECT_EQ(t.hard_count, 1);
+  EXPECT_NEAR(t.hard_depth, 11.0, 1e-12);
+  // Passing side by side 12 apart: no violation.
+  const Step side({Vec2(100, 100), Vec2(116, 112)}, {Vec2(200, 100), Vec2(0, 112)});
+  EXPECT_EQ(side.problem({0, 1}).terms(x).hard_count, 0);
+}
+
 TEST(StepProblem, LeavingTheWorkspaceViolates) {
   const Step s({Vec2(8, 100)}, {Vec2(200, 100)});
   const StepProblem p = s.problem({0});

@@ -62,13 +62,13 @@ TEST(World, MoveThroughABoxIsBlockedAndCounted) {
   const Vec2 through[] = {Vec2(116, 100)};
   const auto c = w.advance(through);
   ASSERT_EQ(c.size(), 1U);
-  EXPECT_EQ(c[0].kind, CollisionKind::obstacle);
+  EXPECT_EQ(c[0].kind, CollisionKind::box_blocked);
   EXPECT_TRUE(c[0].blocked);
   EXPECT_EQ(c[0].step, 1);
   EXPECT_EQ(w.state().robots[0], Vec2(100, 100));
 }
 
-TEST(World, BlockingUsesTheInflatedBoxAtTPlusOne) {
+TEST(World, BlockingFollowsTheMovingBox) {
   // Box face at y = 110; a segment along y = 104 is 6 > r away: free.
   World free_world = make_world({{Vec2(100, 104), Vec2(400, 104)}}, {box_at(Vec2(120, 120), 20)});
   const Vec2 pass[] = {Vec2(116, 104)};
@@ -87,8 +87,74 @@ TEST(World, BoxSweepingOverARobotCountsACollision) {
   const Vec2 stay[] = {Vec2(100, 100)};
   const auto c = w.advance(stay);  // face moves from 110 to 102: within r
   ASSERT_EQ(c.size(), 1U);
-  EXPECT_EQ(c[0].kind, CollisionKind::obstacle);
+  EXPECT_EQ(c[0].kind, CollisionKind::box_swept);
   EXPECT_FALSE(c[0].blocked);
+}
+
+TEST(World, ABoxCrossingThePathWithBothEndsClearBlocksTheMove) {
+  // The robot goes (100,100) -> (116,100); a box of side 10 drops from y = 120 to 80
+  // across x = 108 in the same step. Both ends are 15 clear; the paths cross.
+  World w = make_world({{Vec2(100, 100), Vec2(400, 100)}}, {box_at(Vec2(108, 120), 10, Vec2(0, -40))});
+  const Vec2 move[] = {Vec2(116, 100)};
+  const auto c = w.advance(move);
+  ASSERT_EQ(c.size(), 1U);
+  EXPECT_EQ(c[0].kind, CollisionKind::box_blocked);
+  EXPECT_TRUE(c[0].blocked);
+  EXPECT_EQ(w.state().robots[0], Vec2(100, 100));
+  // Where it stays, the box passed it at x = 108: 3 clear of its path, so no second event.
+}
+
+TEST(World, ABoxPassingOverAStandingRobotIsOneSweptCollision) {
+  // The box goes from 25 above the robot to 25 below it within one step.
+  World w = make_world({{Vec2(100, 100), Vec2(400, 400)}}, {box_at(Vec2(100, 130), 10, Vec2(0, -60))});
+  const Vec2 stay[] = {Vec2(100, 100)};
+  const auto c = w.advance(stay);
+  ASSERT_EQ(c.size(), 1U);
+  EXPECT_EQ(c[0].kind, CollisionKind::box_swept);
+  EXPECT_FALSE(c[0].blocked);
+  EXPECT_EQ(c[0].other, 0);
+}
+
+TEST(World, ABlockedMoveIsOneCollisionEvenWhenTheBoxAlsoReachesTheRobot) {
+  // Robot and box head at each other: the move is blocked, and the box ends 3 from the
+  // robot where it stays. One event, one collision.
+  World w = make_world({{Vec2(100, 100), Vec2(400, 100)}}, {box_at(Vec2(130, 100), 10, Vec2(-22, 0))});
+  const Vec2 move[] = {Vec2(116, 100)};
+  const auto c = w.advance(move);
+  ASSERT_EQ(c.size(), 1U);
+  EXPECT_EQ(c[0].kind, CollisionKind::box_blocked);
+  EXPECT_EQ(w.state().robots[0], Vec2(100, 100));
+}
+
+TEST(World, AMoveThroughAWallIsBlocked) {
+  World w = make_world({{Vec2(7, 100), Vec2(400, 100)}});
+  const Vec2 out[] = {Vec2(-5, 100)};
+  const auto c = w.advance(out);
+  ASSERT_EQ(c.size(), 1U);
+  EXPECT_EQ(c[0].kind, CollisionKind::wall);
+  EXPECT_EQ(c[0].other, -1);
+  EXPECT_TRUE(c[0].blocked);
+  EXPECT_EQ(w.state().robots[0], Vec2(7, 100));
+  const Vec2 edge[] = {Vec2(4.5, 100)};  // the disc would cross the wall: blocked too
+  EXPECT_EQ(w.advance(edge).size(), 1U);
+  const Vec2 inside[] = {Vec2(5, 100)};  // touching is allowed
+  EXPECT_TRUE(w.advance(inside).empty());
+  EXPECT_EQ(w.state().robots[0], Vec2(5, 100));
+}
+
+TEST(World, RobotsSwappingPlacesAreAConflict) {
+  // End positions are 16 apart, but the paths pass through each other.
+  World w = make_world({{Vec2(100, 100), Vec2(400, 100)}, {Vec2(116, 100), Vec2(10, 100)}});
+  const Vec2 swap[] = {Vec2(116, 100), Vec2(100, 100)};
+  const auto c = w.advance(swap);
+  ASSERT_EQ(c.size(), 1U);
+  EXPECT_EQ(c[0].kind, CollisionKind::robot);
+  EXPECT_EQ(w.state().robots[0], Vec2(100, 100));
+  EXPECT_EQ(w.state().robots[1], Vec2(116, 100));
+  // Passing side by side, 12 apart all along: no conflict.
+  World side = make_world({{Vec2(100, 100), Vec2(400, 100)}, {Vec2(116, 112), Vec2(10, 112)}});
+  const Vec2 pass[] = {Vec2(116, 100), Vec2(100, 112)};
+  EXPECT_TRUE(side.advance(pass).empty());
 }
 
 TEST(World, RobotInsideABoxMayLeaveIt) {
