@@ -6,8 +6,14 @@ Frame snapshot(const WorldState& state) {
   Frame f;
   f.t = state.t;
   f.robots = state.robots;
-  for (const MovingGoal& g : state.goals) f.goals.push_back(g.position);
-  for (const MovingBox& b : state.boxes) f.boxes.push_back(b.center);
+  for (const MovingGoal& g : state.goals) {
+    f.goals.push_back(g.position);
+    f.goal_velocities.push_back(g.velocity);
+  }
+  for (const MovingBox& b : state.boxes) {
+    f.boxes.push_back(b.center);
+    f.box_velocities.push_back(b.velocity);
+  }
   f.captured = state.captured;
   return f;
 }
@@ -20,6 +26,7 @@ Recording run_episode(World world, Optimizer& optimizer, const EpisodeOptions& o
   rec.frames.push_back(snapshot(world.state()));
   while (!world.finished()) {
     const StepPlan plan = planner.plan(world, optimizer, rng);
+    rec.decisions.push_back({plan.next, plan.delta, plan.heading});
     rec.evaluations.push_back(plan.evaluations);
     rec.screens.push_back(plan.screens);
     rec.planning_seconds.push_back(plan.seconds);

@@ -3,6 +3,7 @@
 #include <time.h>
 
 #include <chrono>
+#include <limits>
 #include <stdexcept>
 
 #include "core/evaluator.hpp"
@@ -39,9 +40,12 @@ void solve(StepProblemInput input, Optimizer& optimizer, Rng& rng, std::vector<V
   if (!evaluator.has_best()) throw std::logic_error("optimizer " + optimizer.name() + " evaluated no candidate");
   const Eigen::VectorXd& x = evaluator.best_x();
   const std::vector<Vec2> moves = problem.next_positions(x);
+  const std::vector<double> headings = problem.headings(x);
   for (Eigen::Index s = 0; s < d; ++s) {
     next[decision[s]] = moves[s];
     delta[decision[s]] = x(s);
+    plan.delta[decision[s]] = x(s);
+    plan.heading[decision[s]] = headings[static_cast<std::size_t>(s)];
   }
   plan.evaluations += evaluator.used();
   plan.screens += evaluator.screened();
@@ -68,6 +72,8 @@ StepPlan Planner::plan(const World& world, Optimizer& optimizer, Rng& rng) {
   const std::vector<LocalTabuList> local = build_local_tabu(k);
   StepPlan plan;
   plan.next = k.robots;
+  plan.delta.assign(k.robots.size(), std::numeric_limits<double>::quiet_NaN());
+  plan.heading = plan.delta;
   StepProblemInput base{&world.config(), &options_.problem, &k, &local, &global_, {}, k.robots};
   std::vector<int> active;
   for (int i = 0; i < world.robot_count(); ++i) {

@@ -34,6 +34,8 @@ struct EpisodeOptions {
 // What one step's planning decided and what it cost, as the Evaluators counted it.
 struct StepPlan {
   std::vector<Vec2> next;       // per robot (captured robots: where they are)
+  std::vector<double> delta;    // per robot: the chosen offset x_i (NaN when not active)
+  std::vector<double> heading;  // per robot: the chosen heading theta_i (NaN when not active)
   std::size_t evaluations = 0;  // evaluations of F this step
   std::size_t screens = 0;      // tabu-screen calls this step
   double seconds = 0.0;         // wall clock inside the optimizer

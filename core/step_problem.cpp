@@ -52,6 +52,13 @@ std::vector<Vec2> StepProblem::next_positions(const Eigen::Ref<const Eigen::Vect
   return next;
 }
 
+std::vector<double> StepProblem::headings(const Eigen::Ref<const Eigen::VectorXd>& x) const {
+  std::vector<double> out;
+  out.reserve(heading_.size());
+  for (std::size_t s = 0; s < heading_.size(); ++s) out.push_back(heading_[s] + x(static_cast<Eigen::Index>(s)));
+  return out;
+}
+
 FitnessTerms StepProblem::terms(const Eigen::Ref<const Eigen::VectorXd>& x) const {
   const Knowledge& k = *input_.knowledge;
   const WorldConfig& w = *input_.world;

@@ -84,6 +84,8 @@ class StepProblem final : public Objective {
 
   // Next positions of the decision's robots, in decision order.
   std::vector<Vec2> next_positions(const Eigen::Ref<const Eigen::VectorXd>& x) const;
+  // Their headings theta_i = bearing(p_i -> g_i) + delta_i, in decision order.
+  std::vector<double> headings(const Eigen::Ref<const Eigen::VectorXd>& x) const;
   FitnessTerms terms(const Eigen::Ref<const Eigen::VectorXd>& x) const;
   const std::vector<int>& decision() const { return input_.decision; }
   std::size_t evaluations() const { return evaluations_.load(); }

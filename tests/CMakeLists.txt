@@ -47,6 +47,13 @@ target_link_libraries(swarmbench_replay_tests PRIVATE swarmbench_experiments GTe
 target_compile_definitions(swarmbench_replay_tests PRIVATE SWARMBENCH_BIN="$<TARGET_FILE:swarmbench>")
 add_dependencies(swarmbench_replay_tests swarmbench)
 gtest_discover_tests(swarmbench_replay_tests DISCOVERY_TIMEOUT 120 PROPERTIES LABELS long)
+# An independent audit: a Python script (standard library only) recomputes TPD, AUTD,
+# clearances and every collision by kind from exported trajectories. Label "long".
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME audit_trajectory
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/audit_trajectory.py $<TARGET_FILE:swarmbench>
+                 ${CMAKE_CURRENT_BINARY_DIR}/audit)
+set_tests_properties(audit_trajectory PROPERTIES LABELS long)
 # GCC 12 reports a false -Wrestrict inside std::string at -O3 (GCC bug 105651).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   set_source_files_properties(test_cli_experiments.cpp PROPERTIES COMPILE_OPTIONS -Wno-restrict)

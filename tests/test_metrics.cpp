@@ -15,7 +15,13 @@ using testing::make_world;
 
 Frame frame(int t, std::vector<Vec2> robots, std::vector<Vec2> goals, std::vector<std::uint8_t> captured,
             std::vector<Vec2> boxes = {}) {
-  return {t, std::move(robots), std::move(goals), std::move(boxes), std::move(captured)};
+  Frame f;
+  f.t = t;
+  f.robots = std::move(robots);
+  f.goals = std::move(goals);
+  f.boxes = std::move(boxes);
+  f.captured = std::move(captured);
+  return f;
 }
 
 // Two robots, H = 4. Robot 0 walks (0,0) -> (3,4) -> (6,8) and is captured at t = 2;

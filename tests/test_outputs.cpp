@@ -31,13 +31,24 @@ TEST(TrajectoryCsv, OneRowPerFrameAndObject) {
   std::ostringstream out;
   write_trajectory_csv(r.recording, out);
   const std::string csv = out.str();
-  EXPECT_EQ(csv.rfind("t,kind,id,x,y,captured\n", 0), 0U);
+  EXPECT_EQ(csv.rfind("# swarmbench trajectory: width=500 robot_radius=5 speed=16 horizon=150\n"
+                      "t,kind,id,x,y,captured,vx,vy,side,heading,delta,to_x,to_y,event,other\n", 0),
+            0U);
   const std::size_t per_frame = 5 + 5 + 20;  // robots, goals, boxes of problem 2
-  EXPECT_EQ(count(csv, "\n"), 1 + r.recording.frames.size() * per_frame);
+  EXPECT_EQ(count(csv, "\n"), 2 + r.recording.frames.size() * per_frame + r.recording.collisions.size());
   EXPECT_EQ(count(csv, ",robot,"), r.recording.frames.size() * 5);
-  // Robot 0 at t = 0 is the world's start, exactly.
+  EXPECT_EQ(count(csv, ",collision,"), r.recording.collisions.size());
+  // Robot 0 at t = 0 is the world's start, exactly, with the first step's decision.
   const Vec2 s = r.initial.state().robots[0];
-  EXPECT_NE(csv.find(fmt::format("0,robot,0,{},{},0\n", s.x(), s.y())), std::string::npos);
+  const Decision& d = r.recording.decisions.at(0);
+  EXPECT_NE(csv.find(fmt::format("0,robot,0,{},{},0,,,,{},{},{},{},,\n", s.x(), s.y(), d.heading[0], d.delta[0],
+                                 d.proposed[0].x(), d.proposed[0].y())),
+            std::string::npos);
+  // Every box row carries its side and velocity.
+  const MovingBox& b = r.initial.state().boxes[3];
+  EXPECT_NE(csv.find(fmt::format("0,box,3,{},{},,{},{},{},,,,,,\n", b.center.x(), b.center.y(), b.velocity.x(),
+                                 b.velocity.y(), b.side)),
+            std::string::npos);
 }
 
 TEST(EpisodeSvg, DrawsEveryObjectAndCollision) {
