@@ -246,6 +246,16 @@ name = "random"
   ASSERT_EQ(tune.code, 0) << tune.err;
   EXPECT_NE(tune.out.find("   1 "), std::string::npos) << tune.out;
   EXPECT_NE(tune.out.find("random *"), std::string::npos) << tune.out;  // the defaults are always shown
+  const Result robots = run("export " + db + " --table robots");
+  ASSERT_EQ(robots.code, 0) << robots.err;
+  EXPECT_EQ(std::count(robots.out.begin(), robots.out.end(), '\n'), 1 + 12 * 4);  // a row per run and robot
+  EXPECT_NE(robots.out.find("collisions_box_swept"), std::string::npos);
+  const Result replay = run("replay " + db + " 7");
+  EXPECT_EQ(replay.code, 0) << replay.err;
+  EXPECT_NE(replay.out.find("values bitwise equal"), std::string::npos) << replay.out;
+  expect_refused_keeping("replay " + db + " 12", "task 12 is out of range; allowed [0, 11]");
+  expect_refused_keeping("replay " + db, "give a task id or --all");
+  expect_refused_keeping("replay " + path("none.db").string() + " 0", "no results database");
 }
 
 TEST_F(CliExperiments, BadSpecsAreRefusedWithTheirLine) {

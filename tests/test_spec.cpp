@@ -31,7 +31,7 @@ name = "random"
 TEST(Spec, ShippedSpecsParseWithTheirSizes) {
   const std::vector<std::pair<std::string, std::size_t>> sizes{
       {"table1", 375}, {"fig6", 20}, {"fig7", 25}, {"fig8", 125}, {"fig9", 125}, {"fig10", 25},
-      {"fig11", 25}, {"hbmo-sweep", 720}, {"aco-sweep", 720}, {"pso-sweep", 720}, {"velocity-sweep", 90},
+      {"fig11", 25}, {"hbmo-sweep", 1440}, {"aco-sweep", 1440}, {"pso-sweep", 1440}, {"velocity-sweep", 90},
       {"ablation", 875}, {"fairness", 2000}};
   EXPECT_EQ(shipped_spec_names().size(), sizes.size());
   for (const auto& [name, tasks] : sizes) {
