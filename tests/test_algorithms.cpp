@@ -17,20 +17,39 @@ namespace {
 using testing::box_at;
 using testing::make_world;
 
+// Rastrigin, plain, fenced (FencedFunction's screen) or with everything tabu; counts
+// evaluated columns and screen calls as the objective itself sees them.
 class Counting final : public Objective {
  public:
-  explicit Counting(int d) : fn_(StandardFunction::Kind::rastrigin, d) {}
+  enum class Screen { none, fenced, everything };
+  explicit Counting(int d, Screen screen = Screen::none)
+      : plain_(StandardFunction::Kind::rastrigin, d), fn_(plain_), screen_(screen) {}
   int dimension() const override { return fn_.dimension(); }
   Eigen::VectorXd lower_bounds() const override { return fn_.lower_bounds(); }
   Eigen::VectorXd upper_bounds() const override { return fn_.upper_bounds(); }
   void evaluate(const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::Ref<Eigen::VectorXd> f) const override {
-    fn_.evaluate(X, f);
+    if (screen_ == Screen::fenced) {
+      fn_.evaluate(X, f);
+    } else {
+      plain_.evaluate(X, f);
+    }
     count += static_cast<std::size_t>(X.cols());
   }
+  bool has_tabu_screen() const override { return screen_ != Screen::none; }
+  bool is_tabu(const Eigen::Ref<const Eigen::VectorXd>& x, std::vector<std::uint8_t>* culprits,
+               ScreenScope scope) const override {
+    ++screens;
+    if (screen_ == Screen::fenced) return fn_.is_tabu(x, culprits, scope);
+    if (culprits != nullptr) culprits->assign(static_cast<std::size_t>(x.size()), 1);
+    return true;
+  }
   mutable std::size_t count = 0;
+  mutable std::size_t screens = 0;
 
  private:
-  StandardFunction fn_;
+  StandardFunction plain_;
+  FencedFunction fn_;
+  Screen screen_;
 };
 
 std::vector<std::string> all_names() {
@@ -67,33 +86,13 @@ TEST(Algorithms, SearchingAlgorithmsSpendTheirBudget) {
   }
 }
 
-// Rastrigin where every candidate is tabu (all coordinates blamed).
-class AllTabu final : public Objective {
- public:
-  int dimension() const override { return fn_.dimension(); }
-  Eigen::VectorXd lower_bounds() const override { return fn_.lower_bounds(); }
-  Eigen::VectorXd upper_bounds() const override { return fn_.upper_bounds(); }
-  void evaluate(const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::Ref<Eigen::VectorXd> f) const override {
-    fn_.evaluate(X, f);
-  }
-  bool has_tabu_screen() const override { return true; }
-  bool is_tabu(const Eigen::Ref<const Eigen::VectorXd>& x, std::vector<std::uint8_t>* culprits,
-               ScreenScope /*scope*/) const override {
-    if (culprits != nullptr) culprits->assign(static_cast<std::size_t>(x.size()), 1);
-    return true;
-  }
-
- private:
-  StandardFunction fn_{StandardFunction::Kind::rastrigin, 4};
-};
-
 // No rule ends a search early, even when the screen forbids everything and still-tabu
 // candidates are dropped: the whole budget is spent, and the search ends.
 TEST(Algorithms, SearchingAlgorithmsSpendTheirBudgetWhenEverythingIsTabu) {
   for (const double cost : {0.0, 0.25, 1.0}) {
     for (const auto& name : searching_names()) {
       for (const double keep : {0.0, 1.0}) {
-        AllTabu fn;
+        Counting fn(4, Counting::Screen::everything);
         Evaluator ev(fn, 500, cost);
         Rng rng(3);
         make_optimizer(name, {{"tabu_keep", keep}})->minimize(ev, Eigen::MatrixXd::Constant(4, 2, 2.5), rng);
@@ -132,35 +131,11 @@ TEST(Algorithms, PopulationsLargerThanTheBudgetAreRefused) {
   }
 }
 
-// FencedFunction(rastrigin) counting what it is asked: evaluated columns and screen calls.
-class CountingFenced final : public Objective {
- public:
-  explicit CountingFenced(int d) : fn_(StandardFunction(StandardFunction::Kind::rastrigin, d)) {}
-  int dimension() const override { return fn_.dimension(); }
-  Eigen::VectorXd lower_bounds() const override { return fn_.lower_bounds(); }
-  Eigen::VectorXd upper_bounds() const override { return fn_.upper_bounds(); }
-  void evaluate(const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::Ref<Eigen::VectorXd> f) const override {
-    fn_.evaluate(X, f);
-    count += static_cast<std::size_t>(X.cols());
-  }
-  bool has_tabu_screen() const override { return fn_.has_tabu_screen(); }
-  bool is_tabu(const Eigen::Ref<const Eigen::VectorXd>& x, std::vector<std::uint8_t>* culprits,
-               ScreenScope scope) const override {
-    ++screens;
-    return fn_.is_tabu(x, culprits, scope);
-  }
-  mutable std::size_t count = 0;
-  mutable std::size_t screens = 0;
-
- private:
-  FencedFunction fn_;
-};
-
 TEST(Algorithms, EvaluationsPlusChargedScreensNeverExceedTheBudgetOnEveryStep) {
   for (const double cost : {0.0, 1.0}) {
     for (const auto& name : all_names()) {
       for (const std::size_t budget : {1U, 2U, 7U, 31U, 80U, 333U}) {
-        CountingFenced fn(4);
+        Counting fn(4, Counting::Screen::fenced);
         Evaluator ev(fn, budget, cost);
         Rng rng(3);
         make_optimizer(name)->minimize(ev, Eigen::MatrixXd::Constant(4, 2, 2.5), rng);
