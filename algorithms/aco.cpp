@@ -87,7 +87,7 @@ AlgorithmInfo aco_info(bool tabu) {
   info.params = {
       {"archive", 10, 2, 10000, false, false, true, "archive size k (<= the per-call budget)"},
       {"ants", 10, 1, 10000, false, false, true, "ants sampled (and evaluated as one batch) per iteration"},
-      {"q", 1.0, 0, 10, true, false, false, "locality of the rank weights; small q favours the best"},
+      {"q", 0.3, 0, 10, true, false, false, "locality of the rank weights; small q favours the best"},
       {"xi", 0.85, 0, 10, true, false, false, "spread: sd as a multiple of the mean distance to the guide"},
   };
   const std::vector<ParamSpec> screen = tabu_params(tabu);

@@ -20,7 +20,7 @@ struct AcoSettings {
   std::string name = "aco";
   int archive = 10;   // k
   int ants = 10;      // samples per iteration
-  double q = 1.0;     // locality: small q favours the best ranks
+  double q = 0.3;     // locality: small q favours the best ranks
   double xi = 0.85;   // spread
   TabuSettings tabu;  // the tabu operator on every new sample (off for "aco")
 };

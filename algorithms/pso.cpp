@@ -105,11 +105,11 @@ AlgorithmInfo pso_info(bool tabu) {
   info.description = std::string("constriction PSO (Clerc-Kennedy), ring topology, absorbing bounds") +
                      (tabu ? ", with the tabu screen" : "");
   info.params = {
-      {"particles", 20, 2, 10000, false, false, true, "swarm size (<= the per-call budget)"},
+      {"particles", 60, 2, 10000, false, false, true, "swarm size (<= the per-call budget)"},
       {"chi", 0.7298, 0, 1, true, false, false, "constriction factor, multiplies the velocity"},
       {"c1", 1.49618, 0, 10, false, false, false, "cognitive coefficient (toward the particle's best)"},
       {"c2", 1.49618, 0, 10, false, false, false, "social coefficient (toward the neighbourhood's best)"},
-      {"neighbours", 2, 0, 5000, false, false, true, "ring neighbours on each side; 0 = global best"},
+      {"neighbours", 0, 0, 5000, false, false, true, "ring neighbours on each side; 0 = global best"},
       {"vmax", 0.05, 0, 10, true, false, false, "velocity clamp as a fraction of the box width"},
       {"synchronous", 1, 0, 1, false, false, true,
        "1: move the whole swarm, then evaluate it as one batch; 0: one particle at a time"},

@@ -24,11 +24,11 @@ namespace swarmbench {
 
 struct PsoSettings {
   std::string name = "pso";
-  int particles = 20;
+  int particles = 60;
   double chi = 0.7298;
   double c1 = 1.49618;
   double c2 = 1.49618;
-  int neighbours = 2;
+  int neighbours = 0;
   double vmax = 0.05;
   bool synchronous = true;
   TabuSettings tabu;  // the tabu operator on every moved particle (off for "pso")

@@ -86,9 +86,10 @@ int main(int argc, char** argv) {
     };
     // pagmo's pso moves and evaluates one particle at a time: the gating comparison uses
     // the same schedule; our batch-synchronous default is shown beside it. Our settings
-    // are pinned to pagmo's (vmax 0.5) and to the ACO_R textbook ones (archive 30, q 0.1),
+    // are pinned to pagmo's (vmax 0.5, 20 particles, a ring of 2 on each side) and to the
+    // ACO_R textbook ones (archive 30, q 0.1),
     // so defaults tuned for the robot problem do not change this comparison.
-    const ParamValues pso_like{{"vmax", 0.5}};
+    const ParamValues pso_like{{"vmax", 0.5}, {"particles", pso_particles}, {"neighbours", 2}};
     ParamValues pso_async = pso_like;
     pso_async["synchronous"] = 0;
     const std::vector<Pairing> pairings{{"pso", pso_async, "pso/async", "pso", true},
