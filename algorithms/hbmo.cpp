@@ -61,7 +61,7 @@ class Colony {
     Eigen::MatrixXd X(ev_.dimension(), count);
     Eigen::Index k = 0;
     Eigen::VectorXd x(ev_.dimension());
-    for (int i = 0; i < count; ++i) {
+    for (int i = 0; i < count && screen_.affordable(static_cast<std::size_t>(k)); ++i) {
       if (draw(x, [&](Eigen::VectorXd& y) { uniform_in_box(rng_, ev_.lower(), ev_.upper(), y); })) X.col(k++) = x;
     }
     const std::size_t before = out.size();
@@ -150,6 +150,7 @@ class Colony {
       Eigen::Index k = 0;
       Eigen::VectorXd brood(d);
       for (const Eigen::VectorXd& s : sperm.sperm()) {
+        if (!screen_.affordable(static_cast<std::size_t>(k))) break;
         if (draw(brood, [&](Eigen::VectorXd& b) { breed(queen.x, s, b); })) B.col(k++) = brood;
       }
       std::vector<Member> broods;

@@ -102,7 +102,7 @@ void PsoOptimizer::minimize(Evaluator& ev, const Eigen::MatrixXd& warm_start, Rn
 AlgorithmInfo pso_info(bool tabu) {
   AlgorithmInfo info;
   info.name = tabu ? "pso-tabu" : "pso";
-  info.description = std::string("constriction PSO (Clerc-Kennedy), ring topology, absorbing bounds") +
+  info.description = std::string("constriction PSO (Clerc-Kennedy), global best or ring topology, absorbing bounds") +
                      (tabu ? ", with the tabu screen" : "");
   info.params = {
       {"particles", 60, 2, 10000, false, false, true, "swarm size (<= the per-call budget)"},

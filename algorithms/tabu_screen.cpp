@@ -45,9 +45,13 @@ bool TabuScreen::admit(Eigen::Ref<Eigen::VectorXd> x) {
   return false;
 }
 
+bool TabuScreen::affordable(std::size_t pending) const {
+  return !settings_.enabled || !ev_.has_screen() || ev_.remaining() > pending;
+}
+
 Eigen::Index TabuScreen::admit_columns(Eigen::Ref<Eigen::MatrixXd> X, std::vector<Eigen::Index>& kept) {
   kept.clear();
-  for (Eigen::Index j = 0; j < X.cols(); ++j) {
+  for (Eigen::Index j = 0; j < X.cols() && affordable(kept.size()); ++j) {
     if (!admit(X.col(j))) continue;
     const auto k = static_cast<Eigen::Index>(kept.size());
     if (k != j) X.col(k) = X.col(j);
@@ -63,14 +67,15 @@ Eigen::Index initial_population(Evaluator& ev, TabuScreen& screen, Rng& rng, con
   X.leftCols(warm) = warm_start.leftCols(warm);
   Eigen::VectorXd warm_f;
   const auto warm_done = static_cast<Eigen::Index>(ev.evaluate(X.leftCols(warm), warm_f));
-  for (Eigen::Index j = warm; j < k; ++j) {
+  Eigen::Index drawn = warm;
+  for (; drawn < k && screen.affordable(static_cast<std::size_t>(drawn - warm)); ++drawn) {
     do {
-      uniform_in_box(rng, ev.lower(), ev.upper(), X.col(j));
-    } while (!screen.admit(X.col(j)));
+      uniform_in_box(rng, ev.lower(), ev.upper(), X.col(drawn));
+    } while (!screen.admit(X.col(drawn)));
   }
   Eigen::VectorXd rest_f;
-  const auto rest_done =
-      warm_done < warm ? Eigen::Index{0} : static_cast<Eigen::Index>(ev.evaluate(X.rightCols(k - warm), rest_f));
+  const auto rest_done = warm_done < warm ? Eigen::Index{0}
+                                          : static_cast<Eigen::Index>(ev.evaluate(X.middleCols(warm, drawn - warm), rest_f));
   f.resize(warm_done + rest_done);
   f.head(warm_done) = warm_f;
   f.tail(rest_done) = rest_f;

@@ -43,8 +43,13 @@ class TabuScreen {
 
   // Screens x in place (redrawing blamed coordinates); false: drop it, do not evaluate.
   bool admit(Eigen::Ref<Eigen::VectorXd> x);
-  // Screens the columns of X; moves the admitted ones to the front (in order) and
-  // returns their count; `kept` receives their original column indices.
+  // Whether screening one more candidate can still pay off when `pending` admitted
+  // candidates already wait for an evaluation: with the screen on, a screen call is
+  // wasted unless the budget left covers the pending evaluations and this one. Always
+  // true with the screen off, so an unscreened search draws exactly as before.
+  bool affordable(std::size_t pending) const;
+  // Screens the columns of X while affordable(); moves the admitted ones to the front
+  // (in order) and returns their count; `kept` receives their original column indices.
   Eigen::Index admit_columns(Eigen::Ref<Eigen::MatrixXd> X, std::vector<Eigen::Index>& kept);
 
   bool enabled() const { return settings_.enabled; }
@@ -59,9 +64,9 @@ class TabuScreen {
 };
 
 // A searcher's first population: the columns of X are the warm start's (as given, at
-// most X.cols()), then uniform samples through the screen. The warm start is evaluated
-// first, so an expensive screen never leaves a search with nothing evaluated. Returns
-// how many leading columns were evaluated (f holds their values).
+// most X.cols()), then uniform samples through the screen while affordable(). The warm
+// start is evaluated first, so an expensive screen never leaves a search with nothing
+// evaluated. Returns how many leading columns were evaluated (f holds their values).
 Eigen::Index initial_population(Evaluator& ev, TabuScreen& screen, Rng& rng, const Eigen::MatrixXd& warm_start,
                                 Eigen::MatrixXd& X, Eigen::VectorXd& f);
 

@@ -17,11 +17,12 @@ namespace {
 using testing::box_at;
 using testing::make_world;
 
-// Rastrigin, plain, fenced (FencedFunction's screen) or with everything tabu; counts
+// Rastrigin, plain, fenced (FencedFunction's screen), with a screen that forbids nothing,
+// or with everything tabu; counts
 // evaluated columns and screen calls as the objective itself sees them.
 class Counting final : public Objective {
  public:
-  enum class Screen { none, fenced, everything };
+  enum class Screen { none, fenced, nothing, everything };
   explicit Counting(int d, Screen screen = Screen::none)
       : plain_(StandardFunction::Kind::rastrigin, d), fn_(plain_), screen_(screen) {}
   int dimension() const override { return fn_.dimension(); }
@@ -40,8 +41,9 @@ class Counting final : public Objective {
                ScreenScope scope) const override {
     ++screens;
     if (screen_ == Screen::fenced) return fn_.is_tabu(x, culprits, scope);
-    if (culprits != nullptr) culprits->assign(static_cast<std::size_t>(x.size()), 1);
-    return true;
+    const bool all = screen_ == Screen::everything;
+    if (culprits != nullptr) culprits->assign(static_cast<std::size_t>(x.size()), all ? 1 : 0);
+    return all;
   }
   mutable std::size_t count = 0;
   mutable std::size_t screens = 0;
@@ -100,6 +102,23 @@ TEST(Algorithms, SearchingAlgorithmsSpendTheirBudgetWhenEverythingIsTabu) {
         EXPECT_LE(ev.charged(), 500.0) << name;
         EXPECT_GE(ev.used(), 1U) << name;
       }
+    }
+  }
+}
+
+// A screened search wastes no screen call: every candidate it screens is then evaluated,
+// so with a screen that forbids nothing, charged one evaluation, screens never outnumber
+// evaluations (the warm start is evaluated unscreened) and the budget is spent.
+TEST(Algorithms, AScreenedSearchEvaluatesEveryCandidateItScreens) {
+  for (const auto& name : searching_names()) {
+    if (!name.ends_with("-tabu")) continue;
+    for (const std::size_t budget : {80U, 333U, 2000U}) {
+      Counting fn(4, Counting::Screen::nothing);
+      Evaluator ev(fn, budget, 1.0);
+      Rng rng(5);
+      make_optimizer(name)->minimize(ev, Eigen::MatrixXd::Constant(4, 2, 2.5), rng);
+      EXPECT_GE(ev.used(), ev.screened()) << name << " at " << budget;
+      EXPECT_EQ(ev.remaining(), 0U) << name << " at " << budget;
     }
   }
 }
