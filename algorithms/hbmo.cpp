@@ -195,9 +195,9 @@ class Colony {
 std::vector<ParamSpec> hbmo_params(bool tabu) {
   std::vector<ParamSpec> p{
       {"alpha", 0.9, 0, 1, true, true, false, "queen's speed decay per transition, eq. (6)"},
-      {"gamma", 0.95, 0, 1, true, true, false, "queen's energy decay per transition, eq. (6)"},
-      {"speed_min", 1.0, 0, 100, true, false, false, "S(0) lower end, as a fraction of the drones' fitness spread"},
-      {"speed_max", 2.0, 0, 100, true, false, false, "S(0) upper end (>= speed_min)"},
+      {"gamma", 0.9, 0, 1, true, true, false, "queen's energy decay per transition, eq. (6)"},
+      {"speed_min", 0.5, 0, 100, true, false, false, "S(0) lower end, as a fraction of the drones' fitness spread"},
+      {"speed_max", 1.0, 0, 100, true, false, false, "S(0) upper end (>= speed_min)"},
       {"energy_min", 0.5, 0, 1, true, false, false, "E(0) lower end"},
       {"energy_max", 1.0, 0, 1, true, false, false, "E(0) upper end (>= energy_min)"},
       {"energy_threshold", 0.05, 0, 1, true, true, false, "a flight ends when energy falls below this (< energy_min)"},

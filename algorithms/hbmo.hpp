@@ -72,9 +72,9 @@ struct Settings {
   std::string name = "hbmo-tabu";
   TabuSettings tabu{true};
   double alpha = 0.9;
-  double gamma = 0.95;
-  double speed_min = 1.0;
-  double speed_max = 2.0;
+  double gamma = 0.9;
+  double speed_min = 0.5;
+  double speed_max = 1.0;
   double energy_min = 0.5;
   double energy_max = 1.0;
   double energy_threshold = 0.05;
