@@ -81,22 +81,19 @@ void AcoOptimizer::minimize(Evaluator& ev, const Eigen::MatrixXd& warm_start, Rn
 
 AlgorithmInfo aco_info(bool tabu) {
   AlgorithmInfo info;
-  info.name = tabu ? "aco-tabu" : "aco";
-  info.description = std::string("ACO_R: Gaussian-kernel ant colony over a ranked solution archive (Socha & Dorigo "
-                                 "2008)") + (tabu ? ", with the tabu screen" : "");
+  info.name = "aco";
+  info.description = "ACO_R: Gaussian-kernel ant colony over a ranked solution archive (Socha & Dorigo 2008)";
   info.params = {
       {"archive", 10, 2, 10000, false, false, true, "archive size k (<= the per-call budget)"},
       {"ants", 10, 1, 10000, false, false, true, "ants sampled (and evaluated as one batch) per iteration"},
       {"q", 0.3, 0, 10, true, false, false, "locality of the rank weights; small q favours the best"},
       {"xi", 0.85, 0, 10, true, false, false, "spread: sd as a multiple of the mean distance to the guide"},
   };
-  const std::vector<ParamSpec> screen = tabu_params(tabu);
-  info.params.insert(info.params.end(), screen.begin(), screen.end());
   info.make = [](const Params& p) -> OptimizerPtr {
     return std::make_unique<AcoOptimizer>(
         AcoSettings{p.algorithm(), p.integer("archive"), p.integer("ants"), p["q"], p["xi"], tabu_settings(p)});
   };
-  return info;
+  return with_tabu_screen(std::move(info), tabu);
 }
 
 }  // namespace swarmbench

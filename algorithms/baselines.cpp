@@ -32,10 +32,10 @@ AlgorithmInfo greedy_info() {
 }
 
 AlgorithmInfo random_info(bool tabu) {
-  return {tabu ? "random-tabu" : "random",
-          std::string("uniform random search in the box at the full budget") + (tabu ? ", with the tabu screen" : ""),
-          tabu_params(tabu),
-          [](const Params& p) { return std::make_unique<RandomSearch>(p.algorithm(), tabu_settings(p)); }, false};
+  return with_tabu_screen({"random", "uniform random search in the box at the full budget", {},
+                           [](const Params& p) { return std::make_unique<RandomSearch>(p.algorithm(), tabu_settings(p)); },
+                           false},
+                          tabu);
 }
 
 AlgorithmInfo oracle_info() {

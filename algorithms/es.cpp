@@ -45,18 +45,16 @@ void EsOptimizer::minimize(Evaluator& ev, const Eigen::MatrixXd& warm_start, Rng
 
 AlgorithmInfo es_info(bool tabu) {
   AlgorithmInfo info;
-  info.name = tabu ? "es-tabu" : "es";
-  info.description = std::string("(1+1)-ES with the 1/5th success rule") + (tabu ? ", with the tabu screen" : "");
+  info.name = "es";
+  info.description = "(1+1)-ES with the 1/5th success rule";
   info.params = {
       {"sigma0", 0.1, 0, 1, true, false, false, "initial step size as a fraction of the box width"},
       {"damping", 1.0, 0, 100, true, false, false, "step-size damping, a multiple of 1 + D/2"},
   };
-  const std::vector<ParamSpec> screen = tabu_params(tabu);
-  info.params.insert(info.params.end(), screen.begin(), screen.end());
   info.make = [](const Params& p) -> OptimizerPtr {
     return std::make_unique<EsOptimizer>(EsSettings{p.algorithm(), p["sigma0"], p["damping"], tabu_settings(p)});
   };
-  return info;
+  return with_tabu_screen(std::move(info), tabu);
 }
 
 }  // namespace swarmbench

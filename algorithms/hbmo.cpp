@@ -56,17 +56,14 @@ class Colony {
     return screen_.admit(x);
   }
 
-  // Returns how many were evaluated.
-  std::size_t add_random_drones(int count, std::vector<Member>& out) {
+  void add_random_drones(int count, std::vector<Member>& out) {
     Eigen::MatrixXd X(ev_.dimension(), count);
     Eigen::Index k = 0;
     Eigen::VectorXd x(ev_.dimension());
     for (int i = 0; i < count && screen_.affordable(static_cast<std::size_t>(k)); ++i) {
       if (draw(x, [&](Eigen::VectorXd& y) { uniform_in_box(rng_, ev_.lower(), ev_.upper(), y); })) X.col(k++) = x;
     }
-    const std::size_t before = out.size();
     evaluate_into(X.leftCols(k), out);
-    return out.size() - before;
   }
 
   // Eq. (5) and (6): the queen's flight fills the spermatheca.
@@ -192,7 +189,7 @@ class Colony {
   double worker_step_ = 0.0;
 };
 
-std::vector<ParamSpec> hbmo_params(bool tabu) {
+std::vector<ParamSpec> hbmo_params() {
   std::vector<ParamSpec> p{
       {"alpha", 0.9, 0, 1, true, true, false, "queen's speed decay per transition, eq. (6)"},
       {"gamma", 0.9, 0, 1, true, true, false, "queen's energy decay per transition, eq. (6)"},
@@ -209,8 +206,6 @@ std::vector<ParamSpec> hbmo_params(bool tabu) {
       {"worker_share", 0.25, 0, 0.9, false, false, false, "share of each flight's evaluations spent by workers on the best brood"},
       {"worker_step", 0.05, 0, 1, true, false, false, "workers' initial step, as a fraction of the box width"},
   };
-  const std::vector<ParamSpec> screen = tabu_params(tabu);
-  p.insert(p.end(), screen.begin(), screen.end());
   return p;
 }
 
@@ -245,10 +240,8 @@ void HbmoOptimizer::minimize(Evaluator& evaluator, const Eigen::MatrixXd& warm_s
 
 AlgorithmInfo hbmo_info(bool tabu) {
   AlgorithmInfo info;
-  info.name = tabu ? "hbmo-tabu" : "hbmo";
-  info.description = tabu ? "Honey Bee Mating Optimization with the paper's tabu lists (the hybrid)"
-                          : "Honey Bee Mating Optimization without the tabu screen (ablation)";
-  info.params = hbmo_params(tabu);
+  info.name = "hbmo";
+  info.params = hbmo_params();
   info.make = [](const Params& p) -> OptimizerPtr {
     require_order(p, "speed_min", "speed_max");
     require_order(p, "energy_min", "energy_max");
@@ -279,6 +272,9 @@ AlgorithmInfo hbmo_info(bool tabu) {
     s.worker_step = p["worker_step"];
     return std::make_unique<HbmoOptimizer>(s);
   };
+  info = with_tabu_screen(std::move(info), tabu);
+  info.description = tabu ? "Honey Bee Mating Optimization with the paper's tabu lists (the hybrid)"
+                          : "Honey Bee Mating Optimization without the tabu screen (ablation)";
   return info;
 }
 

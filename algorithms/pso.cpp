@@ -101,9 +101,8 @@ void PsoOptimizer::minimize(Evaluator& ev, const Eigen::MatrixXd& warm_start, Rn
 
 AlgorithmInfo pso_info(bool tabu) {
   AlgorithmInfo info;
-  info.name = tabu ? "pso-tabu" : "pso";
-  info.description = std::string("constriction PSO (Clerc-Kennedy), global best or ring topology, absorbing bounds") +
-                     (tabu ? ", with the tabu screen" : "");
+  info.name = "pso";
+  info.description = "constriction PSO (Clerc-Kennedy), global best or ring topology, absorbing bounds";
   info.params = {
       {"particles", 60, 2, 10000, false, false, true, "swarm size (<= the per-call budget)"},
       {"chi", 0.7298, 0, 1, true, false, false, "constriction factor, multiplies the velocity"},
@@ -114,14 +113,12 @@ AlgorithmInfo pso_info(bool tabu) {
       {"synchronous", 1, 0, 1, false, false, true,
        "1: move the whole swarm, then evaluate it as one batch; 0: one particle at a time"},
   };
-  const std::vector<ParamSpec> screen = tabu_params(tabu);
-  info.params.insert(info.params.end(), screen.begin(), screen.end());
   info.make = [](const Params& p) -> OptimizerPtr {
     return std::make_unique<PsoOptimizer>(PsoSettings{p.algorithm(), p.integer("particles"), p["chi"], p["c1"],
                                                       p["c2"], p.integer("neighbours"), p["vmax"],
                                                       p.integer("synchronous") == 1, tabu_settings(p)});
   };
-  return info;
+  return with_tabu_screen(std::move(info), tabu);
 }
 
 }  // namespace swarmbench

@@ -26,6 +26,16 @@ TabuSettings tabu_settings(const Params& p) {
   return s;
 }
 
+AlgorithmInfo with_tabu_screen(AlgorithmInfo info, bool tabu) {
+  const std::vector<ParamSpec> screen = tabu_params(tabu);
+  info.params.insert(info.params.end(), screen.begin(), screen.end());
+  if (tabu) {
+    info.name += "-tabu";
+    info.description += ", with the tabu screen";
+  }
+  return info;
+}
+
 TabuScreen::TabuScreen(const TabuSettings& settings, Evaluator& evaluator, Rng& rng)
     : settings_(settings), ev_(evaluator), rng_(rng) {}
 

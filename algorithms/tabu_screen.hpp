@@ -20,6 +20,7 @@
 #include <Eigen/Core>
 
 #include "algorithms/params.hpp"
+#include "algorithms/registry.hpp"
 #include "core/evaluator.hpp"
 #include "core/random.hpp"
 
@@ -36,6 +37,9 @@ struct TabuSettings {
 // default `enabled`), tabu_redraws, tabu_revisits, tabu_keep.
 std::vector<ParamSpec> tabu_params(bool enabled);
 TabuSettings tabu_settings(const Params& params);
+// A searcher's registration with the operator's parameters appended; with `tabu`, named
+// "<name>-tabu", the screen on by default, and the description saying so.
+AlgorithmInfo with_tabu_screen(AlgorithmInfo info, bool tabu);
 
 class TabuScreen {
  public:

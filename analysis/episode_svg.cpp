@@ -87,7 +87,7 @@ void write_episode_svg(const Recording& rec, const EpisodeMetrics& m, const std:
              R"(<text x="{}" y="52">steps {} of {}; captured {}/{}; TPD {:.1f}; AUTD {:.1f}; )"
              R"(collisions: {} obstacle, {} robot</text>)" "\n",
              pad, m.steps, rec.config.horizon, m.captured, m.robots, m.tpd, m.autd,
-             m.collisions_obstacle, m.collisions_robot);
+             m.collisions.boxes(), m.collisions.robot);
   fmt::print(out, R"(<rect x="{}" y="{}" width="{}" height="{}" fill="#fafafa" stroke="black"/>)" "\n",
              pad, header, canvas, canvas);
 

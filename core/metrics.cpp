@@ -50,25 +50,24 @@ EpisodeMetrics compute_metrics(const Recording& rec, std::span<const double> ide
 
   for (std::size_t t = 0; t < rec.frames.size(); ++t) {
     const Frame& f = rec.frames[t];
+    // A robot takes part in frame t while active, and in its capture (landing) frame:
+    // the world checks contacts there too. After it, the docked robot takes no part.
+    auto in_frame = [&](int i) { return f.captured[i] == 0 || (t > 0 && rec.frames[t - 1].captured[i] == 0); };
     for (int i = 0; i < n; ++i) {
       const bool was_active = t == 0 || rec.frames[t - 1].captured[i] == 0;
       if (t > 0 && was_active) {
         m.path_length[i] += (f.robots[i] - rec.frames[t - 1].robots[i]).norm();
         if (f.captured[i] != 0) m.capture_step[i] = static_cast<int>(t);
       }
-      // A robot's landing frame still counts for its clearance (the world checks
-      // contacts there too); after it, the docked robot takes no part.
-      const bool landing = t > 0 && was_active && f.captured[i] != 0;
-      if (f.captured[i] != 0 && !landing) continue;
-      if (!landing && t <= static_cast<std::size_t>(c.horizon)) m.utd[t] += (f.goals[i] - f.robots[i]).norm();
+      if (!in_frame(i)) continue;
+      if (f.captured[i] == 0 && t <= static_cast<std::size_t>(c.horizon)) m.utd[t] += (f.goals[i] - f.robots[i]).norm();
       for (std::size_t b = 0; b < f.boxes.size(); ++b) {
         const Box box = Box::square(f.boxes[b], rec.box_sides[b]);
         m.min_clearance_obstacle =
             std::min(m.min_clearance_obstacle, signed_point_box_distance(f.robots[i], box) - r);
       }
       for (int j = i + 1; j < n; ++j) {
-        const bool j_landing = t > 0 && rec.frames[t - 1].captured[j] == 0 && f.captured[j] != 0;
-        if (f.captured[j] != 0 && !j_landing) continue;
+        if (!in_frame(j)) continue;
         m.min_clearance_robot =
             std::min(m.min_clearance_robot, (f.robots[i] - f.robots[j]).norm() - 2.0 * r);
       }
@@ -88,8 +87,6 @@ EpisodeMetrics compute_metrics(const Recording& rec, std::span<const double> ide
     m.robot_collisions.at(static_cast<std::size_t>(col.robot)).add(col.kind);
     if (col.kind == CollisionKind::robot) m.robot_collisions.at(static_cast<std::size_t>(col.other)).add(col.kind);
   }
-  m.collisions_obstacle = m.collisions.box_blocked + m.collisions.box_swept;
-  m.collisions_robot = m.collisions.robot;
   for (const auto e : rec.evaluations) m.evaluations += e;
   for (const auto s : rec.screens) m.screens += s;
   for (const double s : rec.planning_seconds) m.planning_seconds += s;

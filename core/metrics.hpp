@@ -30,6 +30,7 @@ struct CollisionCounts {
       case CollisionKind::wall: ++wall; break;
     }
   }
+  int boxes() const { return box_blocked + box_swept; }  // "obstacle collisions"
   int total() const { return box_blocked + box_swept + robot + wall; }
 };
 
@@ -45,8 +46,6 @@ struct EpisodeMetrics {
   std::vector<double> utd;  // index t = 0..H
   double autd = 0.0;
   CollisionCounts collisions;  // by kind
-  int collisions_obstacle = 0;  // box_blocked + box_swept
-  int collisions_robot = 0;     // robot-robot pairs
   // Per robot, by kind; a robot-robot collision counts for both robots of the pair.
   std::vector<CollisionCounts> robot_collisions;
   // Min over steps (a robot's capture frame included), robots, boxes of (distance - r),

@@ -180,8 +180,8 @@ std::vector<std::pair<std::string, double>> reproducible_run_values(const TaskRe
           {"captured", m.captured},
           {"robots", m.robots},
           {"steps", m.steps},
-          {"collisions_obstacle", m.collisions_obstacle},
-          {"collisions_robot", m.collisions_robot},
+          {"collisions_obstacle", m.collisions.boxes()},
+          {"collisions_robot", m.collisions.robot},
           {"collisions_box_blocked", m.collisions.box_blocked},
           {"collisions_box_swept", m.collisions.box_swept},
           {"collisions_wall", m.collisions.wall},
@@ -244,7 +244,7 @@ void Store::save(const TaskResult& r) {
                      "?)");
   run.bind(1, id).bind(2, m.tpd).bind(3, m.autd).bind(4, std::int64_t{m.success ? 1 : 0});
   run.bind(5, std::int64_t{m.captured}).bind(6, std::int64_t{m.robots}).bind(7, std::int64_t{m.steps});
-  run.bind(8, std::int64_t{m.collisions_obstacle}).bind(9, std::int64_t{m.collisions_robot});
+  run.bind(8, std::int64_t{m.collisions.boxes()}).bind(9, std::int64_t{m.collisions.robot});
   run.bind(10, std::int64_t{m.collisions.box_blocked}).bind(11, std::int64_t{m.collisions.box_swept});
   run.bind(12, std::int64_t{m.collisions.wall});
   run.bind(13, m.min_clearance_obstacle).bind(14, m.min_clearance_robot).bind(15, path).bind(16, ideal);

@@ -75,9 +75,9 @@ TEST(Episode, SearchAvoidsABoxThatGreedyHits) {
   Rng rng(2);
   const EpisodeMetrics g = compute_metrics(run_episode(w, greedy, {}, rng), ideal_path_lengths(w));
   const EpisodeMetrics r = compute_metrics(run_episode(w, random, {}, rng), ideal_path_lengths(w));
-  EXPECT_GT(g.collisions_obstacle, 0);
+  EXPECT_GT(g.collisions.boxes(), 0);
   EXPECT_FALSE(g.success);
-  EXPECT_EQ(r.collisions_obstacle, 0);
+  EXPECT_EQ(r.collisions.boxes(), 0);
   EXPECT_TRUE(r.success);
 }
 
@@ -90,7 +90,7 @@ TEST(Episode, DecentralizedRobotsSeeDecidedTeammates) {
   EpisodeOptions options;
   options.mode = PlanningMode::decentralized;
   const EpisodeMetrics m = compute_metrics(run_episode(w, random, options, rng), ideal_path_lengths(w));
-  EXPECT_EQ(m.collisions_robot, 0);
+  EXPECT_EQ(m.collisions.robot, 0);
   EXPECT_TRUE(m.success);
 }
 

@@ -72,8 +72,8 @@ TEST(Metrics, UtdCurveAndAutd) {
 TEST(Metrics, CollisionsClearanceAndCost) {
   const std::vector<double> ideal{8.0, 0.0};
   const EpisodeMetrics m = compute_metrics(tiny_recording(), ideal);
-  EXPECT_EQ(m.collisions_obstacle, 1);
-  EXPECT_EQ(m.collisions_robot, 1);
+  EXPECT_EQ(m.collisions.boxes(), 1);
+  EXPECT_EQ(m.collisions.robot, 1);
   EXPECT_EQ(m.collisions.box_blocked, 1);
   EXPECT_EQ(m.collisions.box_swept, 0);
   EXPECT_EQ(m.collisions.wall, 1);
