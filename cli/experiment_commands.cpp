@@ -64,7 +64,7 @@ int run_spec(const ExperimentSpec& spec, const RunFlags& f) {
   }
   Store store(db, spec);
   fmt::print("swarmbench: experiment '{}' ({}), {} tasks = {} conditions x {} variants x {} runs\n", spec.name,
-             spec.hash, spec.task_count(), spec.conditions.size(), spec.variants.size(), spec.runs);
+             spec.hash, spec.task_count(), spec.condition_count(), spec.variant_count(), spec.runs);
   fmt::print("  results in {}\n", store.path());
   std::fflush(stdout);
   interrupted.store(false);

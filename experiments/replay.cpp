@@ -53,8 +53,8 @@ ReplayReport replay_task(sql::Database& db, std::size_t task_id) {
   ReplayReport rep;
   rep.task_id = task_id;
   const Task task = spec.task(task_id);
-  rep.label = fmt::format("{}, {}, run {}", spec.conditions[static_cast<std::size_t>(task.condition)].label,
-                          spec.variants[static_cast<std::size_t>(task.variant)].label, task.run);
+  rep.label = fmt::format("{}, {}, run {}", spec.condition(task.condition).label,
+                          spec.variant(task.variant).label, task.run);
   const std::vector<std::pair<std::string, double>> expected_runs = reproducible_run_values(TaskResult{});
   std::string columns;
   for (const auto& [name, value] : expected_runs) columns += (columns.empty() ? "" : ", ") + name;

@@ -1,5 +1,6 @@
 #include "experiments/runner.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <exception>
 #include <mutex>
@@ -19,8 +20,8 @@ namespace swarmbench {
 TaskResult run_task(const ExperimentSpec& spec, std::size_t id, bool trajectories) {
   const auto start = std::chrono::steady_clock::now();
   const Task task = spec.task(id);
-  const Condition& c = spec.conditions.at(static_cast<std::size_t>(task.condition));
-  const AlgorithmVariant& v = spec.variants.at(static_cast<std::size_t>(task.variant));
+  const Condition c = spec.condition(task.condition);
+  const AlgorithmVariant v = spec.variant(task.variant);
   SimulateRequest rq;
   rq.problem = c.problem;
   rq.run = task.run;
@@ -46,13 +47,9 @@ RunSummary run_experiment(const ExperimentSpec& spec, Store& store, const RunOpt
                           const std::atomic<bool>& stop) {
   const auto start = std::chrono::steady_clock::now();
   const std::vector<bool> done = store.finished();
-  std::vector<std::size_t> pending;
-  for (std::size_t id = 0; id < done.size(); ++id) {
-    if (!done[id]) pending.push_back(id);
-  }
   RunSummary summary;
   summary.total = done.size();
-  summary.stored_before = done.size() - pending.size();
+  summary.stored_before = static_cast<std::size_t>(std::count(done.begin(), done.end(), true));
 
   const int threads = options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(std::max(1, threads)));
@@ -62,21 +59,22 @@ RunSummary run_experiment(const ExperimentSpec& spec, Store& store, const RunOpt
   std::mutex error_mutex;
   std::exception_ptr first_error;
   tbb::parallel_for(
-      tbb::blocked_range<std::size_t>(0, pending.size(), 1),
+      tbb::blocked_range<std::size_t>(0, done.size(), 1),
       [&](const tbb::blocked_range<std::size_t>& range) {
-        for (std::size_t k = range.begin(); k != range.end(); ++k) {
+        for (std::size_t id = range.begin(); id != range.end(); ++id) {
+          if (done[id]) continue;
           if (stop.load() || failed.load()) return;
           try {
-            store.save(run_task(spec, pending[k], options.trajectories));
+            store.save(run_task(spec, id, options.trajectories));
             completed.fetch_add(1);
             progress.tick();
           } catch (const std::exception& e) {
-            const Task t = spec.task(pending[k]);
+            const Task t = spec.task(id);
             std::lock_guard lock(error_mutex);
             if (!first_error) {
               first_error = std::make_exception_ptr(Error(fmt::format(
-                  "task {} ({}, {}, run {}): {}", t.id, spec.conditions[static_cast<std::size_t>(t.condition)].label,
-                  spec.variants[static_cast<std::size_t>(t.variant)].label, t.run, e.what())));
+                  "task {} ({}, {}, run {}): {}", t.id, spec.condition(t.condition).label,
+                  spec.variant(t.variant).label, t.run, e.what())));
             }
             failed.store(true);
           }

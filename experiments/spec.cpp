@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <map>
 #include <charconv>
 #include <sstream>
@@ -94,7 +95,7 @@ class Reader {
       const double from = number(*t, "from", field);
       const double to = number(*t, "to", field);
       const double step = number(*t, "step", field);
-      if (!(step > 0) || !(to >= from) || (to - from) / step > 100000) {
+      if (!(step > 0) || !(to >= from) || !((to - from) / step < 100000)) {
         fail(n, field, "range needs from <= to, step > 0 and at most 100000 values");
       }
       for (long k = 0;; ++k) {
@@ -103,7 +104,10 @@ class Reader {
         a.values.push_back({v, "", false});
       }
     } else if (n.is_string() && integer_range(text, lo, hi)) {
-      if (hi < lo || hi - lo > 100000) fail(n, field, "range \"a..b\" needs a <= b and at most 100000 values");
+      // hi - lo in unsigned arithmetic: a..b may span more than long's range.
+      if (hi < lo || static_cast<unsigned long>(hi) - static_cast<unsigned long>(lo) >= 100000UL) {
+        fail(n, field, "range \"a..b\" needs a <= b and at most 100000 values");
+      }
       for (long v = lo; v <= hi; ++v) a.values.push_back({static_cast<double>(v), "", false});
     } else {
       a.values.push_back(scalar(n, field));
@@ -155,39 +159,102 @@ class Reader {
   std::string source_;
 };
 
-using Assignment = std::vector<std::pair<const Axis*, Value>>;
+// One point of a grid: the value of each axis, zipped groups together, in the order
+// the axes are applied.
+using Assignment = std::vector<std::pair<const Axis*, const Value*>>;
 
-// The Cartesian product over axes, zipped groups counting as one axis; the first axis
-// varies slowest.
-std::vector<Assignment> expand(const std::vector<Axis>& axes, const std::vector<std::vector<std::string>>& zips) {
-  std::vector<std::vector<const Axis*>> joints;
-  std::vector<std::string> placed;
-  for (const Axis& a : axes) {
-    if (std::find(placed.begin(), placed.end(), a.key) != placed.end()) continue;
-    std::vector<const Axis*> joint{&a};
-    for (const auto& g : zips) {
-      if (std::find(g.begin(), g.end(), a.key) == g.end()) continue;
-      joint.clear();
-      for (const Axis& b : axes) {
-        if (std::find(g.begin(), g.end(), b.key) != g.end()) joint.push_back(&b);
+// The Cartesian product over axes, zipped groups counting as one axis, the first varying
+// slowest. It is never built: point i decodes in mixed radix, so a sweep costs memory for
+// its axes only and any point is a pure function of (axes, i).
+class Grid {
+ public:
+  Grid() = default;
+  Grid(std::vector<Axis> axes, const std::vector<std::vector<std::string>>& zips) : axes_(std::move(axes)) {
+    std::vector<bool> placed(axes_.size(), false);
+    for (std::size_t a = 0; a < axes_.size(); ++a) {
+      if (placed[a]) continue;
+      std::vector<std::size_t> joint{a};
+      for (const auto& g : zips) {
+        if (std::find(g.begin(), g.end(), axes_[a].key) == g.end()) continue;
+        joint.clear();
+        for (std::size_t b = 0; b < axes_.size(); ++b) {
+          if (std::find(g.begin(), g.end(), axes_[b].key) != g.end()) joint.push_back(b);
+        }
       }
+      for (const std::size_t j : joint) placed[j] = true;
+      const std::size_t length = axes_[joint.front()].values.size();
+      size_ = size_ > std::numeric_limits<std::size_t>::max() / length ? std::numeric_limits<std::size_t>::max()
+                                                                        : size_ * length;
+      joints_.push_back(std::move(joint));
     }
-    for (const Axis* j : joint) placed.push_back(j->key);
-    joints.push_back(joint);
   }
-  std::vector<Assignment> out{{}};
-  for (const auto& joint : joints) {
-    std::vector<Assignment> next;
-    for (const Assignment& partial : out) {
-      for (std::size_t k = 0; k < joint.front()->values.size(); ++k) {
-        Assignment a = partial;
-        for (const Axis* axis : joint) a.emplace_back(axis, axis->values[k]);
-        next.push_back(std::move(a));
-      }
+
+  // The number of points, saturated at SIZE_MAX (a spec refuses far fewer).
+  std::size_t size() const { return size_; }
+  const std::vector<Axis>& axes() const { return axes_; }
+
+  Assignment point(std::size_t i) const {
+    std::vector<std::size_t> index(joints_.size());
+    for (std::size_t j = joints_.size(); j-- > 0;) {
+      const std::size_t length = axes_[joints_[j].front()].values.size();
+      index[j] = i % length;
+      i /= length;
     }
-    out = std::move(next);
+    Assignment out;
+    out.reserve(axes_.size());
+    for (std::size_t j = 0; j < joints_.size(); ++j) {
+      for (const std::size_t a : joints_[j]) out.emplace_back(&axes_[a], &axes_[a].values[index[j]]);
+    }
+    return out;
   }
-  return out;
+
+ private:
+  std::vector<Axis> axes_;
+  std::vector<std::vector<std::size_t>> joints_;
+  std::size_t size_ = 1;
+};
+
+// One [[algorithms]] table: its grid of parameter values and the id of its first variant.
+struct VariantBlock {
+  std::string algorithm;
+  Grid grid;
+  std::vector<std::string> zips;
+  std::size_t first = 0;
+};
+
+}  // namespace
+
+// The expanded spec, never materialised: its grids and where each [[algorithms]]
+// table's variants start.
+struct SpecExpansion {
+  Grid conditions;
+  std::vector<std::string> condition_zips;
+  std::vector<VariantBlock> blocks;
+  std::size_t variants = 0;
+  int min_budget = 0;
+
+  const VariantBlock& block_of(std::size_t v) const {
+    const auto it = std::upper_bound(blocks.begin(), blocks.end(), v,
+                                     [](std::size_t id, const VariantBlock& b) { return id < b.first; });
+    return *std::prev(it);
+  }
+};
+
+namespace {
+
+// An integer setting's value as an int. Beyond int's range it saturates, which every
+// integer setting's validation refuses; fail_value() then restores the value as written.
+int saturated_int(double v) {
+  if (v >= static_cast<double>(std::numeric_limits<int>::max())) return std::numeric_limits<int>::max();
+  if (v <= static_cast<double>(std::numeric_limits<int>::min())) return std::numeric_limits<int>::min();
+  return static_cast<int>(v);
+}
+
+// "<n> is out of range; ..." with n as the spec wrote it, not as saturated.
+std::string with_written_value(const std::string& msg, const Value& v) {
+  const auto at = msg.find(" is out of range");
+  if (at == std::string::npos || v.is_text || saturated_int(v.number) == v.number) return msg;
+  return v.str() + msg.substr(at);
 }
 
 // A setting of the world or the planner: how to apply it, and the field name its
@@ -202,16 +269,16 @@ struct Setting {
 const std::vector<Setting>& world_settings() {
   static const std::vector<Setting> s{
       {"paper_problem", "problem", true, [](Condition& c, const Value& v) {
-         c.problem = static_cast<int>(v.number);
+         c.problem = saturated_int(v.number);
          const ScenarioParams p = paper_problem(c.problem);
          c.scenario.robots = p.robots;
          c.scenario.obstacles = p.obstacles;
          c.scenario.world.robot_speed = p.world.robot_speed;
        }},
-      {"robots", "scenario.robots", true, [](Condition& c, const Value& v) { c.scenario.robots = static_cast<int>(v.number); }},
-      {"obstacles", "scenario.obstacles", true, [](Condition& c, const Value& v) { c.scenario.obstacles = static_cast<int>(v.number); }},
+      {"robots", "scenario.robots", true, [](Condition& c, const Value& v) { c.scenario.robots = saturated_int(v.number); }},
+      {"obstacles", "scenario.obstacles", true, [](Condition& c, const Value& v) { c.scenario.obstacles = saturated_int(v.number); }},
       {"speed", "world.robot_speed", false, [](Condition& c, const Value& v) { c.scenario.world.robot_speed = v.number; }},
-      {"horizon", "world.horizon", true, [](Condition& c, const Value& v) { c.scenario.world.horizon = static_cast<int>(v.number); }},
+      {"horizon", "world.horizon", true, [](Condition& c, const Value& v) { c.scenario.world.horizon = saturated_int(v.number); }},
       {"width", "world.width", false, [](Condition& c, const Value& v) { c.scenario.world.width = v.number; }},
       {"robot_radius", "world.robot_radius", false, [](Condition& c, const Value& v) { c.scenario.world.robot_radius = v.number; }},
       {"sensing_range", "world.sensing_range", false, [](Condition& c, const Value& v) { c.scenario.world.sensing_range = v.number; }},
@@ -222,7 +289,7 @@ const std::vector<Setting>& world_settings() {
       {"placement_border", "scenario.placement_border", false, [](Condition& c, const Value& v) { c.scenario.placement_border = v.number; }},
       {"min_start_goal_distance", "scenario.min_start_goal_distance", false, [](Condition& c, const Value& v) { c.scenario.min_start_goal_distance = v.number; }},
       {"min_start_spacing_per_r", "scenario.min_start_spacing_per_r", false, [](Condition& c, const Value& v) { c.scenario.min_start_spacing_per_r = v.number; }},
-      {"max_tries", "scenario.max_tries", true, [](Condition& c, const Value& v) { c.scenario.max_tries = static_cast<int>(v.number); }},
+      {"max_tries", "scenario.max_tries", true, [](Condition& c, const Value& v) { c.scenario.max_tries = saturated_int(v.number); }},
   };
   return s;
 }
@@ -232,12 +299,12 @@ const std::vector<Setting>& planner_settings() {
       {"mode", "planner.mode", false, [](Condition& c, const Value& v) {
          c.episode.mode = v.text == "decentralized" ? PlanningMode::decentralized : PlanningMode::centralized;
        }},
-      {"budget_per_robot", "problem.budget_per_robot", true, [](Condition& c, const Value& v) { c.episode.problem.budget_per_robot = static_cast<int>(v.number); }},
+      {"budget_per_robot", "problem.budget_per_robot", true, [](Condition& c, const Value& v) { c.episode.problem.budget_per_robot = saturated_int(v.number); }},
       {"margin", "problem.margin", false, [](Condition& c, const Value& v) { c.episode.problem.margin = v.number; }},
       {"hard_penalty", "problem.hard_penalty", false, [](Condition& c, const Value& v) { c.episode.problem.hard_penalty = v.number; }},
       {"soft_penalty_per_v", "problem.soft_penalty_per_v", false, [](Condition& c, const Value& v) { c.episode.problem.soft_penalty_per_v = v.number; }},
       {"revisit_radius_per_v", "problem.revisit_radius_per_v", false, [](Condition& c, const Value& v) { c.episode.problem.revisit_radius_per_v = v.number; }},
-      {"memory", "problem.memory", true, [](Condition& c, const Value& v) { c.episode.problem.memory = static_cast<int>(v.number); }},
+      {"memory", "problem.memory", true, [](Condition& c, const Value& v) { c.episode.problem.memory = saturated_int(v.number); }},
       {"screen_cost", "problem.screen_cost", false, [](Condition& c, const Value& v) { c.episode.problem.screen_cost = v.number; }},
   };
   return s;
@@ -304,8 +371,35 @@ std::string condition_canonical(const Condition& c) {
       p.hard_penalty, p.soft_penalty_per_v, p.revisit_radius_per_v, p.memory, p.screen_cost);
 }
 
-// Conditions: the product of the world's and the planner's axes, each validated.
-std::vector<Condition> read_conditions(const Reader& in, const toml::table& root) {
+constexpr std::size_t max_tasks = 10'000'000;
+
+std::string zip_text(const std::vector<std::string>& group) {
+  std::string s;
+  for (const auto& k : group) s += (s.empty() ? "" : " ") + k;
+  return s;
+}
+
+// The condition at one point: the defaults with the point's values applied in order.
+Condition make_condition(const Assignment& a, bool with_label) {
+  Condition c;
+  std::string label;
+  for (const auto& [axis, value] : a) {
+    setting_for(axis->key).apply(c, *value);
+    if (with_label && (axis->values.size() > 1 || axis->key == "paper_problem")) {
+      label += fmt::format("{}{}={}", label.empty() ? "" : " ", axis->key == "paper_problem" ? "problem" : axis->key,
+                           value->str());
+    }
+  }
+  if (with_label) {
+    c.label = label.empty() ? "default" : label;
+    c.canonical = condition_canonical(c);
+  }
+  return c;
+}
+
+// Conditions: the product of the world's and the planner's axes. Every point is
+// validated, one at a time, so an error points at the spec line that set the field.
+void read_conditions(const Reader& in, const toml::table& root, SpecExpansion& out) {
   const toml::node* wn = root.get("world");
   if (wn == nullptr || !wn->is_table()) in.fail(root.source(), "world", "missing table [world]");
   const toml::table& world = *wn->as_table();
@@ -317,22 +411,21 @@ std::vector<Condition> read_conditions(const Reader& in, const toml::table& root
   const auto pzips = planner != nullptr ? in.zips(*planner, paxes, "planner.") : decltype(zips){};
   axes.insert(axes.end(), std::make_move_iterator(paxes.begin()), std::make_move_iterator(paxes.end()));
   zips.insert(zips.end(), pzips.begin(), pzips.end());
-
-  std::vector<Condition> out;
-  for (const Assignment& a : expand(axes, zips)) {
+  for (const auto& g : zips) out.condition_zips.push_back(zip_text(g));
+  out.conditions = Grid(std::move(axes), zips);
+  const Grid& grid = out.conditions;
+  if (grid.size() > max_tasks) {
+    in.fail(world.source(), "world", fmt::format("more than {} conditions; at most {} tasks in all", max_tasks, max_tasks));
+  }
+  out.min_budget = std::numeric_limits<int>::max();
+  for (std::size_t i = 0; i < grid.size(); ++i) {
+    const Assignment a = grid.point(i);
     Condition c;
-    std::string label;
-    for (const auto& entry : a) {
-      const Axis* axis = entry.first;
-      const Value& value = entry.second;
+    for (const auto& [axis, value] : a) {
       try {
-        setting_for(axis->key).apply(c, value);
+        setting_for(axis->key).apply(c, *value);
       } catch (const Error& e) {
-        in.fail(axis->where, axis->key, e.what());
-      }
-      if (axis->values.size() > 1 || axis->key == "paper_problem") {
-        label += fmt::format("{}{}={}", label.empty() ? "" : " ", axis->key == "paper_problem" ? "problem" : axis->key,
-                             value.str());
+        in.fail(axis->where, axis->key, with_written_value(e.what(), *value));
       }
     }
     try {
@@ -341,28 +434,36 @@ std::vector<Condition> read_conditions(const Reader& in, const toml::table& root
     } catch (const Error& e) {
       // Point at the spec line that set the offending field, else at [world].
       const std::string msg = e.what();
-      for (const auto& entry : a) {
-        const Axis* axis = entry.first;
+      for (const auto& [axis, value] : a) {
         const std::string prefix = std::string(setting_for(axis->key).field) + ": ";
-        if (msg.rfind(prefix, 0) == 0) in.fail(axis->where, axis->field, msg.substr(prefix.size()));
+        if (msg.rfind(prefix, 0) == 0) in.fail(axis->where, axis->field, with_written_value(msg.substr(prefix.size()), *value));
       }
       in.fail(world.source(), "world", msg);
     }
-    c.label = label.empty() ? "default" : label;
-    c.canonical = condition_canonical(c);
-    out.push_back(std::move(c));
+    out.min_budget = std::min(out.min_budget, c.episode.problem.budget_per_robot);
   }
-  return out;
 }
 
-std::vector<AlgorithmVariant> read_variants(const Reader& in, const toml::table& root, int min_budget) {
+// The variant at one point of an [[algorithms]] table's grid.
+AlgorithmVariant make_variant(const std::string& algorithm, const Assignment& a) {
+  AlgorithmVariant v{algorithm, {}, algorithm};
+  for (const auto& [axis, value] : a) {
+    v.params[axis->key] = value->number;
+    if (axis->values.size() > 1) v.label += fmt::format(" {}={}", axis->key, value->str());
+  }
+  return v;
+}
+
+std::vector<VariantBlock> read_variants(const Reader& in, const toml::table& root, int min_budget,
+                                        std::size_t conditions) {
   const toml::node* an = root.get("algorithms");
   const toml::array* list = an != nullptr ? an->as_array() : nullptr;
   if (list == nullptr || list->empty() || !list->is_array_of_tables()) {
     in.fail(an != nullptr ? an->source() : root.source(), "algorithms",
             "missing; give at least one [[algorithms]] table with a name");
   }
-  std::vector<AlgorithmVariant> out;
+  std::vector<VariantBlock> out;
+  std::size_t total = 0;
   for (std::size_t k = 0; k < list->size(); ++k) {
     const toml::table& t = *list->get(k)->as_table();
     const std::string prefix = fmt::format("algorithms[{}].", k);
@@ -389,14 +490,17 @@ std::vector<AlgorithmVariant> read_variants(const Reader& in, const toml::table&
       }
     }
     const auto zips = params != nullptr ? in.zips(t, axes, prefix) : std::vector<std::vector<std::string>>{};
-    for (const Assignment& a : expand(axes, zips)) {
-      AlgorithmVariant v{*name, {}, *name};
-      for (const auto& [axis, value] : a) {
-        v.params[axis->key] = value.number;
-        if (axis->values.size() > 1) v.label += fmt::format(" {}={}", axis->key, value.str());
-      }
+    VariantBlock block{*name, Grid(std::move(axes), zips), {}, total};
+    for (const auto& g : zips) block.zips.push_back(zip_text(g));
+    total = block.grid.size() > max_tasks - total ? max_tasks + 1 : total + block.grid.size();
+    if (total > max_tasks / conditions) {
+      in.fail(t.source(), "spec", fmt::format("more than {} tasks (conditions x variants x runs); at most {}",
+                                              max_tasks, max_tasks));
+    }
+    for (std::size_t i = 0; i < block.grid.size(); ++i) {
+      const Assignment a = block.grid.point(i);
       try {
-        make_optimizer(v.algorithm, v.params)->check_budget(static_cast<std::size_t>(min_budget));
+        make_optimizer(*name, make_variant(*name, a).params)->check_budget(static_cast<std::size_t>(min_budget));
       } catch (const Error& e) {
         toml::source_region where = t.source();
         const std::string msg = e.what();
@@ -408,29 +512,95 @@ std::vector<AlgorithmVariant> read_variants(const Reader& in, const toml::table&
         }
         in.fail(where, prefix.substr(0, prefix.size() - 1), e.what());
       }
-      out.push_back(std::move(v));
     }
+    out.push_back(std::move(block));
   }
   return out;
 }
 
-std::string variant_canonical(const AlgorithmVariant& v) {
-  std::string s = v.algorithm;
-  for (const auto& [name, value] : resolved_params(v.algorithm, v.params)) s += fmt::format(" {}={}", name, value);
+std::string values_canonical(const Axis& a) {
+  std::string s;
+  for (const Value& v : a.values) {
+    s += (s.empty() ? "" : ", ") + v.str();
+    if (a.key == "paper_problem") {
+      const ScenarioParams p = paper_problem(static_cast<int>(v.number));
+      s += fmt::format(" (robots={} obstacles={} speed={})", p.robots, p.obstacles, p.world.robot_speed);
+    }
+  }
+  return s;
+}
+
+// Canonical form 2: the defaults resolved, then the axes as given, in the order they
+// apply. It determines every condition, variant and task id, costs O(axes) to write,
+// and is what the hash covers. A variant's single values fold into its resolved
+// parameters, so spelling out a default does not change the hash.
+std::string spec_canonical(const ExperimentSpec& spec, const SpecExpansion& e) {
+  std::string s = fmt::format("swarmbench-spec 2\nruns={}\nmaster_seed={}\nconditions: {}\n", spec.runs,
+                              spec.master_seed, condition_canonical(Condition{}));
+  auto grid_lines = [&s](const Grid& g, bool fold_single) {
+    for (const Axis& a : g.axes()) {
+      if (!fold_single || a.values.size() > 1) s += fmt::format("  axis {}: {}\n", a.key, values_canonical(a));
+    }
+  };
+  grid_lines(e.conditions, false);
+  for (const std::string& zip : e.condition_zips) s += "  zip " + zip + "\n";
+  for (const VariantBlock& b : e.blocks) {
+    ParamValues single;
+    for (const Axis& a : b.grid.axes()) {
+      if (a.values.size() == 1) single[a.key] = a.values.front().number;
+    }
+    s += "variants " + b.algorithm;
+    for (const auto& [name, value] : resolved_params(b.algorithm, single)) s += fmt::format(" {}={}", name, value);
+    s += "\n";
+    grid_lines(b.grid, true);
+    for (const std::string& zip : b.zips) s += "  zip " + zip + "\n";
+  }
   return s;
 }
 
 }  // namespace
 
+std::size_t ExperimentSpec::condition_count() const { return expansion->conditions.size(); }
+std::size_t ExperimentSpec::variant_count() const { return expansion->variants; }
+
+Condition ExperimentSpec::condition(std::size_t i) const {
+  if (i >= condition_count()) throw std::out_of_range(fmt::format("spec: no condition {}", i));
+  return make_condition(expansion->conditions.point(i), true);
+}
+
+AlgorithmVariant ExperimentSpec::variant(std::size_t i) const {
+  if (i >= variant_count()) throw std::out_of_range(fmt::format("spec: no variant {}", i));
+  const VariantBlock& b = expansion->block_of(i);
+  return make_variant(b.algorithm, b.grid.point(i - b.first));
+}
+
+const std::string& ExperimentSpec::variant_algorithm(std::size_t i) const {
+  if (i >= variant_count()) throw std::out_of_range(fmt::format("spec: no variant {}", i));
+  return expansion->block_of(i).algorithm;
+}
+
 Task ExperimentSpec::task(std::size_t id) const {
-  const std::size_t v = variants.size();
+  if (id >= task_count()) throw std::out_of_range(fmt::format("spec: no task {}", id));
+  const std::size_t v = variant_count();
   const auto r = static_cast<std::size_t>(runs);
   Task t;
   t.id = id;
-  t.variant = static_cast<int>(id % v);
+  t.variant = id % v;
   t.run = static_cast<int>((id / v) % r) + 1;
-  t.condition = static_cast<int>(id / (v * r));
+  t.condition = id / (v * r);
   return t;
+}
+
+// A spec's name is also its default database's file name, results/<name>.db.
+void check_name(const Reader& in, const toml::table& root, const std::string& name) {
+  const auto ok_char = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-'; };
+  if (name.empty() || name.size() > 100 || !std::isalnum(static_cast<unsigned char>(name.front())) ||
+      !std::all_of(name.begin(), name.end(), ok_char)) {
+    in.fail(*root.get("name"), "name",
+            fmt::format("'{}' is not allowed; allowed 1 to 100 letters, digits, '.', '_' or '-', starting with a letter "
+                        "or digit (it names results/<name>.db)",
+                        name));
+  }
 }
 
 ExperimentSpec parse_spec(const std::string& text, const std::string& source) {
@@ -442,6 +612,7 @@ ExperimentSpec parse_spec(const std::string& text, const std::string& source) {
   spec.text = text;
   const auto name = root["name"].value<std::string>();
   if (!name || name->empty()) in.fail(root.source(), "name", "missing; every spec has a name");
+  check_name(in, root, *name);
   spec.name = *name;
   spec.description = root["description"].value_or(std::string{});
   if (const toml::node* t = root.get("table")) {
@@ -458,24 +629,20 @@ ExperimentSpec parse_spec(const std::string& text, const std::string& source) {
   }
   if (const toml::node* s = root.get("master_seed")) {
     const auto seed = s->value<std::int64_t>();
-    if (!seed || *seed < 0) in.fail(*s, "master_seed", "out of range; allowed a non-negative integer");
+    if (!seed || *seed < 0) in.fail(*s, "master_seed", "out of range; allowed [0, 9223372036854775807], integer");
     spec.master_seed = static_cast<std::uint64_t>(*seed);
   }
-  spec.conditions = read_conditions(in, root);
-  int min_budget = spec.conditions.front().episode.problem.budget_per_robot;
-  for (const Condition& c : spec.conditions) min_budget = std::min(min_budget, c.episode.problem.budget_per_robot);
-  spec.variants = read_variants(in, root, min_budget);
-  if (spec.task_count() > 10'000'000) in.fail(root.source(), "spec", fmt::format("{} tasks; at most 10000000", spec.task_count()));
-
-  std::string canonical = fmt::format("swarmbench-spec 1\nruns={}\nmaster_seed={}\n", spec.runs, spec.master_seed);
-  for (std::size_t i = 0; i < spec.conditions.size(); ++i) {
-    canonical += fmt::format("condition {}: {}\n", i, spec.conditions[i].canonical);
+  auto e = std::make_shared<SpecExpansion>();
+  read_conditions(in, root, *e);
+  e->blocks = read_variants(in, root, e->min_budget, e->conditions.size());
+  e->variants = e->blocks.back().first + e->blocks.back().grid.size();
+  spec.expansion = e;
+  if (spec.task_count() > max_tasks) {
+    in.fail(root.source(), "spec", fmt::format("{} tasks (conditions x variants x runs); at most {}", spec.task_count(),
+                                               max_tasks));
   }
-  for (std::size_t i = 0; i < spec.variants.size(); ++i) {
-    canonical += fmt::format("variant {}: {}\n", i, variant_canonical(spec.variants[i]));
-  }
-  spec.canonical = canonical;
-  spec.hash = fmt::format("{:016x}", hash_name(canonical));
+  spec.canonical = spec_canonical(spec, *e);
+  spec.hash = fmt::format("{:016x}", hash_name(spec.canonical));
   return spec;
 }
 

@@ -10,11 +10,13 @@
 // run) are adjacent; every task is a pure function of the spec and its id (paired
 // design: all variants of a (condition, run) face the identical world).
 //
-// The canonical form lists every condition and variant fully resolved (defaults
-// included) with runs and master seed; its hash identifies the experiment, so a
-// database made by another spec, or by code whose defaults changed, is refused.
+// The canonical form (2) gives runs, master seed, every default resolved and each axis
+// with its values (a paper problem with the sizes it stands for); it determines every
+// task, and its hash identifies the experiment, so a database made by another spec, or
+// by code whose defaults changed, is refused.
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -40,10 +42,12 @@ struct AlgorithmVariant {
 
 struct Task {
   std::size_t id = 0;
-  int condition = 0;
-  int variant = 0;
+  std::size_t condition = 0;
+  std::size_t variant = 0;
   int run = 1;  // 1..runs
 };
+
+struct SpecExpansion;  // the spec's grids (spec.cpp)
 
 struct ExperimentSpec {
   std::string name;
@@ -53,16 +57,25 @@ struct ExperimentSpec {
   int runs = 5;
   std::uint64_t master_seed = 1;
   bool pooled_table = false;  // `table = "pooled"`: print means over problems (presentation only)
-  std::vector<Condition> conditions;
-  std::vector<AlgorithmVariant> variants;
-  std::string canonical;
-  std::string hash;  // 16 hex digits of FNV-1a 64 over `canonical`
+  std::string canonical;  // what the hash covers: defaults resolved, then the axes
+  std::string hash;       // 16 hex digits of FNV-1a 64 over `canonical`
+  std::shared_ptr<const SpecExpansion> expansion;
 
-  std::size_t task_count() const { return conditions.size() * variants.size() * static_cast<std::size_t>(runs); }
+  // Conditions, variants and tasks are computed on demand from the spec's axes, never
+  // stored, so memory grows with the axes, not with their product. Each throws
+  // std::out_of_range beyond its count.
+  std::size_t condition_count() const;
+  Condition condition(std::size_t i) const;
+  std::size_t variant_count() const;
+  AlgorithmVariant variant(std::size_t i) const;
+  const std::string& variant_algorithm(std::size_t i) const;  // cheaper than variant(i).algorithm
+  std::size_t task_count() const { return condition_count() * variant_count() * static_cast<std::size_t>(runs); }
   Task task(std::size_t id) const;
 };
 
-// Parses and expands; throws Error("spec <source>:<line>:<col>: <field>: <what>").
+// Parses and validates every condition and variant (one at a time); throws
+// Error("spec <source>:<line>:<col>: <field>: <what>"). Refuses more than 10^7 tasks
+// before it expands anything.
 ExperimentSpec parse_spec(const std::string& text, const std::string& source);
 ExperimentSpec load_spec(const std::string& path);
 

@@ -132,8 +132,14 @@ void create(sql::Database& db, const ExperimentSpec& spec) {
   e.bind(11, std::string(build_info::compiler)).bind(12, std::string(build_info::build_type)).bind(13, host_name());
   e.run();
   sql::Statement c(db, "INSERT INTO conditions VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
-  for (std::size_t i = 0; i < spec.conditions.size(); ++i) {
-    const Condition& k = spec.conditions[i];
+  sql::Statement t(db, "INSERT INTO tasks VALUES (?, ?, ?, ?, ?, ?)");
+  const std::size_t variants = spec.variant_count();
+  const auto runs = static_cast<std::size_t>(spec.runs);
+  std::size_t id = 0;
+  // One condition at a time, in task-id order (condition, run, variant), so creating
+  // the database holds one condition in memory however large the sweep.
+  for (std::size_t i = 0; i < spec.condition_count(); ++i) {
+    const Condition k = spec.condition(i);
     c.bind(1, static_cast<std::int64_t>(i)).bind(2, k.label).bind(3, std::int64_t{k.problem});
     c.bind(4, std::int64_t{k.scenario.robots}).bind(5, std::int64_t{k.scenario.obstacles});
     c.bind(6, k.scenario.world.robot_speed).bind(7, std::int64_t{k.scenario.world.horizon});
@@ -142,29 +148,27 @@ void create(sql::Database& db, const ExperimentSpec& spec) {
     c.bind(10, std::int64_t{k.episode.problem.budget_per_robot});
     c.bind(11, k.episode.problem.screen_cost).bind(12, k.canonical);
     c.run();
+    const auto problem = static_cast<std::uint64_t>(k.problem);
+    for (std::size_t run = 1; run <= runs; ++run) {
+      const std::uint64_t world = world_seed(spec.master_seed, problem, run);
+      for (std::size_t v = 0; v < variants; ++v, ++id) {
+        t.bind(1, static_cast<std::int64_t>(id)).bind(2, static_cast<std::int64_t>(i));
+        t.bind(3, static_cast<std::int64_t>(v)).bind(4, static_cast<std::int64_t>(run)).bind(5, hex(world));
+        t.bind(6, hex(optimizer_seed(spec.master_seed, problem, run, spec.variant_algorithm(v))));
+        t.run();
+      }
+    }
   }
   sql::Statement v(db, "INSERT INTO variants VALUES (?, ?, ?, ?)");
   sql::Statement vp(db, "INSERT INTO variant_params VALUES (?, ?, ?)");
-  for (std::size_t i = 0; i < spec.variants.size(); ++i) {
-    const AlgorithmVariant& var = spec.variants[i];
+  for (std::size_t i = 0; i < variants; ++i) {
+    const AlgorithmVariant var = spec.variant(i);
     v.bind(1, static_cast<std::int64_t>(i)).bind(2, var.algorithm).bind(3, var.label);
     const ParamValues resolved = resolved_params(var.algorithm, var.params);
     v.bind(4, params_json(resolved)).run();
     for (const auto& [name, value] : resolved) {
       vp.bind(1, static_cast<std::int64_t>(i)).bind(2, name).bind(3, value).run();
     }
-  }
-  sql::Statement t(db, "INSERT INTO tasks VALUES (?, ?, ?, ?, ?, ?)");
-  for (std::size_t id = 0; id < spec.task_count(); ++id) {
-    const Task task = spec.task(id);
-    const Condition& k = spec.conditions[static_cast<std::size_t>(task.condition)];
-    const auto problem = static_cast<std::uint64_t>(k.problem);
-    const auto run = static_cast<std::uint64_t>(task.run);
-    t.bind(1, static_cast<std::int64_t>(id)).bind(2, std::int64_t{task.condition}).bind(3, std::int64_t{task.variant});
-    t.bind(4, std::int64_t{task.run}).bind(5, hex(world_seed(spec.master_seed, problem, run)));
-    t.bind(6, hex(optimizer_seed(spec.master_seed, problem, run,
-                                 spec.variants[static_cast<std::size_t>(task.variant)].algorithm)));
-    t.run();
   }
   tx.commit();
 }

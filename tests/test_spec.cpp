@@ -40,11 +40,11 @@ TEST(Spec, ShippedSpecsParseWithTheirSizes) {
     EXPECT_EQ(s.task_count(), tasks) << name;
   }
   const ExperimentSpec t = shipped_spec("table1");
-  ASSERT_EQ(t.conditions.size(), 25U);
-  EXPECT_EQ(t.conditions[6].problem, 7);
-  EXPECT_EQ(t.conditions[6].scenario.robots, 10);
-  EXPECT_EQ(t.conditions[6].scenario.obstacles, 20);
-  EXPECT_EQ(t.variants[0].algorithm, "hbmo-tabu");
+  ASSERT_EQ(t.condition_count(), 25U);
+  EXPECT_EQ(t.condition(6).problem, 7);
+  EXPECT_EQ(t.condition(6).scenario.robots, 10);
+  EXPECT_EQ(t.condition(6).scenario.obstacles, 20);
+  EXPECT_EQ(t.variant(0).algorithm, "hbmo-tabu");
 }
 
 TEST(Spec, ListsExpandToTheirProductAndZipsInStep) {
@@ -59,17 +59,17 @@ zip = [["obstacles", "speed"]]
 name = "hbmo"
 params = { alpha = [0.5, 0.9], gamma = [0.6, 0.8] }
 )", "p.toml");
-  ASSERT_EQ(s.conditions.size(), 2U * 3U);  // robots x (obstacles, speed) zipped
-  EXPECT_EQ(s.conditions[0].scenario.obstacles, 1);
-  EXPECT_EQ(s.conditions[0].scenario.world.robot_speed, 4.0);
-  EXPECT_EQ(s.conditions[2].scenario.obstacles, 3);
-  EXPECT_EQ(s.conditions[2].scenario.world.robot_speed, 8.0);
-  EXPECT_EQ(s.conditions[3].scenario.robots, 3);
-  ASSERT_EQ(s.variants.size(), 4U);
-  EXPECT_EQ(s.variants[1].params.at("alpha"), 0.5);
-  EXPECT_EQ(s.variants[1].params.at("gamma"), 0.8);
-  EXPECT_EQ(s.variants[1].label, "hbmo alpha=0.5 gamma=0.8");
-  EXPECT_EQ(s.conditions[1].label, "robots=2 obstacles=2 speed=6");
+  ASSERT_EQ(s.condition_count(), 2U * 3U);  // robots x (obstacles, speed) zipped
+  EXPECT_EQ(s.condition(0).scenario.obstacles, 1);
+  EXPECT_EQ(s.condition(0).scenario.world.robot_speed, 4.0);
+  EXPECT_EQ(s.condition(2).scenario.obstacles, 3);
+  EXPECT_EQ(s.condition(2).scenario.world.robot_speed, 8.0);
+  EXPECT_EQ(s.condition(3).scenario.robots, 3);
+  ASSERT_EQ(s.variant_count(), 4U);
+  EXPECT_EQ(s.variant(1).params.at("alpha"), 0.5);
+  EXPECT_EQ(s.variant(1).params.at("gamma"), 0.8);
+  EXPECT_EQ(s.variant(1).label, "hbmo alpha=0.5 gamma=0.8");
+  EXPECT_EQ(s.condition(1).label, "robots=2 obstacles=2 speed=6");
 }
 
 TEST(Spec, TasksArePairedAndDense) {
