@@ -1,5 +1,9 @@
 #include "analysis/export.hpp"
 
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <string>
 #include <vector>
 
 #include <fmt/format.h>
@@ -78,9 +82,21 @@ std::string query_for(sql::Database& db, const std::string& table) {
          " ORDER BY task_id";
 }
 
-std::string cell(const sql::Statement& q, int c, bool numeric_as_json) {
-  if (q.is_null(c)) return numeric_as_json ? "null" : "";
-  return q.text(c);  // SQLite renders REAL with 15 significant digits, INTEGER exactly
+// A stored double as the shortest text that reads back to the same bits. JSON has no
+// infinities or NaN: there they are null (docs/results.md); CSV writes inf, -inf, nan.
+std::string real_text(double v, ExportFormat format) {
+  if (std::isfinite(v)) return fmt::format("{}", v);
+  if (format == ExportFormat::json) return "null";
+  return std::isnan(v) ? "nan" : v > 0 ? "inf" : "-inf";
+}
+
+std::string cell(const sql::Statement& q, int c, ExportFormat format) {
+  switch (q.kind(c)) {
+    case sql::Statement::Kind::null: return format == ExportFormat::json ? "null" : "";
+    case sql::Statement::Kind::real: return real_text(q.real(c), format);
+    case sql::Statement::Kind::integer: return std::to_string(q.integer(c));
+    default: return format == ExportFormat::json ? json_string(q.text(c)) : csv_field(q.text(c));
+  }
 }
 
 }  // namespace
@@ -99,22 +115,18 @@ void export_table(sql::Database& db, const std::string& table, ExportFormat form
   bool first = true;
   while (q.step()) {
     if (format == ExportFormat::csv) {
-      for (int c = 0; c < n; ++c) out << (c ? "," : "") << csv_field(cell(q, c, false));
+      for (int c = 0; c < n; ++c) out << (c ? "," : "") << cell(q, c, format);
       out << '\n';
     } else {
       out << (first ? "\n  {" : ",\n  {");
       for (int c = 0; c < n; ++c) {
         const std::string& name = names[static_cast<std::size_t>(c)];
-        out << (c ? ", " : "") << json_string(name) << ": ";
-        const bool text_column = name.find("label") != std::string::npos || name == "mode" || name == "algorithm" ||
-                                 name.find("seed") != std::string::npos || name == "finished_utc" || name == "host" ||
-                                 name == "swarmbench_version" || name == "git_describe" || name == "compiler" ||
-                                 name == "build_type";
-        out << (q.is_null(c) ? "null" : text_column ? json_string(q.text(c)) : q.text(c));
+        out << (c ? ", " : "") << json_string(name) << ": " << cell(q, c, format);
       }
       out << "}";
     }
     first = false;
+    if (!out) throw Error(fmt::format("export: cannot write the output: {}", std::strerror(errno)));
   }
   if (format == ExportFormat::json) out << (first ? "]\n" : "\n]\n");
 }

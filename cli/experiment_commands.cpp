@@ -22,10 +22,44 @@ namespace swarmbench::cli {
 namespace {
 
 std::atomic<bool> interrupted{false};
+std::atomic<int> interrupt_signal{0};
 
-extern "C" void on_interrupt(int /*signal*/) {
+// Ctrl-C and SIGTERM (a batch system's stop) alike: no new run starts, runs in flight
+// finish and are stored. A second signal ends the process at once.
+extern "C" void on_interrupt(int signal) {
   interrupted.store(true);
-  std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C ends the process at once
+  interrupt_signal.store(signal);
+  std::signal(signal, SIG_DFL);
+}
+
+// Installs on_interrupt for SIGINT and SIGTERM while it lives.
+class InterruptScope {
+ public:
+  InterruptScope() {
+    interrupted.store(false);
+    interrupt_signal.store(0);
+    std::signal(SIGINT, on_interrupt);
+    std::signal(SIGTERM, on_interrupt);
+  }
+  ~InterruptScope() {
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
+  }
+  InterruptScope(const InterruptScope&) = delete;
+  InterruptScope& operator=(const InterruptScope&) = delete;
+};
+
+// results/<name>.db; the spec's name is a plain file name (parse_spec checks it).
+std::string default_db(const ExperimentSpec& spec) {
+  const std::filesystem::path dir("results");
+  std::error_code ec;
+  if (std::filesystem::exists(std::filesystem::symlink_status(dir, ec)) && !std::filesystem::is_directory(dir, ec)) {
+    throw Error("--db: cannot use the default folder results/: a file named results is in the way; move it, or "
+                "give --db FILE");
+  }
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw Error(fmt::format("--db: cannot create the default folder results/: {}; give --db FILE", ec.message()));
+  return (dir / (spec.name + ".db")).string();
 }
 
 struct RunFlags {
@@ -57,34 +91,30 @@ void print_table(sql::Database& db, bool pooled, std::ostream& out) {
 }
 
 int run_spec(const ExperimentSpec& spec, const RunFlags& f) {
-  std::string db = f.db;
-  if (db.empty()) {
-    std::filesystem::create_directories("results");
-    db = "results/" + spec.name + ".db";
-  }
+  const InterruptScope signals;
+  const std::string db = f.db.empty() ? default_db(spec) : f.db;
   Store store(db, spec);
   fmt::print("swarmbench: experiment '{}' ({}), {} tasks = {} conditions x {} variants x {} runs\n", spec.name,
              spec.hash, spec.task_count(), spec.condition_count(), spec.variant_count(), spec.runs);
   fmt::print("  results in {}\n", store.path());
   std::fflush(stdout);
-  interrupted.store(false);
-  std::signal(SIGINT, on_interrupt);
   RunOptions options;
   options.threads = f.threads;
   options.trajectories = f.trajectories;
   options.progress = !f.quiet;
   const RunSummary s = run_experiment(spec, store, options, interrupted);
-  std::signal(SIGINT, SIG_DFL);
   fmt::print("  {} runs stored before, {} now, {} of {} in all ({})\n", s.stored_before, s.completed,
              s.stored_before + s.completed, s.total, format_duration(s.seconds));
+  std::fflush(stdout);
   if (s.interrupted) {
-    fmt::print("  interrupted: run the same command again to finish the {} missing runs\n",
-               s.total - s.stored_before - s.completed);
+    fmt::print(stderr, "swarmbench: interrupted ({}): every finished run is stored; run the same command again to "
+                       "finish the {} missing runs\n",
+               interrupt_signal.load() == SIGTERM ? "SIGTERM" : "SIGINT", s.total - s.stored_before - s.completed);
   }
   sql::Database read = open_results(store.path());
   fmt::print("\n");
   print_table(read, spec.pooled_table, std::cout);
-  return s.interrupted ? 130 : 0;
+  return s.interrupted ? 128 + (interrupt_signal.load() != 0 ? interrupt_signal.load() : SIGINT) : 0;
 }
 
 }  // namespace
@@ -153,7 +183,7 @@ void add_experiments(CLI::App& app, int& exit_code) {
       export_table(db, ex->table, format, std::cout);
       return;
     }
-    AtomicFile out(ex->output, "--output");
+    AtomicFile out(ex->output, "--output", database_files(ex->db));
     export_table(db, ex->table, format, out.stream());
     out.commit();
   });

@@ -1,5 +1,7 @@
 // swarmbench: the command-line entry point. Sits above experiments/ and analysis/.
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 #include <iostream>
 
@@ -9,6 +11,23 @@
 #include "cli/commands.hpp"
 #include "core/error.hpp"
 #include "swarmbench/version.hpp"
+
+namespace {
+
+// Everything a command printed must have reached standard output: a full disk or a
+// closed file there is an error, not a silent success.
+int checked_stdout(int code) {
+  std::cout.flush();
+  errno = 0;
+  const bool flushed = std::fflush(stdout) == 0;
+  if (flushed && !std::ferror(stdout) && std::cout.good()) return code;
+  const int err = errno;
+  std::cerr << "swarmbench: error: cannot write standard output: "
+            << (err != 0 ? std::strerror(err) : "a write failed (a full disk, or a closed file or pipe)") << '\n';
+  return code != 0 ? code : 1;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -29,20 +48,22 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
+    return checked_stdout(app.exit(e));
   } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
+    return checked_stdout(app.exit(e));
   } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
+    return checked_stdout(app.exit(e));
   } catch (const CLI::ParseError& e) {
     std::cerr << "swarmbench: error: " << e.what() << " (see --help)\n";
     return 2;
   } catch (const swarmbench::Error& e) {
+    std::cout.flush();
+    std::fflush(stdout);
     std::cerr << "swarmbench: error: " << e.what() << '\n';
     return 1;
   } catch (const std::exception& e) {
     std::cerr << "swarmbench: internal error: " << e.what() << '\n';
     return 3;
   }
-  return exit_code;
+  return checked_stdout(exit_code);
 }

@@ -29,10 +29,10 @@ struct ReplayFlags {
 std::size_t replay_one(sql::Database& db, const ReplayFlags& f) {
   std::unique_ptr<AtomicFile> trajectory_out;
   std::unique_ptr<AtomicFile> svg_out;
-  if (!f.trajectory.empty()) trajectory_out = std::make_unique<AtomicFile>(f.trajectory, "--trajectory");
+  if (!f.trajectory.empty()) trajectory_out = std::make_unique<AtomicFile>(f.trajectory, "--trajectory", database_files(f.db));
   if (!f.svg.empty()) {
     if (f.svg == f.trajectory) throw Error(fmt::format("--svg: {} is already another output of this run", f.svg));
-    svg_out = std::make_unique<AtomicFile>(f.svg, "--svg");
+    svg_out = std::make_unique<AtomicFile>(f.svg, "--svg", database_files(f.db));
   }
   const ReplayReport rep = replay_task(db, f.task);
   fmt::print("swarmbench replay: task {} of {} ({})\n", rep.task_id, db.path(), rep.label);

@@ -1,4 +1,8 @@
 #include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cstdint>
+#include <limits>
 #include <memory>
 #include <numeric>
 #include <optional>
@@ -22,7 +26,7 @@ namespace {
 struct SimulateFlags {
   int problem = 1;
   int run = 1;
-  std::uint64_t seed = 1;
+  std::string seed = "1";
   std::string algorithm = "greedy";
   std::vector<std::string> params;
   std::string mode = "centralized";
@@ -38,11 +42,23 @@ struct SimulateFlags {
   std::string svg;
 };
 
+// The master seed as a spec can write it: an integer in [0, 2^63 - 1], digits only.
+std::uint64_t parse_seed(const std::string& text) {
+  constexpr std::uint64_t max = std::numeric_limits<std::int64_t>::max();
+  std::uint64_t seed = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), seed);
+  if (text.empty() || !std::isdigit(static_cast<unsigned char>(text.front())) || ec != std::errc() ||
+      end != text.data() + text.size() || seed > max) {
+    throw Error(fmt::format("--seed: '{}' is out of range; allowed an integer in [0, {}]", text, max));
+  }
+  return seed;
+}
+
 SimulateRequest make_request(const SimulateFlags& f) {
   SimulateRequest rq;
   rq.problem = static_cast<int>(require_in_range("--problem", f.problem, 1, paper_problem_count));
   rq.run = static_cast<int>(require_in_range("--run", f.run, 1, 1'000'000));
-  rq.master_seed = f.seed;
+  rq.master_seed = parse_seed(f.seed);
   rq.algorithm = f.algorithm;
   for (const std::string& text : f.params) {
     const auto [name, value] = parse_param_assignment(text);
@@ -164,7 +180,7 @@ void add_simulate(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--run", flags->run, "Run index j >= 1; with --problem and --seed it fixes the world")
       ->capture_default_str();
-  sub->add_option("--seed", flags->seed, "Master seed; world and optimizer seeds derive from it")
+  sub->add_option("--seed", flags->seed, "Master seed, in [0, 2^63 - 1]; world and optimizer seeds derive from it")
       ->capture_default_str();
   sub->add_option("--algorithm", flags->algorithm, "Optimizer (see `swarmbench algorithms`)")
       ->capture_default_str();

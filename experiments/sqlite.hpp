@@ -13,15 +13,19 @@ namespace swarmbench::sql {
 
 class Database {
  public:
-  enum class Mode { read_only, read_write_create };
+  // immutable: read-only without any locking or -shm file, for a database nothing can
+  // write (one in a read-only folder, with no write-ahead log to merge).
+  enum class Mode { read_only, read_only_immutable, read_write_create };
   Database(const std::string& path, Mode mode);
   ~Database();
   Database(const Database&) = delete;
   Database& operator=(const Database&) = delete;
   Database(Database&& other) noexcept;
+  Database& operator=(Database&& other) noexcept;
 
   void exec(std::string_view sql);
   sqlite3* handle() const { return db_; }
+  int error_code() const;  // SQLite's extended result code of the last failure
   const std::string& path() const { return path_; }
   [[noreturn]] void fail(const std::string& what) const;
 
@@ -50,6 +54,8 @@ class Statement {
   double real(int column) const;
   std::string text(int column) const;
   bool is_null(int column) const;
+  enum class Kind { null, integer, real, text, blob };
+  Kind kind(int column) const;  // the stored value's type in the current row
   int columns() const;
   std::string column_name(int column) const;
 

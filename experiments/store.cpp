@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include <fmt/format.h>
+#include <sqlite3.h>
 
 #include "algorithms/registry.hpp"
 #include "core/error.hpp"
@@ -90,16 +91,52 @@ std::string params_json(const ParamValues& params) {
   return s + "}";
 }
 
-// Whether the file holds any table; throws Error when it is not an SQLite database.
+// Whether the file holds any table. Throws Error when it is not an SQLite database, and
+// otherwise with SQLite's own reason (locked, unreadable, ...).
 bool has_tables(sql::Database& db) {
   try {
     sql::Statement q(db, "SELECT count(*) FROM sqlite_master");
     q.step();
     return q.integer(0) > 0;
-  } catch (const Error&) {
-    throw Error(fmt::format("--db: {} is not a SQLite database (corrupt, or another kind of file); refusing to touch it",
-                            db.path()));
+  } catch (const Error& e) {
+    const int code = db.error_code() & 0xff;
+    if (code == SQLITE_NOTADB || code == SQLITE_CORRUPT) {
+      throw Error(fmt::format("--db: {} is not a SQLite database (corrupt, or another kind of file); refusing to touch it",
+                              db.path()));
+    }
+    throw;
   }
+}
+
+// PRAGMA quick_check: a database with a damaged page is refused before anything is added.
+void check_integrity(sql::Database& db) {
+  sql::Statement q(db, "PRAGMA quick_check(1)");
+  const std::string verdict = q.step() ? q.text(0) : std::string("no answer");
+  if (verdict != "ok") {
+    throw Error(fmt::format("--db: {} is damaged (SQLite quick_check: {}); refusing to add to it: restore it from a "
+                            "copy, or run into a new --db",
+                            db.path(), verdict));
+  }
+}
+
+bool nonempty_file(const std::string& path) {
+  std::error_code ec;
+  return std::filesystem::is_regular_file(path, ec) && std::filesystem::file_size(path, ec) > 0;
+}
+
+// Refuses a path that cannot hold a database file, before anything is created.
+const std::string& checked_db_path(const std::string& path) {
+  const std::filesystem::path p(path);
+  std::error_code ec;
+  const auto status = std::filesystem::status(p, ec);
+  if (std::filesystem::is_directory(status)) throw Error(fmt::format("--db: {} is a directory", path));
+  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
+    throw Error(fmt::format("--db: {} is not a regular file; a results database must be one", path));
+  }
+  if (p.has_parent_path() && !std::filesystem::is_directory(p.parent_path(), ec)) {
+    throw Error(fmt::format("--db: cannot create {}: no directory {}", path, p.parent_path().string()));
+  }
+  return path;
 }
 
 void check_swarmbench(sql::Database& db) {
@@ -204,15 +241,10 @@ std::string host_name() {
 }
 
 Store::Store(const std::string& path, const ExperimentSpec& spec)
-    : db_([&] {
-        const std::filesystem::path p(path);
-        if (std::filesystem::is_directory(p)) throw Error(fmt::format("--db: {} is a directory", path));
-        if (p.has_parent_path() && !std::filesystem::is_directory(p.parent_path())) {
-          throw Error(fmt::format("--db: cannot create {}: no directory {}", path, p.parent_path().string()));
-        }
-        return sql::Database(path, sql::Database::Mode::read_write_create);
-      }()) {
+    : lock_(checked_db_path(path)),
+      db_(path, sql::Database::Mode::read_write_create) {
   if (has_tables(db_)) {
+    check_integrity(db_);
     check_swarmbench(db_);
     sql::Statement q(db_, "SELECT spec_hash, name FROM experiment WHERE id = 1");
     if (!q.step()) throw Error(fmt::format("--db: {} holds no experiment; refusing to touch it", path));
@@ -227,13 +259,29 @@ Store::Store(const std::string& path, const ExperimentSpec& spec)
   db_.exec("PRAGMA synchronous = NORMAL");
 }
 
+Store::~Store() {
+  // At rest a database is one file: leaving WAL mode merges the log and removes -wal and
+  // -shm, so readers in a read-only folder need nothing beside it. If a reader holds it
+  // open, the change fails and the next writer or reader merges the log instead.
+  sqlite3_busy_timeout(db_.handle(), 200);
+  sqlite3_exec(db_.handle(), "PRAGMA journal_mode = DELETE", nullptr, nullptr, nullptr);
+}
+
 std::vector<bool> Store::finished() {
   std::lock_guard lock(mutex_);
   sql::Statement count(db_, "SELECT count(*) FROM tasks");
   count.step();
   std::vector<bool> done(static_cast<std::size_t>(count.integer(0)), false);
   sql::Statement q(db_, "SELECT task_id FROM runs");
-  while (q.step()) done.at(static_cast<std::size_t>(q.integer(0))) = true;
+  while (q.step()) {
+    const std::int64_t id = q.integer(0);
+    if (id < 0 || static_cast<std::size_t>(id) >= done.size()) {
+      throw Error(fmt::format("--db: {} has a run of task {}, which its tasks table does not have (it has 0 to {}); "
+                              "the database was edited or damaged, refusing to add to it",
+                              db_.path(), id, static_cast<std::int64_t>(done.size()) - 1));
+    }
+    done[static_cast<std::size_t>(id)] = true;
+  }
   return done;
 }
 
@@ -298,10 +346,35 @@ void Store::save(const TaskResult& r) {
   tx.commit();
 }
 
+std::vector<std::filesystem::path> database_files(const std::string& path) {
+  return {path, path + "-wal", path + "-shm", path + "-journal"};
+}
+
 sql::Database open_results(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path)) throw Error(fmt::format("--db: no results database at {}", path));
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw Error(fmt::format("--db: no results database at {}", path));
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    throw Error(fmt::format("--db: {} is not a regular file, not a results database", path));
+  }
   sql::Database db(path, sql::Database::Mode::read_only);
-  if (!has_tables(db)) throw Error(fmt::format("--db: {} is empty, not a swarmbench results database", path));
+  bool tables = false;
+  try {
+    tables = has_tables(db);
+  } catch (const Error&) {
+    // A database left in WAL mode (by a killed run) needs a -shm file beside it; in a
+    // folder this user cannot write, read it without one, unless a log holds runs.
+    const int code = db.error_code() & 0xff;
+    if (code != SQLITE_CANTOPEN && code != SQLITE_READONLY) throw;
+    if (nonempty_file(path + "-wal")) {
+      throw Error(fmt::format("--db: cannot read {}: its write-ahead log {}-wal holds runs not yet merged, and this "
+                              "user cannot create {}-shm beside it; run any swarmbench command on it where the folder "
+                              "is writable, or copy the files to a writable folder",
+                              path, path, path));
+    }
+    db = sql::Database(path, sql::Database::Mode::read_only_immutable);
+    tables = has_tables(db);
+  }
+  if (!tables) throw Error(fmt::format("--db: {} is empty, not a swarmbench results database", path));
   check_swarmbench(db);
   return db;
 }

@@ -10,6 +10,8 @@
 // its trajectory), so a crash or kill -9 loses at most the runs in flight, and resuming
 // relies on nothing but which task ids have a row in `runs`. save() is thread-safe.
 #include <cstdint>
+#include <filesystem>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -20,6 +22,7 @@
 #include "core/recording.hpp"
 #include "experiments/spec.hpp"
 #include "experiments/sqlite.hpp"
+#include "experiments/writer_lock.hpp"
 
 namespace swarmbench {
 
@@ -41,7 +44,7 @@ struct TaskResult {
   std::optional<Recording> recording;  // stored only when trajectories are asked for
 };
 
-inline constexpr int results_schema_version = 3;
+inline constexpr int results_schema_version = 4;
 
 // The reproducible values of a run's row in `runs`, by column, in schema order: what
 // replay compares (wall and CPU times are measurements and left out).
@@ -49,7 +52,12 @@ std::vector<std::pair<std::string, double>> reproducible_run_values(const TaskRe
 
 class Store {
  public:
+  // Claims the database for writing (WriterLock), then creates or checks it; an existing
+  // database must pass SQLite's quick_check.
   Store(const std::string& path, const ExperimentSpec& spec);
+  ~Store();
+  Store(const Store&) = delete;
+  Store& operator=(const Store&) = delete;
 
   // finished()[id] is true when task id has a stored run.
   std::vector<bool> finished();
@@ -57,13 +65,22 @@ class Store {
   const std::string& path() const { return db_.path(); }
 
  private:
+  // Declared first, so destroyed last: closing its descriptor would drop the POSIX locks
+  // SQLite holds on the same file.
+  WriterLock lock_;
   sql::Database db_;
   std::mutex mutex_;
 };
 
 // Opens an existing results database read-only (for tables and export); refuses files
-// that are missing, not SQLite, or not a swarmbench database.
+// that are missing, not regular, not SQLite, or not a swarmbench database, and otherwise
+// reports SQLite's own reason. A database in a folder this user cannot write is read
+// without the -shm file SQLite would create, unless a write-ahead log needs merging.
 sql::Database open_results(const std::string& path);
+
+// The database file and the files SQLite may keep beside it (-wal, -shm, -journal):
+// what no output of a command that reads it may overwrite.
+std::vector<std::filesystem::path> database_files(const std::string& path);
 
 std::string host_name();
 

@@ -1,5 +1,8 @@
 #include "scenarios/toml_text.hpp"
 
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -89,11 +92,19 @@ toml::table parse_toml(const std::string& text, const std::string& what, const s
 }
 
 std::string read_text_file(const std::string& path, const std::string& field) {
+  constexpr std::size_t limit = std::size_t{16} << 20;
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw Error(fmt::format("{}: cannot read {}: it is a directory", field, path));
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(fmt::format("{}: cannot read {}", field, path));
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  if (!in) throw Error(fmt::format("{}: cannot read {}: {}", field, path, std::strerror(errno)));
+  std::string text;
+  char buffer[65536];
+  while (in.read(buffer, sizeof(buffer)) || in.gcount() > 0) {
+    text.append(buffer, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > limit) throw Error(fmt::format("{}: {} is larger than 16 MiB; allowed a text file up to 16 MiB", field, path));
+  }
+  if (in.bad()) throw Error(fmt::format("{}: cannot read {}: {}", field, path, std::strerror(errno)));
+  return text;
 }
 
 }  // namespace swarmbench

@@ -1,0 +1,62 @@
+#include "experiments/writer_lock.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+
+namespace swarmbench {
+namespace {
+
+constexpr off_t base = off_t{1} << 62;  // SQLite locks bytes near 2^30 only
+constexpr off_t pid_span = off_t{1} << 32;
+
+bool set_lock(int fd, off_t start, off_t length) {
+  struct flock l {};
+  l.l_type = F_WRLCK;
+  l.l_whence = SEEK_SET;
+  l.l_start = start;
+  l.l_len = length;
+  return fcntl(fd, F_OFD_SETLK, &l) == 0;
+}
+
+// The pid the holder wrote as the offset of its second lock, or 0 if none is seen.
+long holder_pid(int fd) {
+  struct flock l {};
+  l.l_type = F_WRLCK;
+  l.l_whence = SEEK_SET;
+  l.l_start = base + 1;
+  l.l_len = pid_span;
+  if (fcntl(fd, F_OFD_GETLK, &l) != 0 || l.l_type == F_UNLCK) return 0;
+  return static_cast<long>(l.l_start - base - 1);
+}
+
+}  // namespace
+
+WriterLock::WriterLock(const std::string& path) {
+  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw Error(fmt::format("--db: cannot write {}: {}", path, std::strerror(errno)));
+  if (!set_lock(fd_, base, 1)) {
+    const int err = errno;
+    const long pid = holder_pid(fd_);
+    ::close(fd_);
+    fd_ = -1;
+    if (err == EAGAIN || err == EACCES) {
+      throw Error(fmt::format("--db: {} is in use by another swarmbench run{}; wait for it to finish, or use another --db",
+                              path, pid > 0 ? fmt::format(" (pid {})", pid) : std::string()));
+    }
+    throw Error(fmt::format("--db: cannot lock {}: {}", path, std::strerror(err)));
+  }
+  (void)set_lock(fd_, base + 1 + static_cast<off_t>(::getpid()), 1);  // only informs a contender
+}
+
+WriterLock::~WriterLock() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+}  // namespace swarmbench
