@@ -38,15 +38,18 @@ target_compile_options(swarmbench_options INTERFACE
 if(SWARMBENCH_WERROR)
   target_compile_options(swarmbench_options INTERFACE -Werror)
 endif()
+# UBSan with float-cast-overflow, which GCC's `undefined` leaves out (a double beyond
+# int's range cast to int is undefined behaviour, and specs are full of doubles).
+set(swarmbench_ubsan undefined,float-cast-overflow)
 if(SWARMBENCH_FUZZ)
   target_compile_options(swarmbench_options INTERFACE
-    -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
-  target_link_options(swarmbench_options INTERFACE -fsanitize=address,undefined)
+    -fsanitize=fuzzer-no-link,address,${swarmbench_ubsan} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_link_options(swarmbench_options INTERFACE -fsanitize=address,${swarmbench_ubsan})
 endif()
 if(SWARMBENCH_SANITIZE)
   target_compile_options(swarmbench_options INTERFACE
-    -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
-  target_link_options(swarmbench_options INTERFACE -fsanitize=address,undefined)
+    -fsanitize=address,${swarmbench_ubsan} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_link_options(swarmbench_options INTERFACE -fsanitize=address,${swarmbench_ubsan})
 endif()
 
 # Provenance stamped into every run record: version, commit, compiler, build type.

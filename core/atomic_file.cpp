@@ -20,7 +20,10 @@ AtomicFile::AtomicFile(fs::path target, std::string field, const std::vector<fs:
     throw Error(fmt::format("{}: cannot write {}: it is a directory", field_, target_.string()));
   }
   for (const fs::path& input : inputs) {
-    if (fs::equivalent(target_, input, ec)) {
+    // The same file by device and inode; a file that does not exist yet, by its path.
+    const bool same = fs::exists(input, ec) ? fs::equivalent(target_, input, ec)
+                                            : fs::weakly_canonical(target_, ec) == fs::weakly_canonical(input, ec);
+    if (same) {
       throw Error(fmt::format("{}: {} is {}, which this command reads; refusing to overwrite it", field_,
                               target_.string(), input.string()));
     }

@@ -425,7 +425,7 @@ void read_conditions(const Reader& in, const toml::table& root, SpecExpansion& o
       try {
         setting_for(axis->key).apply(c, *value);
       } catch (const Error& e) {
-        in.fail(axis->where, axis->key, with_written_value(e.what(), *value));
+        in.fail(axis->where, axis->field, with_written_value(e.what(), *value));
       }
     }
     try {

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <ctime>
 #include <filesystem>
+#include <sstream>
 
 #include <fmt/format.h>
 #include <sqlite3.h>
@@ -111,8 +112,15 @@ bool has_tables(sql::Database& db) {
 // PRAGMA quick_check: a database with a damaged page is refused before anything is added.
 void check_integrity(sql::Database& db) {
   sql::Statement q(db, "PRAGMA quick_check(1)");
-  const std::string verdict = q.step() ? q.text(0) : std::string("no answer");
+  std::string verdict = q.step() ? q.text(0) : std::string("no answer");
   if (verdict != "ok") {
+    // One line: SQLite's first finding, without its "*** in database main ***" banner.
+    std::string line;
+    std::string out;
+    for (std::stringstream lines(verdict); std::getline(lines, line);) {
+      if (!line.empty() && line.rfind("***", 0) != 0) out += (out.empty() ? "" : "; ") + line;
+    }
+    verdict = out.empty() ? verdict : out;
     throw Error(fmt::format("--db: {} is damaged (SQLite quick_check: {}); refusing to add to it: restore it from a "
                             "copy, or run into a new --db",
                             db.path(), verdict));
@@ -255,6 +263,7 @@ Store::Store(const std::string& path, const ExperimentSpec& spec)
   } else {
     create(db_, spec);
   }
+  (void)finished_unlocked();  // refuses runs of unknown tasks before anything is written
   db_.exec("PRAGMA journal_mode = WAL");
   db_.exec("PRAGMA synchronous = NORMAL");
 }
@@ -269,6 +278,10 @@ Store::~Store() {
 
 std::vector<bool> Store::finished() {
   std::lock_guard lock(mutex_);
+  return finished_unlocked();
+}
+
+std::vector<bool> Store::finished_unlocked() {
   sql::Statement count(db_, "SELECT count(*) FROM tasks");
   count.step();
   std::vector<bool> done(static_cast<std::size_t>(count.integer(0)), false);

@@ -4,6 +4,8 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
+#include <thread>
 #include <cstring>
 
 #include <fmt/format.h>
@@ -43,7 +45,12 @@ WriterLock::WriterLock(const std::string& path) {
   if (fd_ < 0) throw Error(fmt::format("--db: cannot write {}: {}", path, std::strerror(errno)));
   if (!set_lock(fd_, base, 1)) {
     const int err = errno;
-    const long pid = holder_pid(fd_);
+    long pid = holder_pid(fd_);
+    // The holder marks its pid just after it claims the file: give it a moment.
+    for (int tries = 0; pid == 0 && tries < 20; ++tries) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      pid = holder_pid(fd_);
+    }
     ::close(fd_);
     fd_ = -1;
     if (err == EAGAIN || err == EACCES) {

@@ -26,6 +26,7 @@ add_executable(swarmbench_tests
   test_tabu_screen.cpp
   test_world.cpp)
 target_link_libraries(swarmbench_tests PRIVATE swarmbench_experiments swarmbench_analysis GTest::gtest_main swarmbench_options)
+target_compile_definitions(swarmbench_tests PRIVATE SWARMBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(swarmbench_tests DISCOVERY_TIMEOUT 120)
 
 # Measurements asserted as tests: the optimizers' targets on standard functions. Label
@@ -36,7 +37,7 @@ target_link_libraries(swarmbench_quality_tests PRIVATE swarmbench_algorithms swa
 gtest_discover_tests(swarmbench_quality_tests DISCOVERY_TIMEOUT 120 PROPERTIES LABELS quality)
 
 # The command line as a user meets it: exit codes, one-line errors, files left behind.
-add_executable(swarmbench_cli_tests test_cli.cpp test_cli_experiments.cpp)
+add_executable(swarmbench_cli_tests test_cli.cpp test_cli_experiments.cpp test_cli_reliability.cpp)
 target_link_libraries(swarmbench_cli_tests PRIVATE swarmbench_experiments GTest::gtest_main swarmbench_options)
 target_compile_definitions(swarmbench_cli_tests PRIVATE SWARMBENCH_BIN="$<TARGET_FILE:swarmbench>")
 add_dependencies(swarmbench_cli_tests swarmbench)
@@ -56,5 +57,5 @@ add_test(NAME audit_trajectory
 set_tests_properties(audit_trajectory PROPERTIES LABELS long)
 # GCC 12 reports a false -Wrestrict inside std::string at -O3 (GCC bug 105651).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  set_source_files_properties(test_cli_experiments.cpp PROPERTIES COMPILE_OPTIONS -Wno-restrict)
+  set_source_files_properties(test_cli_experiments.cpp test_cli_reliability.cpp PROPERTIES COMPILE_OPTIONS -Wno-restrict)
 endif()

@@ -1,11 +1,16 @@
 #include "experiments/spec.hpp"
 
+#include <malloc.h>
+
+#include <filesystem>
+#include <map>
 #include <set>
 
 #include <gtest/gtest.h>
 
 #include "core/error.hpp"
 #include "core/random.hpp"
+#include "scenarios/toml_text.hpp"
 
 namespace swarmbench {
 namespace {
@@ -151,6 +156,72 @@ TEST(Spec, SpermathecaTooLargeForTheBudgetIsRefusedAtItsLine) {
   const std::string e = error_of(text);
   EXPECT_NE(e.find("t.toml:8:"), std::string::npos) << e;
   EXPECT_NE(e.find("hbmo-tabu.spermatheca: 70"), std::string::npos) << e;
+}
+
+// The inputs that once overflowed (UBSan) or exhausted memory: each is refused with one
+// line naming its field. The fuzzer starts from the same files (scripts/fuzz).
+TEST(Spec, RegressionCorpusIsRefusedCleanly) {
+  const std::map<std::string, std::string> expected{
+      {"float-range-overflow", "world.speed: range needs"},
+      {"int-below-int", "world.horizon: -1e+300 is out of range; allowed [1, 1000000]"},
+      {"int-beyond-int", "world.robots: 10000000000 is out of range; allowed [1, 1000]"},
+      {"name-escapes", "name: '../escaped' is not allowed"},
+      {"paper-problem-beyond-int", "world.paper_problem: 1e+19 is out of range; allowed [1, 25]"},
+      {"param-range-beyond-long", "algorithms[0].params.tabu_redraws: range \"a..b\" needs"},
+      {"planner-int-beyond-int", "planner.budget_per_robot: 3000000000 is out of range; allowed [1, 1000000]"},
+      {"product-beyond-limit", "at most 10000000"},
+      {"range-beyond-long", "world.robots: range \"a..b\" needs a <= b"},
+      {"range-wraps", "world.robots: range \"a..b\" needs a <= b"},
+      {"variants-beyond-limit", "at most 10000000"},
+  };
+  std::size_t seen = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(SWARMBENCH_SOURCE_DIR "/fuzz/regressions")) {
+    const std::string name = entry.path().stem().string();
+    ASSERT_EQ(expected.count(name), 1U) << "add the expected message of " << entry.path();
+    const std::string e = error_of(read_text_file(entry.path().string(), "spec"));
+    EXPECT_NE(e.find(expected.at(name)), std::string::npos) << name << ": " << e;
+    EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+    ++seen;
+  }
+  EXPECT_EQ(seen, expected.size());
+}
+
+// A sweep is never expanded: 10^5 conditions x 10 variants (10^6 tasks) cost memory for
+// their axes only, and every condition and task is a pure function of (spec, id).
+TEST(Spec, LargeSweepsDecodeOnDemand) {
+  const std::string text = R"(name = "large"
+runs = 1
+[world]
+robots = "1..100"
+obstacles = "0..999"
+[[algorithms]]
+name = "random"
+params = { tabu_redraws = "1..10" }
+)";
+  const std::size_t heap_before = mallinfo2().uordblks;
+  const ExperimentSpec s = parse_spec(text, "large.toml");
+  const std::size_t heap_after = mallinfo2().uordblks;
+  EXPECT_LT(heap_after - std::min(heap_after, heap_before), std::size_t{4} << 20);  // an expanded spec: >100 MB
+  ASSERT_EQ(s.condition_count(), 100000U);
+  ASSERT_EQ(s.variant_count(), 10U);
+  ASSERT_EQ(s.task_count(), 1000000U);
+  const Condition last = s.condition(99999);
+  EXPECT_EQ(last.scenario.robots, 100);
+  EXPECT_EQ(last.scenario.obstacles, 999);
+  EXPECT_EQ(s.condition(1234).scenario.robots, 2);  // the first axis varies slowest
+  EXPECT_EQ(s.condition(1234).scenario.obstacles, 234);
+  EXPECT_EQ(s.variant(7).params.at("tabu_redraws"), 8.0);
+  const Task t = s.task(987654);
+  EXPECT_EQ(t.condition, 98765U);
+  EXPECT_EQ(t.variant, 4U);
+  // Another parse, asked in another order, gives the identical tasks.
+  const ExperimentSpec again = parse_spec(text, "again.toml");
+  EXPECT_EQ(again.hash, s.hash);
+  for (const std::size_t id : {std::size_t{999999}, std::size_t{0}, std::size_t{500001}}) {
+    EXPECT_EQ(again.condition(again.task(id).condition).canonical, s.condition(s.task(id).condition).canonical);
+    EXPECT_EQ(again.variant(again.task(id).variant).label, s.variant(s.task(id).variant).label);
+  }
+  EXPECT_THROW((void)s.task(1000000), std::out_of_range);
 }
 
 TEST(Spec, UnknownShippedSpecSuggestsTheClosest) {
