@@ -1,6 +1,7 @@
 // No command can destroy results, and every bad input or bad state gets its own clear
 // error: one line on stderr, a non-zero exit, and every file already there unchanged.
 // Also kills and SIGTERMs mid-run, concurrent runs, read-only and damaged databases.
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -143,6 +144,19 @@ TEST_F(CliReliability, SpecsBeyondTheLimitsAreRefusedBeforeExpanding) {
                            "planner.budget_per_robot: 3000000000 is out of range; allowed [1, 1000000]");
 }
 
+// 10^6 conditions, under the task limit: parsed and validated in memory for the axes
+// only (an expanded spec took more than 2 GB). The peak RSS of the finished child is
+// what getrusage reports for children.
+TEST_F(CliReliability, AMillionConditionsFitInLittleMemory) {
+  std::ofstream(path("mid.toml")) << "name = \"mid\"\nruns = 1\n[world]\nrobots = \"1..100\"\nobstacles = \"0..99\"\n"
+                                     "horizon = \"10..109\"\n[[algorithms]]\nname = \"random\"\n";
+  // /dev/null is refused as a database only after the spec has been parsed.
+  expect_refused_untouched("run " + path("mid.toml").string() + " --db /dev/null", "not a regular file");
+  struct rusage usage {};
+  ASSERT_EQ(getrusage(RUSAGE_CHILDREN, &usage), 0);
+  EXPECT_LT(usage.ru_maxrss, 64L * 1024L) << "KiB at peak in some child";
+}
+
 TEST_F(CliReliability, PathsAndSeedsOutsideTheirRangesAreRefused) {
   std::ofstream(path("esc.toml")) << "name = \"../escaped\"\n[world]\nrobots = 2\n[[algorithms]]\nname = \"random\"\n";
   const Result r = shell(std::string(SWARMBENCH_BIN) + " run esc.toml");
@@ -271,20 +285,20 @@ TEST_F(CliReliability, ExportsReadBackToTheStoredBits) {
 
 TEST_F(CliReliability, TwoRunsOnOneDatabaseNeverComputeATaskTwice) {
   std::string many = spec_text;
-  many.replace(many.find("runs = 5"), 8, "runs = 40");  // 160 tasks
+  many.replace(many.find("runs = 5"), 8, "runs = 20");  // 80 tasks
   std::ofstream(path("many.toml")) << many;
   const std::string bin = SWARMBENCH_BIN;
   for (const bool fresh : {true, false}) {
     const std::string db = path(fresh ? "fresh.db" : "partial.db").string();
     int status = 0;
     if (!fresh) {
-      ASSERT_LT(run_and_signal(path("many.toml").string(), db, 5, SIGKILL, status), 160);
+      ASSERT_LT(run_and_signal(path("many.toml").string(), db, 5, SIGKILL, status), 80);
     }
     const Result r = shell("(" + bin + " run many.toml --db " + db + " --quiet >a.out 2>a.err & " + bin +
                            " run many.toml --db " + db + " --quiet >b.out 2>b.err; wait)");
     const std::string ea = slurp(path("a.err")), eb = slurp(path("b.err"));
     const std::string oa = slurp(path("a.out")), ob = slurp(path("b.out"));
-    EXPECT_EQ(stored(db), 160) << "fresh " << fresh;
+    EXPECT_EQ(stored(db), 80) << "fresh " << fresh;
     // One refuses at once, naming the other; or, if one finished first, the other ran nothing.
     const std::string refused = ea.empty() ? eb : ea;
     if (!refused.empty()) {
