@@ -38,15 +38,15 @@ std::string closest_name(const std::string& name, const std::vector<std::string>
   return best;
 }
 
+// The allowed range is formatted only on failure: validation runs once per condition of
+// a sweep, up to 10^7 times.
 double require_in_range(const std::string& field, double value, double lo, double hi) {
-  require(std::isfinite(value) && value >= lo && value <= hi, field, value,
-          fmt::format("[{}, {}]", lo, hi));
+  if (!(std::isfinite(value) && value >= lo && value <= hi)) require(false, field, value, fmt::format("[{}, {}]", lo, hi));
   return value;
 }
 
 double require_in_open_closed(const std::string& field, double value, double lo, double hi) {
-  require(std::isfinite(value) && value > lo && value <= hi, field, value,
-          fmt::format("({}, {}]", lo, hi));
+  if (!(std::isfinite(value) && value > lo && value <= hi)) require(false, field, value, fmt::format("({}, {}]", lo, hi));
   return value;
 }
 

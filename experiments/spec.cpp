@@ -31,12 +31,15 @@ struct Value {
   std::string str() const { return is_text ? text : fmt::format("{}", number); }
 };
 
+struct Setting;
+
 // A setting with its alternatives and where the spec gave it.
 struct Axis {
   std::string key;
   std::string field;  // "world.robots", "algorithms[0].params.alpha"
   std::vector<Value> values;
   toml::source_region where;
+  const Setting* setting = nullptr;  // a world or planner axis: how to apply it
 };
 
 // "a..b" with integers a and b (spaces allowed around them).
@@ -55,7 +58,9 @@ bool integer_range(const std::string& text, long& lo, long& hi) {
 
 class Reader {
  public:
-  explicit Reader(std::string source) : source_(std::move(source)) {}
+  Reader(std::string source, std::size_t max_tasks) : source_(std::move(source)), max_tasks_(max_tasks) {}
+
+  std::size_t max_tasks() const { return max_tasks_; }
 
   [[noreturn]] void fail(const toml::source_region& at, const std::string& field, const std::string& what) const {
     throw Error(fmt::format("spec {}:{}:{}: {}: {}", source_, at.begin.line, at.begin.column, field, what));
@@ -157,6 +162,7 @@ class Reader {
 
  private:
   std::string source_;
+  std::size_t max_tasks_;
 };
 
 // One point of a grid: the value of each axis, zipped groups together, in the order
@@ -310,16 +316,6 @@ const std::vector<Setting>& planner_settings() {
   return s;
 }
 
-// The world or planner setting named `key` (every axis key is one of them).
-const Setting& setting_for(const std::string& key) {
-  for (const auto* list : {&world_settings(), &planner_settings()}) {
-    for (const Setting& s : *list) {
-      if (s.key == key) return s;
-    }
-  }
-  throw std::logic_error("spec: no setting " + key);
-}
-
 std::vector<std::string> keys_of(const std::vector<Setting>& settings) {
   std::vector<std::string> keys;
   for (const auto& s : settings) keys.emplace_back(s.key);
@@ -338,6 +334,7 @@ std::vector<Axis> read_axes(const Reader& in, const toml::table* t, const std::v
     const toml::node* n = t->get(s.key);
     if (n == nullptr) continue;
     Axis a = in.axis(s.key, *n, prefix + s.key);
+    a.setting = &s;
     for (const Value& v : a.values) {
       const std::string field = prefix + s.key;
       if (std::string(s.key) == "mode") {
@@ -371,8 +368,6 @@ std::string condition_canonical(const Condition& c) {
       p.hard_penalty, p.soft_penalty_per_v, p.revisit_radius_per_v, p.memory, p.screen_cost);
 }
 
-constexpr std::size_t max_tasks = 10'000'000;
-
 std::string zip_text(const std::vector<std::string>& group) {
   std::string s;
   for (const auto& k : group) s += (s.empty() ? "" : " ") + k;
@@ -384,7 +379,7 @@ Condition make_condition(const Assignment& a, bool with_label) {
   Condition c;
   std::string label;
   for (const auto& [axis, value] : a) {
-    setting_for(axis->key).apply(c, *value);
+    axis->setting->apply(c, *value);
     if (with_label && (axis->values.size() > 1 || axis->key == "paper_problem")) {
       label += fmt::format("{}{}={}", label.empty() ? "" : " ", axis->key == "paper_problem" ? "problem" : axis->key,
                            value->str());
@@ -414,8 +409,9 @@ void read_conditions(const Reader& in, const toml::table& root, SpecExpansion& o
   for (const auto& g : zips) out.condition_zips.push_back(zip_text(g));
   out.conditions = Grid(std::move(axes), zips);
   const Grid& grid = out.conditions;
-  if (grid.size() > max_tasks) {
-    in.fail(world.source(), "world", fmt::format("more than {} conditions; at most {} tasks in all", max_tasks, max_tasks));
+  if (grid.size() > in.max_tasks()) {
+    in.fail(world.source(), "world", fmt::format("more than {} conditions; at most {} tasks in all", in.max_tasks(),
+                                                 in.max_tasks()));
   }
   out.min_budget = std::numeric_limits<int>::max();
   for (std::size_t i = 0; i < grid.size(); ++i) {
@@ -423,7 +419,7 @@ void read_conditions(const Reader& in, const toml::table& root, SpecExpansion& o
     Condition c;
     for (const auto& [axis, value] : a) {
       try {
-        setting_for(axis->key).apply(c, *value);
+        axis->setting->apply(c, *value);
       } catch (const Error& e) {
         in.fail(axis->where, axis->field, with_written_value(e.what(), *value));
       }
@@ -435,7 +431,7 @@ void read_conditions(const Reader& in, const toml::table& root, SpecExpansion& o
       // Point at the spec line that set the offending field, else at [world].
       const std::string msg = e.what();
       for (const auto& [axis, value] : a) {
-        const std::string prefix = std::string(setting_for(axis->key).field) + ": ";
+        const std::string prefix = std::string(axis->setting->field) + ": ";
         if (msg.rfind(prefix, 0) == 0) in.fail(axis->where, axis->field, with_written_value(msg.substr(prefix.size()), *value));
       }
       in.fail(world.source(), "world", msg);
@@ -492,10 +488,10 @@ std::vector<VariantBlock> read_variants(const Reader& in, const toml::table& roo
     const auto zips = params != nullptr ? in.zips(t, axes, prefix) : std::vector<std::vector<std::string>>{};
     VariantBlock block{*name, Grid(std::move(axes), zips), {}, total};
     for (const auto& g : zips) block.zips.push_back(zip_text(g));
-    total = block.grid.size() > max_tasks - total ? max_tasks + 1 : total + block.grid.size();
-    if (total > max_tasks / conditions) {
+    total = block.grid.size() > in.max_tasks() - total ? in.max_tasks() + 1 : total + block.grid.size();
+    if (total > in.max_tasks() / conditions) {
       in.fail(t.source(), "spec", fmt::format("more than {} tasks (conditions x variants x runs); at most {}",
-                                              max_tasks, max_tasks));
+                                              in.max_tasks(), in.max_tasks()));
     }
     for (std::size_t i = 0; i < block.grid.size(); ++i) {
       const Assignment a = block.grid.point(i);
@@ -603,9 +599,9 @@ void check_name(const Reader& in, const toml::table& root, const std::string& na
   }
 }
 
-ExperimentSpec parse_spec(const std::string& text, const std::string& source) {
+ExperimentSpec parse_spec(const std::string& text, const std::string& source, std::size_t max_tasks) {
   const toml::table root = parse_toml(text, "spec", source);
-  const Reader in(source);
+  const Reader in(source, max_tasks);
   in.only_keys(root, {"name", "description", "runs", "master_seed", "table", "world", "planner", "algorithms"}, "");
   ExperimentSpec spec;
   spec.source = source;

@@ -74,9 +74,12 @@ struct ExperimentSpec {
 };
 
 // Parses and validates every condition and variant (one at a time); throws
-// Error("spec <source>:<line>:<col>: <field>: <what>"). Refuses more than 10^7 tasks
-// before it expands anything.
-ExperimentSpec parse_spec(const std::string& text, const std::string& source);
+// Error("spec <source>:<line>:<col>: <field>: <what>"). Refuses more than `max_tasks`
+// tasks before it expands anything (the fuzzer lowers it, so that its timeout finds
+// hangs rather than large valid sweeps).
+inline constexpr std::size_t default_max_tasks = 10'000'000;
+ExperimentSpec parse_spec(const std::string& text, const std::string& source,
+                          std::size_t max_tasks = default_max_tasks);
 ExperimentSpec load_spec(const std::string& path);
 
 // The specs shipped in experiments/specs/, compiled into the binary.
