@@ -5,6 +5,7 @@
 #include <chrono>
 #include <ctime>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -125,6 +126,13 @@ void check_integrity(sql::Database& db) {
                             "copy, or run into a new --db",
                             db.path(), verdict));
   }
+}
+
+// Byte 18 of an SQLite header is 2 in WAL mode.
+bool in_wal_mode(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  char header[20] = {};
+  return in.read(header, sizeof(header)) && header[18] == 2;
 }
 
 bool nonempty_file(const std::string& path) {
@@ -369,7 +377,12 @@ sql::Database open_results(const std::string& path) {
   if (!std::filesystem::is_regular_file(path, ec)) {
     throw Error(fmt::format("--db: {} is not a regular file, not a results database", path));
   }
-  sql::Database db(path, sql::Database::Mode::read_only);
+  // A database in WAL mode with no log to merge and no writer (a copy, or one whose run
+  // was killed before it wrote) is read as immutable: a reader would otherwise leave an
+  // empty -wal and -shm behind it, which it cannot remove.
+  const bool quiet = in_wal_mode(path) && !nonempty_file(path + "-wal") && !std::filesystem::exists(path + "-shm", ec) &&
+                     !WriterLock::held(path);
+  sql::Database db(path, quiet ? sql::Database::Mode::read_only_immutable : sql::Database::Mode::read_only);
   bool tables = false;
   try {
     tables = has_tables(db);

@@ -62,6 +62,19 @@ WriterLock::WriterLock(const std::string& path) {
   (void)set_lock(fd_, base + 1 + static_cast<off_t>(::getpid()), 1);  // only informs a contender
 }
 
+bool WriterLock::held(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return false;
+  struct flock l {};
+  l.l_type = F_WRLCK;
+  l.l_whence = SEEK_SET;
+  l.l_start = base;
+  l.l_len = 1;
+  const bool taken = fcntl(fd, F_OFD_GETLK, &l) == 0 && l.l_type != F_UNLCK;
+  ::close(fd);
+  return taken;
+}
+
 WriterLock::~WriterLock() {
   if (fd_ >= 0) ::close(fd_);
 }

@@ -17,6 +17,9 @@ class WriterLock {
   // holder's pid when another process holds the claim.
   explicit WriterLock(const std::string& path);
   ~WriterLock();
+
+  // Whether some process holds the claim on `path` now (false if it cannot be read).
+  static bool held(const std::string& path);
   WriterLock(const WriterLock&) = delete;
   WriterLock& operator=(const WriterLock&) = delete;
 

@@ -211,8 +211,13 @@ TEST_F(CliReliability, ReadOnlyDatabasesAreReadAndLeaveNothingBehind) {
   const std::string db = complete_db();
   EXPECT_FALSE(fs::exists(db + "-wal"));  // a finished run leaves one file
   EXPECT_FALSE(fs::exists(db + "-shm"));
-  // Left in WAL mode, as a killed run leaves it, in a folder nobody may write.
+  // Left in WAL mode (a killed run, or a copy without its -wal): reading it leaves
+  // nothing behind, in a writable folder as in a read-only one.
   execute(db, "PRAGMA journal_mode = WAL");
+  ASSERT_FALSE(fs::exists(db + "-wal"));
+  ASSERT_EQ(run("table " + db).code, 0);
+  EXPECT_FALSE(fs::exists(db + "-wal"));
+  EXPECT_FALSE(fs::exists(db + "-shm"));
   fs::permissions(dir_, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
                             fs::perms::others_read | fs::perms::others_exec);
   fs::create_directory(path("ro"));
