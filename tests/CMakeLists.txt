@@ -41,7 +41,8 @@ add_executable(swarmbench_cli_tests test_cli.cpp test_cli_experiments.cpp test_c
 target_link_libraries(swarmbench_cli_tests PRIVATE swarmbench_experiments GTest::gtest_main swarmbench_options)
 target_compile_definitions(swarmbench_cli_tests PRIVATE SWARMBENCH_BIN="$<TARGET_FILE:swarmbench>")
 add_dependencies(swarmbench_cli_tests swarmbench)
-# The million-condition spec takes 2 s in release and 24 s under the sanitizers: "long".
+# The million-condition spec: 0.2 s and 6 MB in release; under ASan 5 s and 570 MB (its own
+# quarantine and shadow), past the bound the test asserts. Label "long": release only.
 set(swarmbench_long_cli_tests "CliReliability.AMillionConditionsFitInLittleMemory")
 gtest_discover_tests(swarmbench_cli_tests DISCOVERY_TIMEOUT 120 TEST_FILTER "-${swarmbench_long_cli_tests}")
 gtest_discover_tests(swarmbench_cli_tests DISCOVERY_TIMEOUT 120 TEST_FILTER "${swarmbench_long_cli_tests}"
