@@ -286,6 +286,7 @@ const std::vector<Setting>& world_settings() {
       {"speed", "world.robot_speed", false, [](Condition& c, const Value& v) { c.scenario.world.robot_speed = v.number; }},
       {"horizon", "world.horizon", true, [](Condition& c, const Value& v) { c.scenario.world.horizon = saturated_int(v.number); }},
       {"width", "world.width", false, [](Condition& c, const Value& v) { c.scenario.world.width = v.number; }},
+      {"density", "world.density", false, [](Condition& c, const Value& v) { c.density = v.number; }},
       {"robot_radius", "world.robot_radius", false, [](Condition& c, const Value& v) { c.scenario.world.robot_radius = v.number; }},
       {"sensing_range", "world.sensing_range", false, [](Condition& c, const Value& v) { c.scenario.world.sensing_range = v.number; }},
       {"box_side_min", "scenario.box_side_min", false, [](Condition& c, const Value& v) { c.scenario.box_side_min = v.number; }},
@@ -357,11 +358,11 @@ std::string condition_canonical(const Condition& c) {
   const WorldConfig& w = s.world;
   const StepProblemParams& p = c.episode.problem;
   return fmt::format(
-      "problem={} robots={} obstacles={} width={} robot_radius={} speed={} horizon={} sensing_range={} "
+      "problem={} robots={} obstacles={} density={} width={} robot_radius={} speed={} horizon={} sensing_range={} "
       "box_side=[{},{}] box_speed_max_per_v={} goal_speed_max_per_v={} placement_border={} "
       "min_start_goal_distance={} min_start_spacing_per_r={} max_tries={} | mode={} budget_per_robot={} "
       "margin={} hard_penalty={} soft_penalty_per_v={} revisit_radius_per_v={} memory={} screen_cost={}",
-      c.problem, s.robots, s.obstacles, w.width, w.robot_radius, w.robot_speed, w.horizon, w.sensing_range,
+      c.problem, s.robots, s.obstacles, c.density, w.width, w.robot_radius, w.robot_speed, w.horizon, w.sensing_range,
       s.box_side_min, s.box_side_max, s.box_speed_max_per_v, s.goal_speed_max_per_v, s.placement_border,
       s.min_start_goal_distance, s.min_start_spacing_per_r, s.max_tries,
       c.episode.mode == PlanningMode::centralized ? "centralized" : "decentralized", p.budget_per_robot, p.margin,
@@ -372,6 +373,13 @@ std::string zip_text(const std::vector<std::string>& group) {
   std::string s;
   for (const auto& k : group) s += (s.empty() ? "" : " ") + k;
   return s;
+}
+
+// A density sets the width from the robot count, whatever the order of the settings.
+void resolve_density(Condition& c) {
+  if (c.density == 0.0) return;
+  require_in_open_closed("world.density", c.density, 0.0, 1e6);
+  c.scenario.world.width = 500.0 * std::sqrt(static_cast<double>(c.scenario.robots) / c.density);
 }
 
 // The condition at one point: the defaults with the point's values applied in order.
@@ -385,6 +393,7 @@ Condition make_condition(const Assignment& a, bool with_label) {
                            value->str());
     }
   }
+  resolve_density(c);
   if (with_label) {
     c.label = label.empty() ? "default" : label;
     c.canonical = condition_canonical(c);
@@ -406,6 +415,10 @@ void read_conditions(const Reader& in, const toml::table& root, SpecExpansion& o
   const auto pzips = planner != nullptr ? in.zips(*planner, paxes, "planner.") : decltype(zips){};
   axes.insert(axes.end(), std::make_move_iterator(paxes.begin()), std::make_move_iterator(paxes.end()));
   zips.insert(zips.end(), pzips.begin(), pzips.end());
+  const auto density = std::find_if(axes.begin(), axes.end(), [](const Axis& a) { return a.key == "density"; });
+  if (density != axes.end() && world.get("width") != nullptr) {
+    in.fail(density->where, density->field, "cannot be combined with world.width, which it sets");
+  }
   for (const auto& g : zips) out.condition_zips.push_back(zip_text(g));
   out.conditions = Grid(std::move(axes), zips);
   const Grid& grid = out.conditions;
@@ -425,6 +438,7 @@ void read_conditions(const Reader& in, const toml::table& root, SpecExpansion& o
       }
     }
     try {
+      resolve_density(c);
       c.scenario.validate();
       c.episode.problem.validate();
     } catch (const Error& e) {

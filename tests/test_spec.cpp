@@ -37,7 +37,7 @@ TEST(Spec, ShippedSpecsParseWithTheirSizes) {
   const std::vector<std::pair<std::string, std::size_t>> sizes{
       {"table1", 375}, {"fig6", 20}, {"fig7", 25}, {"fig8", 125}, {"fig9", 125}, {"fig10", 25},
       {"fig11", 25}, {"hbmo-sweep", 1440}, {"aco-sweep", 1440}, {"pso-sweep", 1440}, {"velocity-sweep", 90},
-      {"ablation", 875}, {"fairness", 2000}};
+      {"ablation", 875}, {"fairness", 2000}, {"scaling", 60}};
   EXPECT_EQ(shipped_spec_names().size(), sizes.size());
   for (const auto& [name, tasks] : sizes) {
     const ExperimentSpec s = shipped_spec(name);
@@ -222,6 +222,30 @@ params = { tabu_redraws = "1..10" }
     EXPECT_EQ(again.variant(again.task(id).variant).label, s.variant(s.task(id).variant).label);
   }
   EXPECT_THROW((void)s.task(1000000), std::out_of_range);
+}
+
+// Constant density: the width follows the robot count, so a scaling study to n = 400 can
+// be placed; it cannot be combined with an explicit width.
+TEST(Spec, DensitySetsTheWidthFromTheRobotCount) {
+  const ExperimentSpec s = parse_spec(R"(name = "d"
+[world]
+robots = [25, 100, 400]
+density = 25
+[[algorithms]]
+name = "random"
+)", "d.toml");
+  EXPECT_EQ(s.condition(0).scenario.world.width, 500.0);
+  EXPECT_EQ(s.condition(1).scenario.world.width, 1000.0);
+  EXPECT_EQ(s.condition(2).scenario.world.width, 2000.0);
+  EXPECT_EQ(shipped_spec("scaling").condition(4).scenario.world.width, 2000.0);
+  const std::string both = std::string(minimal).replace(std::string(minimal).find("obstacles = 2"), 13,
+                                                        "obstacles = 2\ndensity = 25\nwidth = 800");
+  EXPECT_NE(error_of(both).find("world.density: cannot be combined with world.width"), std::string::npos)
+      << error_of(both);
+  const std::string negative = std::string(minimal).replace(std::string(minimal).find("obstacles = 2"), 13,
+                                                            "obstacles = 2\ndensity = -1");
+  EXPECT_NE(error_of(negative).find("world.density: -1 is out of range; allowed (0, 1000000]"), std::string::npos)
+      << error_of(negative);
 }
 
 TEST(Spec, UnknownShippedSpecSuggestsTheClosest) {
