@@ -249,7 +249,8 @@ struct SpecExpansion {
 namespace {
 
 // An integer setting's value as an int. Beyond int's range it saturates, which every
-// integer setting's validation refuses; fail_value() then restores the value as written.
+// integer setting's validation refuses; with_written_value() then restores the value as
+// written in the message.
 int saturated_int(double v) {
   if (v >= static_cast<double>(std::numeric_limits<int>::max())) return std::numeric_limits<int>::max();
   if (v <= static_cast<double>(std::numeric_limits<int>::min())) return std::numeric_limits<int>::min();
@@ -375,25 +376,28 @@ std::string zip_text(const std::vector<std::string>& group) {
   return s;
 }
 
-// A density sets the width from the robot count, whatever the order of the settings.
-void resolve_density(Condition& c) {
-  if (c.density == 0.0) return;
-  require_in_open_closed("world.density", c.density, 0.0, 1e6);
-  c.scenario.world.width = 500.0 * std::sqrt(static_cast<double>(c.scenario.robots) / c.density);
-}
-
-// The condition at one point: the defaults with the point's values applied in order.
-Condition make_condition(const Assignment& a, bool with_label) {
+// The condition at one point: the defaults with the point's values applied in order,
+// then a density's width (whatever the order of the settings). Validation builds it the
+// same way, so what is validated is what runs; given `in`, a setting that cannot apply
+// (an unknown paper problem) fails at its spec line.
+Condition make_condition(const Assignment& a, bool with_label, const Reader* in = nullptr) {
   Condition c;
   std::string label;
   for (const auto& [axis, value] : a) {
-    axis->setting->apply(c, *value);
+    try {
+      axis->setting->apply(c, *value);
+    } catch (const Error& e) {
+      if (in == nullptr) throw;
+      in->fail(axis->where, axis->field, with_written_value(e.what(), *value));
+    }
     if (with_label && (axis->values.size() > 1 || axis->key == "paper_problem")) {
       label += fmt::format("{}{}={}", label.empty() ? "" : " ", axis->key == "paper_problem" ? "problem" : axis->key,
                            value->str());
     }
   }
-  resolve_density(c);
+  if (c.density != 0.0) {
+    c.scenario.world.width = 500.0 * std::sqrt(static_cast<double>(c.scenario.robots) / c.density);
+  }
   if (with_label) {
     c.label = label.empty() ? "default" : label;
     c.canonical = condition_canonical(c);
@@ -429,16 +433,9 @@ void read_conditions(const Reader& in, const toml::table& root, SpecExpansion& o
   out.min_budget = std::numeric_limits<int>::max();
   for (std::size_t i = 0; i < grid.size(); ++i) {
     const Assignment a = grid.point(i);
-    Condition c;
-    for (const auto& [axis, value] : a) {
-      try {
-        axis->setting->apply(c, *value);
-      } catch (const Error& e) {
-        in.fail(axis->where, axis->field, with_written_value(e.what(), *value));
-      }
-    }
+    const Condition c = make_condition(a, false, &in);
     try {
-      resolve_density(c);
+      if (c.density != 0.0) require_in_open_closed("world.density", c.density, 0.0, 1e6);
       c.scenario.validate();
       c.episode.problem.validate();
     } catch (const Error& e) {

@@ -100,7 +100,7 @@ bool has_tables(sql::Database& db) {
     sql::Statement q(db, "SELECT count(*) FROM sqlite_master");
     q.step();
     return q.integer(0) > 0;
-  } catch (const Error& e) {
+  } catch (const Error&) {
     const int code = db.error_code() & 0xff;
     if (code == SQLITE_NOTADB || code == SQLITE_CORRUPT) {
       throw Error(fmt::format("--db: {} is not a SQLite database (corrupt, or another kind of file); refusing to touch it",
@@ -125,6 +125,22 @@ void check_integrity(sql::Database& db) {
     throw Error(fmt::format("--db: {} is damaged (SQLite quick_check: {}); refusing to add to it: restore it from a "
                             "copy, or run into a new --db",
                             db.path(), verdict));
+  }
+}
+
+// Task ids are dense, 0 .. count - 1 (spec.hpp): a run outside them means the file was
+// edited or damaged. Three primary-key lookups, however many runs.
+void check_runs_have_tasks(sql::Database& db) {
+  sql::Statement q(db, "SELECT (SELECT max(task_id) FROM tasks), min(task_id), max(task_id) FROM runs");
+  q.step();
+  if (q.is_null(1)) return;  // no runs yet
+  const std::int64_t tasks = q.is_null(0) ? 0 : q.integer(0) + 1;
+  for (const std::int64_t id : {q.integer(1), q.integer(2)}) {
+    if (id < 0 || id >= tasks) {
+      throw Error(fmt::format("--db: {} has a run of task {}, which its tasks table does not have (it has 0 to {}); "
+                              "the database was edited or damaged, refusing to add to it",
+                              db.path(), id, tasks - 1));
+    }
   }
 }
 
@@ -271,7 +287,7 @@ Store::Store(const std::string& path, const ExperimentSpec& spec)
   } else {
     create(db_, spec);
   }
-  (void)finished_unlocked();  // refuses runs of unknown tasks before anything is written
+  check_runs_have_tasks(db_);  // before anything is written
   db_.exec("PRAGMA journal_mode = WAL");
   db_.exec("PRAGMA synchronous = NORMAL");
 }
@@ -286,23 +302,11 @@ Store::~Store() {
 
 std::vector<bool> Store::finished() {
   std::lock_guard lock(mutex_);
-  return finished_unlocked();
-}
-
-std::vector<bool> Store::finished_unlocked() {
   sql::Statement count(db_, "SELECT count(*) FROM tasks");
   count.step();
   std::vector<bool> done(static_cast<std::size_t>(count.integer(0)), false);
   sql::Statement q(db_, "SELECT task_id FROM runs");
-  while (q.step()) {
-    const std::int64_t id = q.integer(0);
-    if (id < 0 || static_cast<std::size_t>(id) >= done.size()) {
-      throw Error(fmt::format("--db: {} has a run of task {}, which its tasks table does not have (it has 0 to {}); "
-                              "the database was edited or damaged, refusing to add to it",
-                              db_.path(), id, static_cast<std::int64_t>(done.size()) - 1));
-    }
-    done[static_cast<std::size_t>(id)] = true;
-  }
+  while (q.step()) done.at(static_cast<std::size_t>(q.integer(0))) = true;  // ids checked on open
   return done;
 }
 

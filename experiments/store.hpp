@@ -67,8 +67,6 @@ class Store {
  private:
   // Declared first, so destroyed last: closing its descriptor would drop the POSIX locks
   // SQLite holds on the same file.
-  std::vector<bool> finished_unlocked();
-
   WriterLock lock_;
   sql::Database db_;
   std::mutex mutex_;

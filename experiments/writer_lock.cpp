@@ -18,24 +18,31 @@ namespace {
 constexpr off_t base = off_t{1} << 62;  // SQLite locks bytes near 2^30 only
 constexpr off_t pid_span = off_t{1} << 32;
 
-bool set_lock(int fd, off_t start, off_t length) {
+struct flock write_range(off_t start, off_t length) {
   struct flock l {};
   l.l_type = F_WRLCK;
   l.l_whence = SEEK_SET;
   l.l_start = start;
   l.l_len = length;
+  return l;
+}
+
+bool set_lock(int fd, off_t start, off_t length) {
+  struct flock l = write_range(start, length);
   return fcntl(fd, F_OFD_SETLK, &l) == 0;
+}
+
+// The start of another process's lock within [start, start + length), or -1 if none.
+off_t other_lock(int fd, off_t start, off_t length) {
+  struct flock l = write_range(start, length);
+  if (fcntl(fd, F_OFD_GETLK, &l) != 0 || l.l_type == F_UNLCK) return -1;
+  return l.l_start;
 }
 
 // The pid the holder wrote as the offset of its second lock, or 0 if none is seen.
 long holder_pid(int fd) {
-  struct flock l {};
-  l.l_type = F_WRLCK;
-  l.l_whence = SEEK_SET;
-  l.l_start = base + 1;
-  l.l_len = pid_span;
-  if (fcntl(fd, F_OFD_GETLK, &l) != 0 || l.l_type == F_UNLCK) return 0;
-  return static_cast<long>(l.l_start - base - 1);
+  const off_t at = other_lock(fd, base + 1, pid_span);
+  return at < 0 ? 0 : static_cast<long>(at - base - 1);
 }
 
 }  // namespace
@@ -65,12 +72,7 @@ WriterLock::WriterLock(const std::string& path) {
 bool WriterLock::held(const std::string& path) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) return false;
-  struct flock l {};
-  l.l_type = F_WRLCK;
-  l.l_whence = SEEK_SET;
-  l.l_start = base;
-  l.l_len = 1;
-  const bool taken = fcntl(fd, F_OFD_GETLK, &l) == 0 && l.l_type != F_UNLCK;
+  const bool taken = other_lock(fd, base, 1) >= 0;
   ::close(fd);
   return taken;
 }

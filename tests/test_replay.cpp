@@ -2,11 +2,11 @@
 // bit, and a value that does not reproduce is reported, never hidden.
 #include "experiments/replay.hpp"
 
-#include <unistd.h>
-
 #include <filesystem>
 
 #include <gtest/gtest.h>
+
+#include "scratch_dir.hpp"
 
 #include "core/error.hpp"
 #include "experiments/runner.hpp"
@@ -32,11 +32,7 @@ name = "aco"
 class Replay : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           (std::string("swarmbench-replay-") + ::testing::UnitTest::GetInstance()->current_test_info()->name() + "-" +
-            std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = fresh_scratch_dir("swarmbench-replay-");
     db_ = (dir_ / "r.db").string();
     const ExperimentSpec spec = parse_spec(spec_text, "replayed.toml");
     Store store(db_, spec);

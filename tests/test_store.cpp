@@ -1,13 +1,13 @@
 #include "experiments/store.hpp"
 
-#include <unistd.h>
-
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
+
+#include "scratch_dir.hpp"
 
 #include "core/error.hpp"
 #include "experiments/runner.hpp"
@@ -33,11 +33,7 @@ name = "pso"
 class StoreTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           (std::string("swarmbench-store-") + ::testing::UnitTest::GetInstance()->current_test_info()->name() + "-" +
-            std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = fresh_scratch_dir("swarmbench-store-");
   }
   void TearDown() override { fs::remove_all(dir_); }
   std::string path(const std::string& n) const { return (dir_ / n).string(); }
