@@ -43,13 +43,18 @@ bool TabuScreen::admit(Eigen::Ref<Eigen::VectorXd> x) {
   if (!settings_.enabled || !ev_.has_screen()) return true;
   // A screen call the budget cannot afford leaves no evaluation either (screen_cost <= 1):
   // the candidate passes and the Evaluator cuts it.
+  // After a redraw only the redrawn coordinates are screened again: the others were clear
+  // and have not changed (Objective::is_tabu_after_redraw).
+  const std::vector<std::uint8_t>* recheck = nullptr;
   for (int attempt = 0; attempt < settings_.redraws; ++attempt) {
-    if (!ev_.can_screen() || !ev_.is_tabu(x, &culprits_, settings_.scope)) return true;
+    if (!ev_.can_screen() || !ev_.is_tabu(x, &culprits_, settings_.scope, recheck)) return true;
     for (Eigen::Index i = 0; i < x.size(); ++i) {
       if (culprits_[static_cast<std::size_t>(i)] != 0) x(i) = rng_.uniform(ev_.lower()(i), ev_.upper()(i));
     }
+    redrawn_.swap(culprits_);
+    recheck = &redrawn_;
   }
-  if (!ev_.can_screen() || !ev_.is_tabu(x, nullptr, settings_.scope)) return true;
+  if (!ev_.can_screen() || !ev_.is_tabu(x, nullptr, settings_.scope, recheck)) return true;
   if (settings_.keep || dropped_ >= ev_.budget()) return true;
   ++dropped_;
   return false;

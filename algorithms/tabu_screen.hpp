@@ -64,6 +64,7 @@ class TabuScreen {
   Evaluator& ev_;
   Rng& rng_;
   std::vector<std::uint8_t> culprits_;
+  std::vector<std::uint8_t> redrawn_;  // the coordinates the last redraw changed
   std::size_t dropped_ = 0;
 };
 

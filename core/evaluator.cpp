@@ -52,11 +52,12 @@ std::size_t Evaluator::evaluate(const Eigen::Ref<const Eigen::MatrixXd>& X, Eige
 }
 
 bool Evaluator::is_tabu(const Eigen::Ref<const Eigen::VectorXd>& x, std::vector<std::uint8_t>* culprits,
-                        ScreenScope scope) {
+                        ScreenScope scope, const std::vector<std::uint8_t>* recheck) {
   if (!can_screen()) throw std::logic_error("Evaluator: a screen call beyond the budget");
   if (x.size() != dimension_) throw std::logic_error("Evaluator: candidate of wrong dimension");
   ++screened_;
-  return objective_.is_tabu(x, culprits, scope);
+  return recheck != nullptr ? objective_.is_tabu_after_redraw(x, *recheck, culprits, scope)
+                            : objective_.is_tabu(x, culprits, scope);
 }
 
 bool Evaluator::evaluate(const Eigen::VectorXd& x, double& value) {

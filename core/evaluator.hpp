@@ -50,9 +50,10 @@ class Evaluator {
   bool has_screen() const { return has_screen_; }
   // Whether the budget affords one more screen call.
   bool can_screen() const { return charge(used_, screened_ + 1) <= static_cast<double>(budget_); }
-  // The objective's tabu screen (Objective::is_tabu), charged screen_cost.
+  // The objective's tabu screen (Objective::is_tabu), charged screen_cost. With
+  // `recheck`, Objective::is_tabu_after_redraw: the same answer, and the same charge.
   bool is_tabu(const Eigen::Ref<const Eigen::VectorXd>& x, std::vector<std::uint8_t>* culprits = nullptr,
-               ScreenScope scope = ScreenScope::hard_and_soft);
+               ScreenScope scope = ScreenScope::hard_and_soft, const std::vector<std::uint8_t>* recheck = nullptr);
   std::size_t screened() const { return screened_; }
 
   bool has_best() const { return used_ > 0; }

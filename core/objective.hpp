@@ -44,6 +44,17 @@ class Objective {
     if (culprits != nullptr) culprits->assign(static_cast<std::size_t>(x.size()), 0);
     return false;
   }
+  // The same answer as is_tabu(), for a caller (the tabu operator after a redraw) whose x
+  // differs only in the coordinates flagged in `recheck` from an x whose other
+  // coordinates is_tabu() found clear. A separable screen, where a coordinate's verdict
+  // depends on that coordinate alone, screens only the flagged ones; the default
+  // screens all.
+  virtual bool is_tabu_after_redraw(const Eigen::Ref<const Eigen::VectorXd>& x,
+                                    const std::vector<std::uint8_t>& recheck,
+                                    std::vector<std::uint8_t>* culprits, ScreenScope scope) const {
+    (void)recheck;
+    return is_tabu(x, culprits, scope);
+  }
 };
 
 }  // namespace swarmbench

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 #include "core/error.hpp"
 
@@ -20,18 +21,89 @@ void StepProblemParams::validate() const {
 
 StepProblem::StepProblem(StepProblemInput input) : input_(std::move(input)) {
   const Knowledge& k = *input_.knowledge;
-  const double v = input_.world->robot_speed;
+  const WorldConfig& w = *input_.world;
+  clearance_ = w.robot_radius + input_.params->margin;
+  spacing_ = 2.0 * w.robot_radius + input_.params->margin;
+  rho_ = input_.params->revisit_radius_per_v * w.robot_speed;
+  double scale = w.width;
+  for (const Vec2& p : k.robots) scale = std::max(scale, p.cwiseAbs().maxCoeff());
+  slack_ = 1e-9 * (1.0 + scale);
   for (const int i : input_.decision) {
     const Vec2& p = k.robots[i];
     const Vec2& g = k.goals_next[i];
-    speed_.push_back(std::min(v, (p - g).norm()));
-    heading_.push_back(bearing(p, g));
+    slots_.push_back({p, g, std::min(w.robot_speed, (p - g).norm()), bearing(p, g), {}, {}, {}, {}, {}, {}});
   }
-  for (int j = 0; j < static_cast<int>(k.robots.size()); ++j) {
-    const bool decided = std::find(input_.decision.begin(), input_.decision.end(), j) !=
-                         input_.decision.end();
-    if (k.active[j] != 0 && !decided) others_.push_back(j);
+  cull();
+}
+
+namespace {
+
+// Appends to `out` what `keep` accepts and returns the range it fills.
+template <typename T, typename In, typename Keep>
+auto append_if(std::vector<T>& out, const In& in, Keep keep) {
+  const auto begin = static_cast<std::uint32_t>(out.size());
+  for (const auto& item : in) {
+    if (keep(item)) out.push_back(item);
   }
+  return std::pair{begin, static_cast<std::uint32_t>(out.size())};
+}
+
+// Lower bounds, per axis, on the distance from a segment (its extent [lo, hi]) to a
+// box, and from the origin to a segment a-b: each a culling test, never an answer.
+double axis_gap(const Vec2& lo, const Vec2& hi, const Box& box) {
+  return std::max({box.lo.x() - hi.x(), lo.x() - box.hi.x(), box.lo.y() - hi.y(), lo.y() - box.hi.y()});
+}
+double origin_gap(const Vec2& a, const Vec2& b) {
+  const Vec2 lo = a.cwiseMin(b);
+  const Vec2 hi = a.cwiseMax(b);
+  return std::max({lo.x(), lo.y(), -hi.x(), -hi.y()});
+}
+
+}  // namespace
+
+void StepProblem::cull() {
+  const Knowledge& k = *input_.knowledge;
+  std::vector<std::uint8_t> decided(k.robots.size(), 0);
+  for (const int i : input_.decision) decided[static_cast<std::size_t>(i)] = 1;
+  auto range = [](std::pair<std::uint32_t, std::uint32_t> r) { return Range{r.first, r.second}; };
+  for (std::size_t s = 0; s < slots_.size(); ++s) {
+    Slot& slot = slots_[s];
+    const int i = input_.decision[s];
+    // A move of length v_i changes any distance from p_i by at most v_i.
+    const double box_reach = slot.speed + clearance_ + slack_;
+    const std::vector<Box>& regions = (*input_.local_tabu)[i].regions;
+    slot.regions = range(append_if(regions_, regions, [&](const Box& b) { return point_box_distance(slot.p, b) < box_reach; }));
+    // The screen leaves out a region the robot already stands in (see is_tabu).
+    slot.screened = range(append_if(screened_, regions, [&](const Box& b) {
+      const double d = point_box_distance(slot.p, b);
+      return !(d < clearance_) && d < box_reach;
+    }));
+    slot.mates.begin = static_cast<std::uint32_t>(mates_.size());
+    for (std::size_t s2 = s + 1; s2 < slots_.size(); ++s2) {
+      if ((slot.p - slots_[s2].p).norm() < slot.speed + slots_[s2].speed + spacing_ + slack_) {
+        mates_.push_back(static_cast<std::uint32_t>(s2));
+      }
+    }
+    slot.mates.end = static_cast<std::uint32_t>(mates_.size());
+    slot.others.begin = static_cast<std::uint32_t>(others_.size());
+    for (std::size_t j = 0; j < k.robots.size(); ++j) {
+      if (k.active[j] == 0 || decided[j] != 0) continue;
+      const Vec2& pj = k.robots[j];
+      const Vec2& qj = input_.fixed_next[j];
+      if ((slot.p - pj).norm() < slot.speed + (qj - pj).norm() + spacing_ + slack_) others_.push_back({pj, qj});
+    }
+    slot.others.end = static_cast<std::uint32_t>(others_.size());
+    const double visit_reach = slot.speed + rho_ + slack_;
+    const auto visited = input_.global_tabu->visited(i);
+    slot.visited = range(append_if(visited_, visited, [&](const Vec2& v) { return (v - slot.p).norm() < visit_reach; }));
+    slot.revisits = range(append_if(revisits_, visited, [&](const Vec2& v) {
+      return v != slot.p && (v - slot.p).norm() < visit_reach;
+    }));
+  }
+}
+
+Vec2 StepProblem::move_of(std::size_t s, double delta) const {
+  return step_along(slots_[s].p, slots_[s].heading + delta, slots_[s].speed);
 }
 
 Eigen::VectorXd StepProblem::lower_bounds() const {
@@ -44,60 +116,66 @@ Eigen::VectorXd StepProblem::upper_bounds() const {
 
 std::vector<Vec2> StepProblem::next_positions(const Eigen::Ref<const Eigen::VectorXd>& x) const {
   std::vector<Vec2> next;
-  next.reserve(input_.decision.size());
-  for (std::size_t s = 0; s < input_.decision.size(); ++s) {
-    const Vec2& p = input_.knowledge->robots[input_.decision[s]];
-    next.push_back(step_along(p, heading_[s] + x(static_cast<Eigen::Index>(s)), speed_[s]));
-  }
+  next.reserve(slots_.size());
+  for (std::size_t s = 0; s < slots_.size(); ++s) next.push_back(move_of(s, x(static_cast<Eigen::Index>(s))));
   return next;
 }
 
 std::vector<double> StepProblem::headings(const Eigen::Ref<const Eigen::VectorXd>& x) const {
   std::vector<double> out;
-  out.reserve(heading_.size());
-  for (std::size_t s = 0; s < heading_.size(); ++s) out.push_back(heading_[s] + x(static_cast<Eigen::Index>(s)));
+  out.reserve(slots_.size());
+  for (std::size_t s = 0; s < slots_.size(); ++s) out.push_back(slots_[s].heading + x(static_cast<Eigen::Index>(s)));
   return out;
 }
 
 FitnessTerms StepProblem::terms(const Eigen::Ref<const Eigen::VectorXd>& x) const {
-  const Knowledge& k = *input_.knowledge;
   const WorldConfig& w = *input_.world;
   const StepProblemParams& prm = *input_.params;
   const double r = w.robot_radius;
-  const double clearance = r + prm.margin;
-  const double spacing = 2.0 * r + prm.margin;
-  const double rho = prm.revisit_radius_per_v * w.robot_speed;
-  const std::vector<Vec2> next = next_positions(x);
+  const double inner = w.width - r;
+  // Grown once per thread, so an evaluation allocates nothing.
+  thread_local std::vector<Vec2> next;
+  next.resize(slots_.size());
+  for (std::size_t s = 0; s < slots_.size(); ++s) next[s] = move_of(s, x(static_cast<Eigen::Index>(s)));
 
   FitnessTerms t;
   auto violate = [&t](double depth) {
     ++t.hard_count;
     t.hard_depth += depth;
   };
-  for (std::size_t s = 0; s < next.size(); ++s) {
-    const int i = input_.decision[s];
-    const Vec2& p = k.robots[i];
+  const double box_cut = clearance_ + slack_;
+  const double mate_cut = spacing_ + slack_;
+  for (std::size_t s = 0; s < slots_.size(); ++s) {
+    const Slot& slot = slots_[s];
+    const Vec2& p = slot.p;
     const Vec2& q = next[s];
-    t.distance += speed_[s] + (q - k.goals_next[i]).norm();
-    for (const Box& region : (*input_.local_tabu)[i].regions) {
-      const double d = segment_box_distance(p, q, region);
-      if (d < clearance) violate(clearance - d);
+    t.distance += slot.speed + (q - slot.goal).norm();
+    const Vec2 lo = p.cwiseMin(q);
+    const Vec2 hi = p.cwiseMax(q);
+    for (std::uint32_t b = slot.regions.begin; b < slot.regions.end; ++b) {
+      if (axis_gap(lo, hi, regions_[b]) >= box_cut) continue;
+      const double d = segment_box_distance(p, q, regions_[b]);
+      if (d < clearance_) violate(clearance_ - d);
     }
     // Teammates by the world's swept test: the closest approach of the two paths.
-    for (std::size_t s2 = s + 1; s2 < next.size(); ++s2) {
-      const double d = closest_approach(p, q, k.robots[input_.decision[s2]], next[s2]);
-      if (d < spacing) violate(spacing - d);
+    for (std::uint32_t m = slot.mates.begin; m < slot.mates.end; ++m) {
+      const std::uint32_t s2 = mates_[m];
+      if (origin_gap(p - slots_[s2].p, q - next[s2]) >= mate_cut) continue;
+      const double d = closest_approach(p, q, slots_[s2].p, next[s2]);
+      if (d < spacing_) violate(spacing_ - d);
     }
-    for (const int j : others_) {
-      const double d = closest_approach(p, q, k.robots[j], input_.fixed_next[j]);
-      if (d < spacing) violate(spacing - d);
+    for (std::uint32_t o = slot.others.begin; o < slot.others.end; ++o) {
+      const Path& other = others_[o];
+      if (origin_gap(p - other.from, q - other.to) >= mate_cut) continue;
+      const double d = closest_approach(p, q, other.from, other.to);
+      if (d < spacing_) violate(spacing_ - d);
     }
-    const double outside = (Vec2::Constant(r) - q).cwiseMax(q - Vec2::Constant(w.width - r))
-                               .cwiseMax(0.0)
-                               .norm();
-    if (outside > 0.0) violate(outside);
-    for (const Vec2& seen : input_.global_tabu->visited(i)) {
-      if ((q - seen).norm() < rho) ++t.soft_hits;
+    if (!(q.x() >= r && q.x() <= inner && q.y() >= r && q.y() <= inner)) {
+      const double outside = (Vec2::Constant(r) - q).cwiseMax(q - Vec2::Constant(inner)).cwiseMax(0.0).norm();
+      if (outside > 0.0) violate(outside);
+    }
+    for (std::uint32_t v = slot.visited.begin; v < slot.visited.end; ++v) {
+      if ((q - visited_[v]).norm() < rho_) ++t.soft_hits;
     }
   }
   const double mu = prm.soft_penalty_per_v * w.robot_speed;
@@ -105,35 +183,49 @@ FitnessTerms StepProblem::terms(const Eigen::Ref<const Eigen::VectorXd>& x) cons
   return t;
 }
 
-bool StepProblem::is_tabu(const Eigen::Ref<const Eigen::VectorXd>& x, std::vector<std::uint8_t>* culprits,
-                          ScreenScope scope) const {
-  const Knowledge& k = *input_.knowledge;
-  const double clearance = input_.world->robot_radius + input_.params->margin;
-  const double rho = input_.params->revisit_radius_per_v * input_.world->robot_speed;
-  const std::vector<Vec2> next = next_positions(x);
-  if (culprits != nullptr) culprits->assign(next.size(), 0);
+bool StepProblem::slot_is_tabu(const Slot& slot, const Vec2& q, ScreenScope scope) const {
+  const Vec2 lo = slot.p.cwiseMin(q);
+  const Vec2 hi = slot.p.cwiseMax(q);
+  const double box_cut = clearance_ + slack_;
+  for (std::uint32_t b = slot.screened.begin; b < slot.screened.end; ++b) {
+    if (axis_gap(lo, hi, screened_[b]) >= box_cut) continue;
+    if (segment_box_distance(slot.p, q, screened_[b]) < clearance_) return true;
+  }
+  if (scope == ScreenScope::hard_and_soft) {
+    for (std::uint32_t v = slot.revisits.begin; v < slot.revisits.end; ++v) {
+      if ((q - revisits_[v]).norm() < rho_) return true;
+    }
+  }
+  return false;
+}
+
+// A region the robot already stands in cannot be tabu for it: no heading avoids it, and
+// F's violation depth guides the robot out. Likewise its current position in the global
+// list. cull() left both out of the screen's lists.
+bool StepProblem::screen(const Eigen::Ref<const Eigen::VectorXd>& x, const std::vector<std::uint8_t>* recheck,
+                         std::vector<std::uint8_t>* culprits, ScreenScope scope) const {
+  if (culprits != nullptr) culprits->assign(slots_.size(), 0);
   bool any = false;
-  for (std::size_t s = 0; s < next.size(); ++s) {
-    const int i = input_.decision[s];
-    const Vec2& p = k.robots[i];
-    bool tabu = false;
-    for (const Box& region : (*input_.local_tabu)[i].regions) {
-      // A region the robot already stands in cannot be tabu for it: no heading avoids
-      // it, and F's violation depth guides the robot out.
-      if (point_box_distance(p, region) < clearance) continue;
-      tabu = tabu || segment_box_distance(p, next[s], region) < clearance;
-    }
-    if (scope == ScreenScope::hard_and_soft) {
-      for (const Vec2& seen : input_.global_tabu->visited(i)) {
-        tabu = tabu || (seen != p && (next[s] - seen).norm() < rho);
-      }
-    }
-    if (!tabu) continue;
+  for (std::size_t s = 0; s < slots_.size(); ++s) {
+    if (recheck != nullptr && (*recheck)[s] == 0) continue;
+    if (!slot_is_tabu(slots_[s], move_of(s, x(static_cast<Eigen::Index>(s))), scope)) continue;
     any = true;
     if (culprits == nullptr) return true;  // the caller only asks whether
     (*culprits)[s] = 1;
   }
   return any;
+}
+
+bool StepProblem::is_tabu(const Eigen::Ref<const Eigen::VectorXd>& x, std::vector<std::uint8_t>* culprits,
+                          ScreenScope scope) const {
+  return screen(x, nullptr, culprits, scope);
+}
+
+bool StepProblem::is_tabu_after_redraw(const Eigen::Ref<const Eigen::VectorXd>& x,
+                                       const std::vector<std::uint8_t>& recheck,
+                                       std::vector<std::uint8_t>* culprits, ScreenScope scope) const {
+  if (recheck.size() != slots_.size()) throw std::logic_error("StepProblem: recheck of wrong dimension");
+  return screen(x, &recheck, culprits, scope);
 }
 
 void StepProblem::evaluate(const Eigen::Ref<const Eigen::MatrixXd>& X,

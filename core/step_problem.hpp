@@ -18,6 +18,16 @@
 //
 // One column of a batch is one evaluation of F; evaluations() counts them all
 // (atomically, so concurrent evaluate() calls are safe).
+//
+// Culling: the constructor keeps, per robot of the decision, only the regions,
+// teammates and visited positions its move of length v_i can bring within reach of a
+// violation (with a slack far above rounding), in their original order; per candidate a
+// bounding-box test skips most of those before the exact distance. What is skipped
+// could not have violated, and what is kept is computed by the same expressions in the
+// same order, so F and the screen are bit for bit those of the unculled evaluator
+// (tests/reference/, asserted in tests/test_step_problem_culling.cpp). An evaluation
+// allocates nothing (after the first on a thread). The problem reads what `input` points
+// to when it is constructed; later changes to those lists are not seen.
 #include <atomic>
 #include <cstddef>
 #include <span>
@@ -81,6 +91,10 @@ class StepProblem final : public Objective {
   bool has_tabu_screen() const override { return true; }
   bool is_tabu(const Eigen::Ref<const Eigen::VectorXd>& x, std::vector<std::uint8_t>* culprits = nullptr,
                ScreenScope scope = ScreenScope::hard_and_soft) const override;
+  // Separable: robot s's verdict depends on delta_s alone, so only `recheck`'s robots are
+  // screened.
+  bool is_tabu_after_redraw(const Eigen::Ref<const Eigen::VectorXd>& x, const std::vector<std::uint8_t>& recheck,
+                            std::vector<std::uint8_t>* culprits, ScreenScope scope) const override;
 
   // Next positions of the decision's robots, in decision order.
   std::vector<Vec2> next_positions(const Eigen::Ref<const Eigen::VectorXd>& x) const;
@@ -88,13 +102,50 @@ class StepProblem final : public Objective {
   std::vector<double> headings(const Eigen::Ref<const Eigen::VectorXd>& x) const;
   FitnessTerms terms(const Eigen::Ref<const Eigen::VectorXd>& x) const;
   const std::vector<int>& decision() const { return input_.decision; }
+  const StepProblemInput& input() const { return input_; }
   std::size_t evaluations() const { return evaluations_.load(); }
 
  private:
+  // Index ranges into the flat per-step lists below, one set per decision slot.
+  struct Range {
+    std::uint32_t begin = 0;
+    std::uint32_t end = 0;
+  };
+  struct Slot {
+    Vec2 p;
+    Vec2 goal;        // predicted at t+1
+    double speed;     // v_i
+    double heading;   // bearing to the goal
+    Range regions;    // F: local-list regions within reach
+    Range screened;   // screen: those the robot does not stand in
+    Range mates;      // decided teammates s2 > s within reach
+    Range others;     // paths of robots outside the decision within reach
+    Range visited;    // F: global-list positions within reach
+    Range revisits;   // screen: those other than the current position
+  };
+  struct Path {
+    Vec2 from;
+    Vec2 to;
+  };
+
+  void cull();
+  bool screen(const Eigen::Ref<const Eigen::VectorXd>& x, const std::vector<std::uint8_t>* recheck,
+              std::vector<std::uint8_t>* culprits, ScreenScope scope) const;
+  bool slot_is_tabu(const Slot& slot, const Vec2& q, ScreenScope scope) const;
+  Vec2 move_of(std::size_t s, double delta) const;
+
   StepProblemInput input_;
-  std::vector<double> speed_;    // v_i per decision slot
-  std::vector<double> heading_;  // bearing to the predicted goal per decision slot
-  std::vector<int> others_;      // active robots outside the decision
+  double clearance_ = 0.0;  // r + margin
+  double spacing_ = 0.0;    // 2r + margin
+  double rho_ = 0.0;
+  double slack_ = 0.0;      // added to every culling bound, far above rounding
+  std::vector<Slot> slots_;
+  std::vector<Box> regions_;
+  std::vector<Box> screened_;
+  std::vector<std::uint32_t> mates_;
+  std::vector<Path> others_;
+  std::vector<Vec2> visited_;
+  std::vector<Vec2> revisits_;
   mutable std::atomic<std::size_t> evaluations_{0};
 };
 

@@ -22,10 +22,12 @@ add_executable(swarmbench_tests
   test_spec.cpp
   test_store.cpp
   test_step_problem.cpp
+  test_step_problem_culling.cpp
   test_tabu.cpp
   test_tabu_screen.cpp
   test_world.cpp)
-target_link_libraries(swarmbench_tests PRIVATE swarmbench_experiments swarmbench_analysis GTest::gtest_main swarmbench_options)
+target_link_libraries(swarmbench_tests PRIVATE swarmbench_experiments swarmbench_analysis swarmbench_reference GTest::gtest_main
+                      swarmbench_options)
 target_compile_definitions(swarmbench_tests PRIVATE SWARMBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(swarmbench_tests DISCOVERY_TIMEOUT 120)
 

@@ -192,11 +192,12 @@ TEST(StepProblem, IsTabuFlagsRevisitsOnlyWithTheSoftScope) {
   Flags c;
   EXPECT_FALSE(tabu(p, vec({0.0}), c));
   s.global.visit(0, Vec2(117, 101));  // sqrt(2) from p'
-  EXPECT_TRUE(tabu(p, vec({0.0}), c));
+  const StepProblem later = s.problem({0});  // a problem reads its lists when it is made
+  EXPECT_TRUE(tabu(later, vec({0.0}), c));
   EXPECT_EQ(c, (Flags{1}));
-  EXPECT_FALSE(tabu(p, vec({0.0}), c, ScreenScope::hard));
+  EXPECT_FALSE(tabu(later, vec({0.0}), c, ScreenScope::hard));
   EXPECT_EQ(c, (Flags{0}));
-  EXPECT_FALSE(tabu(p, vec({std::numbers::pi / 2}), c));  // another landing point
+  EXPECT_FALSE(tabu(later, vec({std::numbers::pi / 2}), c));  // another landing point
 }
 
 TEST(StepProblem, IsTabuIgnoresARegionTheRobotAlreadyStandsIn) {

@@ -1,0 +1,162 @@
+// The culled StepProblem against the unculled reference (tests/reference/): F's terms and
+// the screen's culprits must be equal bit for bit on random candidates, on paper problems
+// 1 to 25 and on constant-density worlds up to n = 400, centralized and decentralized,
+// several steps into an episode (moving predictions, filled global lists, captures).
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include "core/perception.hpp"
+#include "core/random.hpp"
+#include "core/step_problem.hpp"
+#include "core/tabu.hpp"
+#include "scenarios/paper_problems.hpp"
+#include "tests/reference/reference_step_problem.hpp"
+
+namespace swarmbench {
+namespace {
+
+// How often each kind of answer came up, so that equality is not tested on trivia.
+struct Seen {
+  long candidates = 0;
+  long hard = 0;
+  long soft = 0;
+  long tabu = 0;
+};
+
+// Random offsets: half uniform on [-pi, pi], half near 0 (towards the goal, where
+// teammates and predicted goals crowd).
+Eigen::VectorXd candidate(Rng& rng, Eigen::Index d) {
+  Eigen::VectorXd x(d);
+  const bool near = rng.uniform() < 0.5;
+  for (Eigen::Index s = 0; s < d; ++s) {
+    x(s) = near ? std::clamp(0.3 * rng.normal(), -std::numbers::pi, std::numbers::pi)
+                : rng.uniform(-std::numbers::pi, std::numbers::pi);
+  }
+  return x;
+}
+
+void expect_same(const StepProblem& p, const Eigen::VectorXd& x, Seen& seen) {
+  const FitnessTerms got = p.terms(x);
+  const FitnessTerms want = reference::terms(p.input(), x);
+  ASSERT_EQ(got.distance, want.distance);
+  ASSERT_EQ(got.hard_count, want.hard_count);
+  ASSERT_EQ(got.hard_depth, want.hard_depth);
+  ASSERT_EQ(got.soft_hits, want.soft_hits);
+  ASSERT_EQ(got.fitness, want.fitness);
+  Eigen::VectorXd f(1);
+  p.evaluate(x, f);
+  ASSERT_EQ(f(0), want.fitness);
+  ++seen.candidates;
+  seen.hard += want.hard_count > 0 ? 1 : 0;
+  seen.soft += want.soft_hits > 0 ? 1 : 0;
+  for (const ScreenScope scope : {ScreenScope::hard, ScreenScope::hard_and_soft}) {
+    std::vector<std::uint8_t> got_c;
+    std::vector<std::uint8_t> want_c;
+    const bool want_tabu = reference::is_tabu(p.input(), x, &want_c, scope);
+    ASSERT_EQ(p.is_tabu(x, &got_c, scope), want_tabu);
+    ASSERT_EQ(got_c, want_c);
+    ASSERT_EQ(p.is_tabu(x, nullptr, scope), want_tabu);
+    seen.tabu += want_tabu ? 1 : 0;
+    // After a redraw of the culprits, rechecking only them gives the full answer.
+    if (!want_tabu) continue;
+    Eigen::VectorXd y = x;
+    Rng rng(static_cast<std::uint64_t>(seen.candidates));
+    for (Eigen::Index s = 0; s < y.size(); ++s) {
+      if (want_c[static_cast<std::size_t>(s)] != 0) y(s) = rng.uniform(-std::numbers::pi, std::numbers::pi);
+    }
+    std::vector<std::uint8_t> full;
+    std::vector<std::uint8_t> partial;
+    const bool full_tabu = reference::is_tabu(p.input(), y, &full, scope);
+    ASSERT_EQ(p.is_tabu_after_redraw(y, want_c, &partial, scope), full_tabu);
+    ASSERT_EQ(partial, full);
+  }
+}
+
+// Walks a world for `steps` steps (robots head for their goals with random offsets, as a
+// poor planner would) and checks `candidates` random candidates at every `every`-th step.
+Seen check_world(World world, int steps, int every, int candidates, int decentralized_robots) {
+  Seen seen;
+  Perception perception;
+  StepProblemParams params;
+  GlobalTabuList global(world.robot_count(), params.memory);
+  Rng rng(99);
+  for (int t = 0; t < steps && !world.finished(); ++t) {
+    const Knowledge k = perception.observe(world);
+    const std::vector<LocalTabuList> local = build_local_tabu(k);
+    for (int i = 0; i < world.robot_count(); ++i) global.visit(i, k.robots[i]);
+    std::vector<int> active;
+    for (int i = 0; i < world.robot_count(); ++i) {
+      if (k.active[i] != 0) active.push_back(i);
+    }
+    std::vector<Vec2> next = k.robots;
+    for (const int i : active) {
+      const double v = std::min(world.config().robot_speed, (k.goals_next[i] - k.robots[i]).norm());
+      next[i] = step_along(k.robots[i], bearing(k.robots[i], k.goals_next[i]) + 0.6 * rng.normal(), v);
+    }
+    if (t % every == 0) {
+      const StepProblem central({&world.config(), &params, &k, &local, &global, active, k.robots});
+      for (int c = 0; c < candidates; ++c) {
+        expect_same(central, candidate(rng, central.dimension()), seen);
+        if (::testing::Test::HasFatalFailure()) return seen;
+      }
+      // Decentralized: one robot, teammates fixed at decided moves or where they stand.
+      for (int r = 0; r < std::min<int>(decentralized_robots, static_cast<int>(active.size())); ++r) {
+        std::vector<Vec2> fixed = k.robots;
+        for (int j = 0; j < r; ++j) fixed[active[j]] = next[active[j]];
+        const StepProblem one({&world.config(), &params, &k, &local, &global, {active[r]}, fixed});
+        for (int c = 0; c < candidates; ++c) {
+          expect_same(one, candidate(rng, 1), seen);
+          if (::testing::Test::HasFatalFailure()) return seen;
+        }
+      }
+    }
+    world.advance(next);
+  }
+  return seen;
+}
+
+void expect_informative(const Seen& seen) {
+  // Every kind of answer came up often enough to make the equality mean something.
+  EXPECT_GT(seen.hard, seen.candidates / 50) << seen.candidates;
+  EXPECT_GT(seen.soft, seen.candidates / 200) << seen.candidates;
+  EXPECT_GT(seen.tabu, seen.candidates / 50) << seen.candidates;
+}
+
+TEST(StepProblemCulling, EqualsTheReferenceOnThePaperProblems) {
+  Seen all;
+  for (int problem = 1; problem <= paper_problem_count; ++problem) {
+    const Seen s = check_world(seeded_world(paper_problem(problem), 3, problem, 1), 40, 4, 12, 5);
+    ASSERT_FALSE(HasFatalFailure()) << "problem " << problem;
+    all.candidates += s.candidates;
+    all.hard += s.hard;
+    all.soft += s.soft;
+    all.tabu += s.tabu;
+  }
+  expect_informative(all);
+  std::printf("paper: %ld candidates, %ld hard, %ld soft, %ld tabu\n", all.candidates, all.hard, all.soft, all.tabu);
+}
+
+// n robots at problem 25's crowding: W = 500 sqrt(n / 25), m = 2n.
+World dense_world(int n, std::uint64_t seed) {
+  ScenarioParams params = paper_problem(25);
+  params.robots = n;
+  params.obstacles = 2 * n;
+  params.world.width = 500.0 * std::sqrt(n / 25.0);
+  return generate_world(params, seed);
+}
+
+TEST(StepProblemCulling, EqualsTheReferenceOnDenseWorldsUpTo400Robots) {
+  for (const int n : {100, 400}) {
+    const Seen s = check_world(dense_world(n, 5), n == 400 ? 9 : 20, n == 400 ? 4 : 5, 3, 8);
+    ASSERT_FALSE(HasFatalFailure()) << n << " robots";
+    expect_informative(s);
+    std::printf("%d robots: %ld candidates, %ld hard, %ld soft, %ld tabu\n", n, s.candidates, s.hard, s.soft, s.tabu);
+  }
+}
+
+}  // namespace
+}  // namespace swarmbench
