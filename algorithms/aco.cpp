@@ -38,44 +38,71 @@ void AcoOptimizer::minimize(Evaluator& ev, const Eigen::MatrixXd& warm_start, Rn
     cumulative[static_cast<std::size_t>(l)] = total;
   }
 
+  // First ranking of the archive; afterwards ranked ants are merged into it in place.
   std::vector<Eigen::Index> order(static_cast<std::size_t>(filled));
-  auto rank = [&](Eigen::MatrixXd& pool, Eigen::VectorXd& pool_f) {
-    order.resize(static_cast<std::size_t>(pool.cols()));
+  auto rank_by = [&order](const Eigen::VectorXd& by, Eigen::Index count) {
+    order.resize(static_cast<std::size_t>(count));
     std::iota(order.begin(), order.end(), Eigen::Index{0});
-    std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return pool_f(a) < pool_f(b); });
-    for (Eigen::Index l = 0; l < filled; ++l) {
-      X.col(l) = pool.col(order[static_cast<std::size_t>(l)]);
-      f(l) = pool_f(order[static_cast<std::size_t>(l)]);
-    }
+    std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return by(a) < by(b); });
   };
-  Eigen::MatrixXd pool = X;
-  Eigen::VectorXd pool_f = f;
-  f.resize(filled);
-  rank(pool, pool_f);
+  {
+    rank_by(f, filled);
+    const Eigen::MatrixXd first = X;
+    const Eigen::VectorXd first_f = f;
+    for (Eigen::Index l = 0; l < filled; ++l) {
+      X.col(l) = first.col(order[static_cast<std::size_t>(l)]);
+      f(l) = first_f(order[static_cast<std::size_t>(l)]);
+    }
+  }
 
   const Eigen::Index m = settings_.ants;
   Eigen::MatrixXd ants(d, m);
   Eigen::VectorXd ant_f;
   std::vector<Eigen::Index> kept;
+  // sigma(i, guide) depends on the archive only, so it is computed once per guide drawn.
+  Eigen::MatrixXd sigma(d, filled);
+  std::vector<std::uint8_t> has_sigma(static_cast<std::size_t>(filled));
   while (ev.remaining() > 0) {
+    std::fill(has_sigma.begin(), has_sigma.end(), 0);
     for (Eigen::Index a = 0; a < m; ++a) {
       const double pick = rng.uniform() * total;
       const auto guide = static_cast<Eigen::Index>(
           std::upper_bound(cumulative.begin(), cumulative.end() - 1, pick) - cumulative.begin());
-      for (Eigen::Index i = 0; i < d; ++i) {
-        const double sigma = settings_.xi * (X.row(i).array() - X(i, guide)).abs().sum() /
-                             static_cast<double>(filled - 1);
-        ants(i, a) = X(i, guide) + sigma * rng.normal();
+      if (has_sigma[static_cast<std::size_t>(guide)] == 0) {
+        for (Eigen::Index i = 0; i < d; ++i) {
+          sigma(i, guide) = settings_.xi * (X.row(i).array() - X(i, guide)).abs().sum() / static_cast<double>(filled - 1);
+        }
+        has_sigma[static_cast<std::size_t>(guide)] = 1;
       }
+      for (Eigen::Index i = 0; i < d; ++i) ants(i, a) = X(i, guide) + sigma(i, guide) * rng.normal();
       reflect_into_box(ants.col(a), ev.lower(), ev.upper());
     }
     const Eigen::Index admitted = screen.admit_columns(ants, kept);
     const auto got = static_cast<Eigen::Index>(ev.evaluate(ants.leftCols(admitted), ant_f));
-    pool.resize(d, filled + got);
-    pool << X, ants.leftCols(got);
-    pool_f.resize(filled + got);
-    pool_f << f, ant_f;
-    rank(pool, pool_f);
+    // The new archive is the best `filled` of archive and ants, ties to the archive (a
+    // stable sort of the two, archive first). Count the ants that enter, then merge from
+    // the back, where no archive column is overwritten before it is moved.
+    rank_by(ant_f, got);
+    Eigen::Index enter = 0;
+    for (Eigen::Index a = 0, l = 0; a < got && a + l < filled;) {
+      if (ant_f(order[static_cast<std::size_t>(a)]) < f(l)) {
+        ++a;
+        ++enter;
+      } else {
+        ++l;
+      }
+    }
+    for (Eigen::Index pos = filled - 1, l = filled - enter - 1, a = enter - 1; a >= 0; --pos) {
+      const Eigen::Index ant = order[static_cast<std::size_t>(a)];
+      if (l >= 0 && f(l) > ant_f(ant)) {
+        X.col(pos) = X.col(l);
+        f(pos) = f(l--);
+      } else {
+        X.col(pos) = ants.col(ant);
+        f(pos) = ant_f(ant);
+        --a;
+      }
+    }
   }
 }
 

@@ -120,7 +120,8 @@ class Colony {
       double fy = 0.0;
       if (!ev_.evaluate(y, fy)) return;
       if (fy < brood.f) {
-        brood = {y, fy};
+        brood.x = y;
+        brood.f = fy;
         worker_step_ = std::min(1.0, worker_step_ * 1.5);
       } else {
         worker_step_ = std::max(1e-12, worker_step_ * 0.9);

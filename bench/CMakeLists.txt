@@ -13,7 +13,10 @@ endif()
 
 find_package(benchmark REQUIRED)
 add_executable(micro micro.cpp)
-target_link_libraries(micro PRIVATE swarmbench_algorithms swarmbench_scenarios benchmark::benchmark swarmbench_options)
+target_link_libraries(micro PRIVATE swarmbench_algorithms swarmbench_reference benchmark::benchmark swarmbench_options)
+add_executable(pagmo_step pagmo_step.cpp)
+target_link_libraries(pagmo_step PRIVATE swarmbench_algorithms swarmbench_reference Pagmo::pagmo benchmark::benchmark
+                      swarmbench_options)
 
 add_executable(tabu_rules tabu_rules.cpp)
 target_link_libraries(tabu_rules PRIVATE swarmbench_algorithms swarmbench_scenarios swarmbench_options)

@@ -1,100 +1,228 @@
-// Microbenchmarks of the optimizer core (Google Benchmark):
-//   build/ci/bench/micro [--benchmark_filter=...]
-// StepProblemEvaluate/p: evaluations of F per second on paper problem p's first step
-// (batches of 64 random candidates); StepProblemScreen/p: tabu-screen calls (with
-// culprits) per second on the same candidates. Overhead/algorithm: each optimizer's own time per evaluation on
-// a 10-D sphere, whose cost is negligible, at the per-step budget of 10 robots.
+// Microbenchmarks of the core (Google Benchmark). scripts/bench runs them and turns them
+// into the ratios and the scaling fit of BENCHMARKS.md; by hand:
+//   build/release/bench/micro [--benchmark_filter=...]
+// Worlds: "p25" is paper problem 25 (run 1, master seed 1) walked 10 steps; "nN" is a
+// world of N robots at problem 25's crowding (W = 500 sqrt(N / 25), m = 2N), walked 5
+// steps (tests/reference/walked_step.hpp).
+//   Fitness/{reference,culled}/world: F on 64 random candidates, per robot-candidate.
+//   Screen/{reference,culled}/world: the tabu screen with culprits, per robot-candidate.
+//   Step/algorithm/world: one centralized planning step at the default budget
+//     (80 evaluations per robot), the problem built, warm-started as the planner does.
+//   StepOverhead/algorithm: the share of that step spent outside F and the screen, by
+//     replaying the step's own calls to F and the screen alone.
+//   WorldStep/world: World::advance with the stand-in planner's moves.
+//   Episode/algorithm: a whole episode of p25 (run 1).
 #include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <map>
+#include <memory>
+#include <string>
+
+#include <fmt/format.h>
 
 #include "algorithms/registry.hpp"
 #include "algorithms/sampling.hpp"
+#include "core/episode.hpp"
 #include "core/evaluator.hpp"
-#include "core/perception.hpp"
-#include "core/step_problem.hpp"
-#include "core/tabu.hpp"
 #include "scenarios/paper_problems.hpp"
-#include "scenarios/standard_functions.hpp"
+#include "tests/reference/reference_step_problem.hpp"
+#include "tests/reference/walked_step.hpp"
 
 namespace swarmbench {
 namespace {
 
-// A paper world's first step problem, with everything it points to.
-struct PaperStep {
-  World world;
-  Knowledge k;
-  std::vector<LocalTabuList> local;
-  GlobalTabuList global;
-  StepProblemParams params;
-  std::vector<int> decision;
-  Eigen::MatrixXd X;  // 64 random candidates
+World world_named(int code) {
+  return code == 0 ? seeded_world(paper_problem(25), 1, 25, 1) : reference::dense_world(code, 1);
+}
+std::string world_label(int code) { return code == 0 ? std::string("p25") : fmt::format("n{}", code); }
 
-  explicit PaperStep(int problem)
-      : world(seeded_world(paper_problem(problem), 1, static_cast<std::uint64_t>(problem), 1)),
-        global(world.robot_count(), 8) {
-    Perception perception;
-    k = perception.observe(world);
-    local = build_local_tabu(k);
-    for (int i = 0; i < world.robot_count(); ++i) {
-      global.visit(i, k.robots[i]);
-      decision.push_back(i);
-    }
-    Rng rng(1);
-    X.resize(static_cast<Eigen::Index>(decision.size()), 64);
-    const StepProblem p = problem_of();
-    for (Eigen::Index j = 0; j < X.cols(); ++j) uniform_in_box(rng, p.lower_bounds(), p.upper_bounds(), X.col(j));
-  }
-  StepProblem problem_of() const {
-    return StepProblem({&world.config(), &params, &k, &local, &global, decision, k.robots});
+// A walked world and 64 random candidates for its centralized step problem.
+struct Fixture {
+  reference::WalkedStep walk;
+  Eigen::MatrixXd X;
+  int robots = 0;
+
+  explicit Fixture(int code) : walk(world_named(code)) {
+    for (int t = 0; t < (code == 0 ? 10 : 5); ++t) walk.advance();
+    const StepProblem p = walk.problem(walk.active());
+    robots = p.dimension();
+    X.resize(robots, 64);
+    for (Eigen::Index j = 0; j < X.cols(); ++j) uniform_in_box(walk.rng(), p.lower_bounds(), p.upper_bounds(), X.col(j));
   }
 };
 
-void StepProblemEvaluate(benchmark::State& state) {
-  const PaperStep s(static_cast<int>(state.range(0)));
-  const StepProblem p = s.problem_of();
-  Eigen::VectorXd f(64);
+const Fixture& fixture(int code) {
+  static std::map<int, std::unique_ptr<Fixture>> cache;
+  auto& slot = cache[code];
+  if (!slot) slot = std::make_unique<Fixture>(code);
+  return *slot;
+}
+
+void per_robot_candidate(benchmark::State& state, const Fixture& s) {
+  const double items = static_cast<double>(s.X.cols()) * s.robots;
+  // Seconds per robot-candidate (Google Benchmark prints it with a prefix: 65n is 65 ns).
+  state.counters["per_robot_candidate"] =
+      benchmark::Counter(items, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.SetLabel(fmt::format("{}, {} robots", world_label(static_cast<int>(state.range(0))), s.robots));
+}
+
+void Fitness(benchmark::State& state, bool culled) {
+  const Fixture& s = fixture(static_cast<int>(state.range(0)));
+  const StepProblem p = s.walk.problem(s.walk.active());
+  Eigen::VectorXd f(s.X.cols());
   for (auto _ : state) {
-    p.evaluate(s.X, f);
+    if (culled) {
+      p.evaluate(s.X, f);
+    } else {
+      for (Eigen::Index j = 0; j < s.X.cols(); ++j) f(j) = reference::terms(p.input(), s.X.col(j)).fitness;
+    }
     benchmark::DoNotOptimize(f.data());
   }
-  state.SetItemsProcessed(state.iterations() * s.X.cols());
-  state.SetLabel(std::to_string(s.world.robot_count()) + " robots");
+  per_robot_candidate(state, s);
 }
-BENCHMARK(StepProblemEvaluate)->Arg(1)->Arg(11)->Arg(21)->Arg(25);
+BENCHMARK_CAPTURE(Fitness, reference, false)->Arg(0)->Arg(5)->Arg(25)->Arg(100)->Arg(400);
+BENCHMARK_CAPTURE(Fitness, culled, true)->Arg(0)->Arg(5)->Arg(25)->Arg(100)->Arg(400);
 
-// The tabu screen with culprits (what the tabu operator asks), per candidate: its cost
-// beside F's is what screen_cost = 1 stands for.
-void StepProblemScreen(benchmark::State& state) {
-  const PaperStep s(static_cast<int>(state.range(0)));
-  const StepProblem p = s.problem_of();
+// The screen with culprits, as the tabu operator asks it.
+void Screen(benchmark::State& state, bool culled) {
+  const Fixture& s = fixture(static_cast<int>(state.range(0)));
+  const StepProblem p = s.walk.problem(s.walk.active());
   std::vector<std::uint8_t> culprits;
   for (auto _ : state) {
     for (Eigen::Index j = 0; j < s.X.cols(); ++j) {
-      benchmark::DoNotOptimize(p.is_tabu(s.X.col(j), &culprits, ScreenScope::hard));
+      benchmark::DoNotOptimize(culled ? p.is_tabu(s.X.col(j), &culprits, ScreenScope::hard)
+                                      : reference::is_tabu(p.input(), s.X.col(j), &culprits, ScreenScope::hard));
     }
   }
-  state.SetItemsProcessed(state.iterations() * s.X.cols());
-  state.SetLabel(std::to_string(s.world.robot_count()) + " robots");
+  per_robot_candidate(state, s);
 }
-BENCHMARK(StepProblemScreen)->Arg(1)->Arg(11)->Arg(21)->Arg(25);
-void Overhead(benchmark::State& state, const char* algorithm) {
-  const StandardFunction sphere(StandardFunction::Kind::sphere, 10);
-  const Eigen::MatrixXd warm = Eigen::MatrixXd::Constant(10, 2, 1.0);
+BENCHMARK_CAPTURE(Screen, reference, false)->Arg(0)->Arg(25)->Arg(100)->Arg(400);
+BENCHMARK_CAPTURE(Screen, culled, true)->Arg(0)->Arg(25)->Arg(100)->Arg(400);
+
+// One planning step as the planner runs it: the problem built, the budget metered.
+void plan_once(const Fixture& s, Optimizer& opt, std::uint64_t seed) {
+  const StepProblem p = s.walk.problem(s.walk.active());
+  const StepProblemParams params;
+  Evaluator ev(p, static_cast<std::size_t>(params.budget_per_robot) * p.dimension(), params.screen_cost);
+  Rng rng(seed);
+  opt.minimize(ev, Eigen::MatrixXd::Zero(p.dimension(), 2), rng);
+  benchmark::DoNotOptimize(ev.best_f());
+}
+
+void Step(benchmark::State& state, const char* algorithm) {
+  const Fixture& s = fixture(static_cast<int>(state.range(0)));
+  OptimizerPtr opt = make_optimizer(algorithm);
+  std::uint64_t seed = 1;
+  for (auto _ : state) plan_once(s, *opt, seed++);
+  state.SetLabel(fmt::format("{}, {} robots", world_label(static_cast<int>(state.range(0))), s.robots));
+}
+#define STEP_SIZES Arg(0)->Arg(25)->Arg(50)->Arg(100)->Arg(200)->Arg(400)->Unit(benchmark::kMillisecond)
+BENCHMARK_CAPTURE(Step, hbmo_tabu, "hbmo-tabu")->STEP_SIZES;
+BENCHMARK_CAPTURE(Step, aco, "aco")->STEP_SIZES;
+BENCHMARK_CAPTURE(Step, pso, "pso")->STEP_SIZES;
+
+// Forwards to the step problem and keeps every question asked, to replay them alone.
+class Recorder final : public Objective {
+ public:
+  explicit Recorder(const StepProblem& p) : p_(p) {}
+  int dimension() const override { return p_.dimension(); }
+  Eigen::VectorXd lower_bounds() const override { return p_.lower_bounds(); }
+  Eigen::VectorXd upper_bounds() const override { return p_.upper_bounds(); }
+  void evaluate(const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::Ref<Eigen::VectorXd> f) const override {
+    for (Eigen::Index j = 0; j < X.cols(); ++j) evaluated.push_back(X.col(j));
+    p_.evaluate(X, f);
+  }
+  bool has_tabu_screen() const override { return true; }
+  bool is_tabu(const Eigen::Ref<const Eigen::VectorXd>& x, std::vector<std::uint8_t>* culprits,
+               ScreenScope scope) const override {
+    screened.push_back({x, {}, scope});
+    return p_.is_tabu(x, culprits, scope);
+  }
+  bool is_tabu_after_redraw(const Eigen::Ref<const Eigen::VectorXd>& x, const std::vector<std::uint8_t>& recheck,
+                            std::vector<std::uint8_t>* culprits, ScreenScope scope) const override {
+    screened.push_back({x, recheck, scope});
+    return p_.is_tabu_after_redraw(x, recheck, culprits, scope);
+  }
+  struct Call {
+    Eigen::VectorXd x;
+    std::vector<std::uint8_t> recheck;
+    ScreenScope scope;
+  };
+  mutable std::vector<Eigen::VectorXd> evaluated;
+  mutable std::vector<Call> screened;
+
+ private:
+  const StepProblem& p_;
+};
+
+void StepOverhead(benchmark::State& state, const char* algorithm) {
+  const Fixture& s = fixture(0);
+  OptimizerPtr opt = make_optimizer(algorithm);
+  double step_s = 0.0;
+  double calls_s = 0.0;
+  std::uint64_t seed = 1;
+  using clock = std::chrono::steady_clock;
+  for (auto _ : state) {
+    const auto t0 = clock::now();
+    plan_once(s, *opt, seed);
+    const auto t1 = clock::now();
+    // The same step again, recorded (untimed), then its calls alone.
+    state.PauseTiming();
+    const StepProblem p = s.walk.problem(s.walk.active());
+    Recorder rec(p);
+    const StepProblemParams params;
+    Evaluator ev(rec, static_cast<std::size_t>(params.budget_per_robot) * p.dimension(), params.screen_cost);
+    Rng rng(seed++);
+    opt->minimize(ev, Eigen::MatrixXd::Zero(p.dimension(), 2), rng);
+    Eigen::MatrixXd X(p.dimension(), static_cast<Eigen::Index>(rec.evaluated.size()));
+    for (Eigen::Index j = 0; j < X.cols(); ++j) X.col(j) = rec.evaluated[static_cast<std::size_t>(j)];
+    Eigen::VectorXd f(X.cols());
+    std::vector<std::uint8_t> culprits;
+    state.ResumeTiming();
+    const auto t2 = clock::now();
+    const StepProblem again = s.walk.problem(s.walk.active());
+    for (Eigen::Index j = 0; j < X.cols(); ++j) again.evaluate(X.col(j), f.segment(j, 1));
+    for (const auto& c : rec.screened) {
+      benchmark::DoNotOptimize(c.recheck.empty() ? again.is_tabu(c.x, &culprits, c.scope)
+                                                 : again.is_tabu_after_redraw(c.x, c.recheck, &culprits, c.scope));
+    }
+    benchmark::DoNotOptimize(f.data());
+    const auto t3 = clock::now();
+    step_s += std::chrono::duration<double>(t1 - t0).count();
+    calls_s += std::chrono::duration<double>(t3 - t2).count();
+  }
+  state.counters["overhead_share"] = 1.0 - calls_s / step_s;
+  state.counters["step_ms"] = 1e3 * step_s / static_cast<double>(state.iterations());
+}
+BENCHMARK_CAPTURE(StepOverhead, hbmo_tabu, "hbmo-tabu")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(StepOverhead, aco, "aco")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(StepOverhead, pso, "pso")->Unit(benchmark::kMillisecond);
+
+void WorldStep(benchmark::State& state) {
+  const Fixture& s = fixture(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    state.PauseTiming();
+    World w = s.walk.world();
+    state.ResumeTiming();
+    benchmark::DoNotOptimize(w.advance(s.walk.planned()));
+  }
+  state.SetLabel(world_label(static_cast<int>(state.range(0))));
+}
+BENCHMARK(WorldStep)->Arg(0)->Arg(100)->Arg(400)->Unit(benchmark::kMicrosecond);
+
+void Episode(benchmark::State& state, const char* algorithm) {
+  const World world = seeded_world(paper_problem(25), 1, 25, 1);
+  OptimizerPtr opt = make_optimizer(algorithm);
   std::uint64_t seed = 1;
   for (auto _ : state) {
-    OptimizerPtr opt = make_optimizer(algorithm);
-    Evaluator ev(sphere, 800);
     Rng rng(seed++);
-    opt->minimize(ev, warm, rng);
-    benchmark::DoNotOptimize(ev.best_f());
+    benchmark::DoNotOptimize(run_episode(world, *opt, EpisodeOptions{}, rng).steps());
   }
-  state.SetItemsProcessed(state.iterations() * 800);
 }
-BENCHMARK_CAPTURE(Overhead, hbmo_tabu, "hbmo-tabu");
-BENCHMARK_CAPTURE(Overhead, hbmo, "hbmo");
-BENCHMARK_CAPTURE(Overhead, aco, "aco");
-BENCHMARK_CAPTURE(Overhead, pso, "pso");
-BENCHMARK_CAPTURE(Overhead, es, "es");
-BENCHMARK_CAPTURE(Overhead, random, "random");
+BENCHMARK_CAPTURE(Episode, hbmo_tabu, "hbmo-tabu")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Episode, aco, "aco")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Episode, pso, "pso")->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace swarmbench

@@ -28,9 +28,17 @@ std::size_t Evaluator::remaining() const {
 }
 
 std::size_t Evaluator::evaluate(const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::VectorXd& f) {
+  f.resize(static_cast<Eigen::Index>(affordable(X)));
+  return evaluate_into(X, f);
+}
+
+std::size_t Evaluator::affordable(const Eigen::Ref<const Eigen::MatrixXd>& X) const {
   if (X.rows() != dimension_) throw std::logic_error("Evaluator: candidate of wrong dimension");
-  const auto count = std::min<std::size_t>(static_cast<std::size_t>(X.cols()), remaining());
-  const auto k = static_cast<Eigen::Index>(count);
+  return std::min<std::size_t>(static_cast<std::size_t>(X.cols()), remaining());
+}
+
+std::size_t Evaluator::evaluate_into(const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::Ref<Eigen::VectorXd> f) {
+  const auto k = f.size();
   for (Eigen::Index j = 0; j < k; ++j) {
     const auto x = X.col(j);
     if (!x.allFinite() || (x.array() < lower_.array()).any() ||
@@ -38,17 +46,16 @@ std::size_t Evaluator::evaluate(const Eigen::Ref<const Eigen::MatrixXd>& X, Eige
       throw std::logic_error("Evaluator: candidate outside the bounds or not finite");
     }
   }
-  f.resize(k);
   if (k == 0) return 0;
   objective_.evaluate(X.leftCols(k), f);
-  used_ += count;
+  used_ += static_cast<std::size_t>(k);
   for (Eigen::Index j = 0; j < k; ++j) {
     if (f(j) < best_f_ || best_x_.size() == 0) {
       best_f_ = f(j);
       best_x_ = X.col(j);
     }
   }
-  return count;
+  return static_cast<std::size_t>(k);
 }
 
 bool Evaluator::is_tabu(const Eigen::Ref<const Eigen::VectorXd>& x, std::vector<std::uint8_t>* culprits,
@@ -61,8 +68,9 @@ bool Evaluator::is_tabu(const Eigen::Ref<const Eigen::VectorXd>& x, std::vector<
 }
 
 bool Evaluator::evaluate(const Eigen::VectorXd& x, double& value) {
-  Eigen::VectorXd f;
-  if (evaluate(Eigen::Ref<const Eigen::MatrixXd>(x), f) == 0) return false;
+  Eigen::Matrix<double, 1, 1> f;  // on the stack: a single evaluation allocates nothing
+  if (affordable(x) == 0) return false;
+  evaluate_into(x, f);
   value = f(0);
   return true;
 }

@@ -61,6 +61,10 @@ class Evaluator {
   double best_f() const { return best_f_; }
 
  private:
+  // How many leading columns of X the budget affords; checks the dimension.
+  std::size_t affordable(const Eigen::Ref<const Eigen::MatrixXd>& X) const;
+  // Evaluates the first f.size() columns (already affordable) into f.
+  std::size_t evaluate_into(const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::Ref<Eigen::VectorXd> f);
   double charge(std::size_t evaluations, std::size_t screens) const {
     return static_cast<double>(evaluations) + screen_cost_ * static_cast<double>(screens);
   }

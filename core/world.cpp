@@ -1,5 +1,6 @@
 #include "core/world.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -144,7 +145,8 @@ std::vector<Collision> World::advance(std::span<const Vec2> proposed, bool block
   }
 
   // Undo both moves of a conflicting pair, until none is left; counts each pair once.
-  std::vector<std::uint8_t> pair_counted(static_cast<std::size_t>(n) * n, 0);
+  // Conflicting pairs are few: a short list, not an n^2 table per step.
+  std::vector<std::pair<int, int>> counted;
   for (bool changed = true; changed;) {
     changed = false;
     for (int i = 0; i < n; ++i) {
@@ -155,10 +157,9 @@ std::vector<Collision> World::advance(std::span<const Vec2> proposed, bool block
         const bool j_moved = next[j] != state_.robots[j];
         if (!i_moved && !j_moved) continue;
         if (closest_approach(state_.robots[i], next[i], state_.robots[j], next[j]) >= 2.0 * r) continue;
-        auto& counted = pair_counted[static_cast<std::size_t>(i) * n + j];
-        if (counted == 0) {
+        if (std::find(counted.begin(), counted.end(), std::pair{i, j}) == counted.end()) {
           collisions.push_back({next_t, i, j, CollisionKind::robot, blocking});
-          counted = 1;
+          counted.emplace_back(i, j);
         }
         if (blocking) {
           next[i] = state_.robots[i];

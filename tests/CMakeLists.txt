@@ -1,6 +1,13 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# What every test program is compiled with: the same definitions, so that one precompiled
+# header (GoogleTest, Eigen, fmt) serves them all.
+add_library(swarmbench_test_options INTERFACE)
+target_compile_definitions(swarmbench_test_options INTERFACE SWARMBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           SWARMBENCH_BIN="$<TARGET_FILE:swarmbench>")
+target_link_libraries(swarmbench_test_options INTERFACE GTest::gtest_main swarmbench_options)
+
 # Unit tests: one file per class or module, one executable (links once per build).
 add_executable(swarmbench_tests
   test_atomic_file.cpp
@@ -26,22 +33,22 @@ add_executable(swarmbench_tests
   test_tabu.cpp
   test_tabu_screen.cpp
   test_world.cpp)
-target_link_libraries(swarmbench_tests PRIVATE swarmbench_experiments swarmbench_analysis swarmbench_reference GTest::gtest_main
-                      swarmbench_options)
-target_compile_definitions(swarmbench_tests PRIVATE SWARMBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(swarmbench_tests PRIVATE swarmbench_experiments swarmbench_analysis swarmbench_reference swarmbench_test_options)
 gtest_discover_tests(swarmbench_tests DISCOVERY_TIMEOUT 120)
+# GoogleTest, Eigen and fmt parsed once per build, not once per test file.
+target_precompile_headers(swarmbench_tests PRIVATE <gtest/gtest.h> <Eigen/Core> <fmt/format.h> <vector> <string>)
 
 # Measurements asserted as tests: the optimizers' targets on standard functions. Label
 # "quality": run in the release presets; the sanitizer preset leaves them out (millions
 # of evaluations of code the unit tests already run under the sanitizers).
 add_executable(swarmbench_quality_tests test_optimizer_quality.cpp)
-target_link_libraries(swarmbench_quality_tests PRIVATE swarmbench_algorithms swarmbench_scenarios GTest::gtest_main swarmbench_options)
+target_precompile_headers(swarmbench_quality_tests REUSE_FROM swarmbench_tests)
+target_link_libraries(swarmbench_quality_tests PRIVATE swarmbench_algorithms swarmbench_scenarios swarmbench_test_options)
 gtest_discover_tests(swarmbench_quality_tests DISCOVERY_TIMEOUT 120 PROPERTIES LABELS quality)
 
 # The command line as a user meets it: exit codes, one-line errors, files left behind.
 add_executable(swarmbench_cli_tests test_cli.cpp test_cli_experiments.cpp test_cli_reliability.cpp)
-target_link_libraries(swarmbench_cli_tests PRIVATE swarmbench_experiments GTest::gtest_main swarmbench_options)
-target_compile_definitions(swarmbench_cli_tests PRIVATE SWARMBENCH_BIN="$<TARGET_FILE:swarmbench>")
+target_link_libraries(swarmbench_cli_tests PRIVATE swarmbench_experiments swarmbench_test_options)
 add_dependencies(swarmbench_cli_tests swarmbench)
 # The million-condition spec: 0.2 s and 6 MB in release; under ASan 5 s and 570 MB (its own
 # quarantine and shadow), past the bound the test asserts. Label "long": release only.
@@ -51,8 +58,8 @@ gtest_discover_tests(swarmbench_cli_tests DISCOVERY_TIMEOUT 120 TEST_FILTER "${s
                      PROPERTIES LABELS long)
 # Replaying shipped specs through the command line. Label "long": release presets only.
 add_executable(swarmbench_replay_tests test_replay_shipped.cpp)
-target_link_libraries(swarmbench_replay_tests PRIVATE swarmbench_experiments GTest::gtest_main swarmbench_options)
-target_compile_definitions(swarmbench_replay_tests PRIVATE SWARMBENCH_BIN="$<TARGET_FILE:swarmbench>")
+target_precompile_headers(swarmbench_replay_tests REUSE_FROM swarmbench_tests)
+target_link_libraries(swarmbench_replay_tests PRIVATE swarmbench_experiments swarmbench_test_options)
 add_dependencies(swarmbench_replay_tests swarmbench)
 gtest_discover_tests(swarmbench_replay_tests DISCOVERY_TIMEOUT 120 PROPERTIES LABELS long)
 # An independent audit: a Python script (standard library only) recomputes TPD, AUTD,
@@ -62,7 +69,9 @@ add_test(NAME audit_trajectory
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/audit_trajectory.py $<TARGET_FILE:swarmbench>
                  ${CMAKE_CURRENT_BINARY_DIR}/audit)
 set_tests_properties(audit_trajectory PROPERTIES LABELS long)
-# GCC 12 reports a false -Wrestrict inside std::string at -O3 (GCC bug 105651).
+# GCC 12 reports a false -Wrestrict inside std::string at -O3 (GCC bug 105651); with the
+# precompiled header it also reports false -Wstringop-overflow and -Warray-bounds there,
+# so the command-line tests do without it.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   set_source_files_properties(test_cli_experiments.cpp test_cli_reliability.cpp PROPERTIES COMPILE_OPTIONS -Wno-restrict)
 endif()

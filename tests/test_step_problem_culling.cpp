@@ -9,12 +9,11 @@
 
 #include <gtest/gtest.h>
 
-#include "core/perception.hpp"
 #include "core/random.hpp"
 #include "core/step_problem.hpp"
-#include "core/tabu.hpp"
 #include "scenarios/paper_problems.hpp"
 #include "tests/reference/reference_step_problem.hpp"
+#include "tests/reference/walked_step.hpp"
 
 namespace swarmbench {
 namespace {
@@ -76,45 +75,28 @@ void expect_same(const StepProblem& p, const Eigen::VectorXd& x, Seen& seen) {
   }
 }
 
-// Walks a world for `steps` steps (robots head for their goals with random offsets, as a
-// poor planner would) and checks `candidates` random candidates at every `every`-th step.
+// Walks a world for `steps` steps and checks `candidates` random candidates at every
+// `every`-th step: centralized, then one robot at a time with the earlier ones decided.
 Seen check_world(World world, int steps, int every, int candidates, int decentralized_robots) {
   Seen seen;
-  Perception perception;
-  StepProblemParams params;
-  GlobalTabuList global(world.robot_count(), params.memory);
-  Rng rng(99);
-  for (int t = 0; t < steps && !world.finished(); ++t) {
-    const Knowledge k = perception.observe(world);
-    const std::vector<LocalTabuList> local = build_local_tabu(k);
-    for (int i = 0; i < world.robot_count(); ++i) global.visit(i, k.robots[i]);
-    std::vector<int> active;
-    for (int i = 0; i < world.robot_count(); ++i) {
-      if (k.active[i] != 0) active.push_back(i);
+  reference::WalkedStep walk(std::move(world));
+  for (int t = 0; t < steps && !walk.world().finished(); ++t, walk.advance()) {
+    if (t % every != 0) continue;
+    const std::vector<int> active = walk.active();
+    const StepProblem central = walk.problem(active);
+    for (int c = 0; c < candidates; ++c) {
+      expect_same(central, candidate(walk.rng(), central.dimension()), seen);
+      if (::testing::Test::HasFatalFailure()) return seen;
     }
-    std::vector<Vec2> next = k.robots;
-    for (const int i : active) {
-      const double v = std::min(world.config().robot_speed, (k.goals_next[i] - k.robots[i]).norm());
-      next[i] = step_along(k.robots[i], bearing(k.robots[i], k.goals_next[i]) + 0.6 * rng.normal(), v);
-    }
-    if (t % every == 0) {
-      const StepProblem central({&world.config(), &params, &k, &local, &global, active, k.robots});
+    for (int r = 0; r < std::min<int>(decentralized_robots, static_cast<int>(active.size())); ++r) {
+      std::vector<Vec2> fixed = walk.knowledge().robots;
+      for (int j = 0; j < r; ++j) fixed[active[j]] = walk.planned()[active[j]];
+      const StepProblem one = walk.problem({active[r]}, fixed);
       for (int c = 0; c < candidates; ++c) {
-        expect_same(central, candidate(rng, central.dimension()), seen);
+        expect_same(one, candidate(walk.rng(), 1), seen);
         if (::testing::Test::HasFatalFailure()) return seen;
       }
-      // Decentralized: one robot, teammates fixed at decided moves or where they stand.
-      for (int r = 0; r < std::min<int>(decentralized_robots, static_cast<int>(active.size())); ++r) {
-        std::vector<Vec2> fixed = k.robots;
-        for (int j = 0; j < r; ++j) fixed[active[j]] = next[active[j]];
-        const StepProblem one({&world.config(), &params, &k, &local, &global, {active[r]}, fixed});
-        for (int c = 0; c < candidates; ++c) {
-          expect_same(one, candidate(rng, 1), seen);
-          if (::testing::Test::HasFatalFailure()) return seen;
-        }
-      }
     }
-    world.advance(next);
   }
   return seen;
 }
@@ -140,18 +122,9 @@ TEST(StepProblemCulling, EqualsTheReferenceOnThePaperProblems) {
   std::printf("paper: %ld candidates, %ld hard, %ld soft, %ld tabu\n", all.candidates, all.hard, all.soft, all.tabu);
 }
 
-// n robots at problem 25's crowding: W = 500 sqrt(n / 25), m = 2n.
-World dense_world(int n, std::uint64_t seed) {
-  ScenarioParams params = paper_problem(25);
-  params.robots = n;
-  params.obstacles = 2 * n;
-  params.world.width = 500.0 * std::sqrt(n / 25.0);
-  return generate_world(params, seed);
-}
-
 TEST(StepProblemCulling, EqualsTheReferenceOnDenseWorldsUpTo400Robots) {
   for (const int n : {100, 400}) {
-    const Seen s = check_world(dense_world(n, 5), n == 400 ? 9 : 20, n == 400 ? 4 : 5, 3, 8);
+    const Seen s = check_world(reference::dense_world(n, 5), n == 400 ? 9 : 20, n == 400 ? 4 : 5, 3, 8);
     ASSERT_FALSE(HasFatalFailure()) << n << " robots";
     expect_informative(s);
     std::printf("%d robots: %ld candidates, %ld hard, %ld soft, %ld tabu\n", n, s.candidates, s.hard, s.soft, s.tabu);
