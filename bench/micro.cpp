@@ -9,11 +9,12 @@
 //   Step/algorithm/world: one centralized planning step at the default budget
 //     (80 evaluations per robot), the problem built, warm-started as the planner does.
 //   StepOverhead/algorithm: the share of that step spent outside F and the screen, by
-//     replaying the step's own calls to F and the screen alone.
+//     replaying the step's own calls to F (in its batches) and the screen alone.
 //   WorldStep/world: World::advance with the stand-in planner's moves.
 //   Episode/algorithm: a whole episode of p25 (run 1).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <chrono>
 #include <map>
 #include <memory>
@@ -130,7 +131,7 @@ class Recorder final : public Objective {
   Eigen::VectorXd lower_bounds() const override { return p_.lower_bounds(); }
   Eigen::VectorXd upper_bounds() const override { return p_.upper_bounds(); }
   void evaluate(const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::Ref<Eigen::VectorXd> f) const override {
-    for (Eigen::Index j = 0; j < X.cols(); ++j) evaluated.push_back(X.col(j));
+    evaluated.emplace_back(X);
     p_.evaluate(X, f);
   }
   bool has_tabu_screen() const override { return true; }
@@ -149,7 +150,7 @@ class Recorder final : public Objective {
     std::vector<std::uint8_t> recheck;
     ScreenScope scope;
   };
-  mutable std::vector<Eigen::VectorXd> evaluated;
+  mutable std::vector<Eigen::MatrixXd> evaluated;  // each batch as asked
   mutable std::vector<Call> screened;
 
  private:
@@ -175,14 +176,14 @@ void StepOverhead(benchmark::State& state, const char* algorithm) {
     Evaluator ev(rec, static_cast<std::size_t>(params.budget_per_robot) * p.dimension(), params.screen_cost);
     Rng rng(seed++);
     opt->minimize(ev, Eigen::MatrixXd::Zero(p.dimension(), 2), rng);
-    Eigen::MatrixXd X(p.dimension(), static_cast<Eigen::Index>(rec.evaluated.size()));
-    for (Eigen::Index j = 0; j < X.cols(); ++j) X.col(j) = rec.evaluated[static_cast<std::size_t>(j)];
-    Eigen::VectorXd f(X.cols());
+    Eigen::Index widest = 0;
+    for (const Eigen::MatrixXd& X : rec.evaluated) widest = std::max(widest, X.cols());
+    Eigen::VectorXd f(widest);
     std::vector<std::uint8_t> culprits;
     state.ResumeTiming();
     const auto t2 = clock::now();
     const StepProblem again = s.walk.problem(s.walk.active());
-    for (Eigen::Index j = 0; j < X.cols(); ++j) again.evaluate(X.col(j), f.segment(j, 1));
+    for (const Eigen::MatrixXd& X : rec.evaluated) again.evaluate(X, f.head(X.cols()));
     for (const auto& c : rec.screened) {
       benchmark::DoNotOptimize(c.recheck.empty() ? again.is_tabu(c.x, &culprits, c.scope)
                                                  : again.is_tabu_after_redraw(c.x, c.recheck, &culprits, c.scope));
