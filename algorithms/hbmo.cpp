@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 
 #include <fmt/format.h>
@@ -43,10 +44,10 @@ class Colony {
       : s_(s), ev_(ev), rng_(rng), screen_(s.tabu, ev, rng), width_(ev.upper() - ev.lower()) {}
 
   // Evaluates the columns of X that fit the budget and appends them to `out`.
-  void evaluate_into(const Eigen::MatrixXd& X, std::vector<Member>& out) {
-    Eigen::VectorXd f;
-    const std::size_t n = ev_.evaluate(X, f);
-    for (std::size_t j = 0; j < n; ++j) out.push_back({X.col(static_cast<Eigen::Index>(j)), f(static_cast<Eigen::Index>(j))});
+  void evaluate_into(const Eigen::Ref<const Eigen::MatrixXd>& X, std::vector<Member>& out) {
+    if (f_.size() < X.cols()) f_.resize(X.cols());
+    const std::size_t n = ev_.evaluate_into(X, f_);
+    for (std::size_t j = 0; j < n; ++j) out.push_back({X.col(static_cast<Eigen::Index>(j)), f_(static_cast<Eigen::Index>(j))});
   }
 
   // Makes a candidate and passes it through the tabu operator; false: dropped.
@@ -57,13 +58,12 @@ class Colony {
   }
 
   void add_random_drones(int count, std::vector<Member>& out) {
-    Eigen::MatrixXd X(ev_.dimension(), count);
+    if (batch_.cols() < count) batch_.resize(ev_.dimension(), count);
     Eigen::Index k = 0;
-    Eigen::VectorXd x(ev_.dimension());
     for (int i = 0; i < count && screen_.affordable(static_cast<std::size_t>(k)); ++i) {
-      if (draw(x, [&](Eigen::VectorXd& y) { uniform_in_box(rng_, ev_.lower(), ev_.upper(), y); })) X.col(k++) = x;
+      if (draw(x_, [&](Eigen::VectorXd& y) { uniform_in_box(rng_, ev_.lower(), ev_.upper(), y); })) batch_.col(k++) = x_;
     }
-    evaluate_into(X.leftCols(k), out);
+    evaluate_into(batch_.leftCols(k), out);
   }
 
   // Eq. (5) and (6): the queen's flight fills the spermatheca.
@@ -78,7 +78,8 @@ class Colony {
     hbmo::Flight flight{rng_.uniform(s_.speed_min, s_.speed_max) * spread,
                         rng_.uniform(s_.energy_min, s_.energy_max)};
     hbmo::Spermatheca sperm(static_cast<std::size_t>(s_.spermatheca));
-    std::vector<int> order(drones.size());
+    std::vector<int>& order = order_;
+    order.resize(drones.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
     shuffle(order, rng_);
     for (std::size_t k = 0; flight.energy >= s_.energy_threshold && !sperm.full() && !order.empty(); ++k) {
@@ -110,7 +111,7 @@ class Colony {
 
   // Workers: a Gaussian local search whose step grows on success and shrinks on failure.
   void care(Member& brood, std::size_t evaluations) {
-    Eigen::VectorXd y(brood.x.size());
+    Eigen::VectorXd& y = x_;
     for (std::size_t k = 0; k < evaluations && ev_.remaining() > 0; ++k) {
       const bool ok = draw(y, [&](Eigen::VectorXd& z) {
         for (Eigen::Index i = 0; i < z.size(); ++i) z(i) = brood.x(i) + worker_step_ * width_(i) * rng_.normal();
@@ -144,15 +145,15 @@ class Colony {
     while (ev_.remaining() > 0) {
       if (drones.empty()) add_random_drones(s_.drones, drones);
       const hbmo::Spermatheca sperm = fly(drones, queen);
-      Eigen::MatrixXd B(d, static_cast<Eigen::Index>(sperm.sperm().size()));
+      const auto sperm_count = static_cast<Eigen::Index>(sperm.sperm().size());
+      if (batch_.cols() < sperm_count) batch_.resize(d, sperm_count);
       Eigen::Index k = 0;
-      Eigen::VectorXd brood(d);
       for (const Eigen::VectorXd& s : sperm.sperm()) {
         if (!screen_.affordable(static_cast<std::size_t>(k))) break;
-        if (draw(brood, [&](Eigen::VectorXd& b) { breed(queen.x, s, b); })) B.col(k++) = brood;
+        if (draw(x_, [&](Eigen::VectorXd& b) { breed(queen.x, s, b); })) batch_.col(k++) = x_;
       }
       std::vector<Member> broods;
-      evaluate_into(B.leftCols(k), broods);
+      evaluate_into(batch_.leftCols(k), broods);
       std::vector<Member> fresh;
       add_random_drones(s_.random_drones, fresh);
       std::sort(broods.begin(), broods.end(), by_fitness);
@@ -166,14 +167,14 @@ class Colony {
       const Member old_queen = queen;
       if (!broods.empty() && hbmo::offer_to_queen(queen, broods.front())) {
         next.push_back(old_queen);
-        next.insert(next.end(), broods.begin() + 1, broods.end());
+        next.insert(next.end(), std::make_move_iterator(broods.begin() + 1), std::make_move_iterator(broods.end()));
       } else {
-        next = broods;
+        next = std::move(broods);
       }
-      next.insert(next.end(), fresh.begin(), fresh.end());
+      next.insert(next.end(), std::make_move_iterator(fresh.begin()), std::make_move_iterator(fresh.end()));
       std::sort(drones.begin(), drones.end(), by_fitness);
       for (std::size_t i = 0; i < drones.size() && next.size() < static_cast<std::size_t>(s_.drones); ++i) {
-        next.push_back(drones[i]);
+        next.push_back(std::move(drones[i]));
       }
       drones = std::move(next);
     }
@@ -188,6 +189,11 @@ class Colony {
   TabuScreen screen_;
   Eigen::VectorXd width_;
   double worker_step_ = 0.0;
+  // Reused across flights, so that a flight allocates little.
+  Eigen::VectorXd x_ = Eigen::VectorXd(width_.size());
+  Eigen::MatrixXd batch_;
+  Eigen::VectorXd f_;
+  std::vector<int> order_;
 };
 
 std::vector<ParamSpec> hbmo_params() {

@@ -77,7 +77,11 @@ void PsoOptimizer::minimize(Evaluator& ev, const Eigen::MatrixXd& warm_start, Rn
   Eigen::MatrixXd batch(d, n);
   while (ev.remaining() > 0) {
     if (settings_.synchronous) {
-      for (Eigen::Index i = 0; i < n; ++i) guide[static_cast<std::size_t>(i)] = neighbourhood_best(i);
+      if (k == 0 || 2 * k + 1 >= n) {
+        std::fill(guide.begin(), guide.end(), neighbourhood_best(0));  // one global best for all
+      } else {
+        for (Eigen::Index i = 0; i < n; ++i) guide[static_cast<std::size_t>(i)] = neighbourhood_best(i);
+      }
       for (Eigen::Index i = 0; i < n; ++i) move(i, guide[static_cast<std::size_t>(i)]);
       // The screen may move a particle (redrawn coordinates); a dropped one keeps its memory.
       batch = X;

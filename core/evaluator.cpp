@@ -29,7 +29,12 @@ std::size_t Evaluator::remaining() const {
 
 std::size_t Evaluator::evaluate(const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::VectorXd& f) {
   f.resize(static_cast<Eigen::Index>(affordable(X)));
-  return evaluate_into(X, f);
+  return evaluate_affordable(X, f);
+}
+
+std::size_t Evaluator::evaluate_into(const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::Ref<Eigen::VectorXd> f) {
+  if (f.size() < X.cols()) throw std::logic_error("Evaluator: a result buffer shorter than the batch");
+  return evaluate_affordable(X, f.head(static_cast<Eigen::Index>(affordable(X))));
 }
 
 std::size_t Evaluator::affordable(const Eigen::Ref<const Eigen::MatrixXd>& X) const {
@@ -37,7 +42,7 @@ std::size_t Evaluator::affordable(const Eigen::Ref<const Eigen::MatrixXd>& X) co
   return std::min<std::size_t>(static_cast<std::size_t>(X.cols()), remaining());
 }
 
-std::size_t Evaluator::evaluate_into(const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::Ref<Eigen::VectorXd> f) {
+std::size_t Evaluator::evaluate_affordable(const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::Ref<Eigen::VectorXd> f) {
   const auto k = f.size();
   for (Eigen::Index j = 0; j < k; ++j) {
     const auto x = X.col(j);
@@ -70,7 +75,7 @@ bool Evaluator::is_tabu(const Eigen::Ref<const Eigen::VectorXd>& x, std::vector<
 bool Evaluator::evaluate(const Eigen::VectorXd& x, double& value) {
   Eigen::Matrix<double, 1, 1> f;  // on the stack: a single evaluation allocates nothing
   if (affordable(x) == 0) return false;
-  evaluate_into(x, f);
+  evaluate_affordable(x, f);
   value = f(0);
   return true;
 }

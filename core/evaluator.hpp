@@ -43,6 +43,9 @@ class Evaluator {
   // Evaluates the first min(cols, remaining()) columns of X in order; f is resized to
   // that count. Returns the count.
   std::size_t evaluate(const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::VectorXd& f);
+  // The same into the head of a caller's buffer, which must hold X.cols() values (a
+  // search that reuses its buffers allocates nothing here).
+  std::size_t evaluate_into(const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::Ref<Eigen::VectorXd> f);
   // One candidate; returns false (and leaves value alone) when the budget is spent.
   bool evaluate(const Eigen::VectorXd& x, double& value);
 
@@ -64,7 +67,7 @@ class Evaluator {
   // How many leading columns of X the budget affords; checks the dimension.
   std::size_t affordable(const Eigen::Ref<const Eigen::MatrixXd>& X) const;
   // Evaluates the first f.size() columns (already affordable) into f.
-  std::size_t evaluate_into(const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::Ref<Eigen::VectorXd> f);
+  std::size_t evaluate_affordable(const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::Ref<Eigen::VectorXd> f);
   double charge(std::size_t evaluations, std::size_t screens) const {
     return static_cast<double>(evaluations) + screen_cost_ * static_cast<double>(screens);
   }
