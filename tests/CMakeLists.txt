@@ -27,6 +27,7 @@ add_executable(swarmbench_tests
   test_replay.cpp
   test_scenario_file.cpp
   test_spec.cpp
+  test_statistics.cpp
   test_store.cpp
   test_step_problem.cpp
   test_step_problem_culling.cpp
