@@ -11,6 +11,18 @@
 
 namespace swarmbench {
 
+std::string label_without_problem(const std::string& label) {
+  std::string out;
+  std::size_t start = 0;
+  while (start <= label.size()) {
+    const std::size_t end = std::min(label.find(' ', start), label.size());
+    const std::string word = label.substr(start, end - start);
+    if (!word.empty() && word.rfind("problem=", 0) != 0) out += (out.empty() ? "" : " ") + word;
+    start = end + 1;
+  }
+  return out.empty() ? "all problems" : out;
+}
+
 ResultsTable load_results_table(sql::Database& db) {
   ResultsTable t;
   {
@@ -54,19 +66,6 @@ ResultsTable load_results_table(sql::Database& db) {
 
 namespace {
 
-// A condition's label without its "problem=N" part.
-std::string without_problem(const std::string& label) {
-  std::string out;
-  std::size_t start = 0;
-  while (start <= label.size()) {
-    const std::size_t end = std::min(label.find(' ', start), label.size());
-    const std::string word = label.substr(start, end - start);
-    if (!word.empty() && word.rfind("problem=", 0) != 0) out += (out.empty() ? "" : " ") + word;
-    start = end + 1;
-  }
-  return out.empty() ? "all problems" : out;
-}
-
 void add_runs(Cell& into, const Cell& c) {
   const double n = into.runs + c.runs;
   if (n == 0) return;
@@ -90,7 +89,7 @@ ResultsTable pool_over_problems(const ResultsTable& t) {
   out.runs_per_cell = t.runs_per_cell;
   out.variants = t.variants;
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
-    const std::string label = without_problem(t.rows[i].label);
+    const std::string label = label_without_problem(t.rows[i].label);
     auto row = std::find_if(out.rows.begin(), out.rows.end(), [&](const auto& r) { return r.label == label; });
     if (row == out.rows.end()) {
       out.rows.push_back({label, 0, t.rows[i].robots, t.rows[i].obstacles});

@@ -40,6 +40,10 @@ struct ResultsTable {
 
 ResultsTable load_results_table(sql::Database& db);
 
+// A condition's label without its "problem=N" part ("all problems" when nothing is
+// left): the group of conditions that differ only in the paper problem.
+std::string label_without_problem(const std::string& label);
+
 // The table with conditions that differ only in the paper problem merged into one row
 // ("problem=7 screen_cost=0" and "problem=8 screen_cost=0" pool as "screen_cost=0"):
 // means over all their runs, costs per step over all their steps.

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "analysis/export.hpp"
+#include "analysis/report.hpp"
 #include "analysis/results_table.hpp"
 #include "analysis/tuning.hpp"
 #include "cli/commands.hpp"
@@ -143,6 +144,20 @@ void add_experiments(CLI::App& app, int& exit_code) {
   table->callback([tf] {
     sql::Database db = open_results(tf->db);
     print_table(db, tf->pooled, std::cout);
+  });
+
+  struct ReportFlags {
+    std::vector<std::string> dbs;
+    std::string dir;
+  };
+  auto rf = std::make_shared<ReportFlags>();
+  CLI::App* report = app.add_subcommand(
+      "report", "Write the tables, comparisons and claims of results databases (Markdown, CSV, LaTeX) into a folder");
+  report->add_option("db", rf->dbs, "Results databases")->required();
+  report->add_option("-o,--output", rf->dir, "Folder to write into (made if missing)")->required();
+  report->callback([rf] {
+    const std::vector<std::string> files = write_report(rf->dbs, rf->dir);
+    fmt::print("report: {} files in {} (start at {}/index.md)\n", files.size(), rf->dir, rf->dir);
   });
 
   struct TuneFlags {

@@ -14,6 +14,7 @@ add_executable(swarmbench_tests
   test_episode.cpp
   test_evaluator.cpp
   test_algorithms.cpp
+  test_claims.cpp
   test_generator.cpp
   test_hbmo.cpp
   test_params.cpp

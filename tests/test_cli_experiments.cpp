@@ -41,6 +41,36 @@ TEST_F(CliExperiments, RunPrintsTheTableAndResumeSaysSo) {
   EXPECT_NE(table.out.find("pso"), std::string::npos);
 }
 
+TEST_F(CliExperiments, ReportWritesEveryTableInThreeFormatsFromTheDatabaseAlone) {
+  const std::string db = path("r.db").string();
+  ASSERT_EQ(run("run " + path("spec.toml").string() + " --db " + db + " --quiet").code, 0);
+  const std::string dir = path("report").string();
+  const Result r = run("report " + db + " -o " + dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* stem : {"claims", "summary", "comparisons", "ranks"}) {
+    for (const char* ext : {".md", ".csv", ".tex"}) {
+      EXPECT_TRUE(std::filesystem::is_regular_file(path("report/killable/" + std::string(stem) + ext))) << stem << ext;
+    }
+  }
+  std::ifstream summary(path("report/killable/summary.csv"));
+  std::string line;
+  int rows = -1;  // the header
+  while (std::getline(summary, line)) ++rows;
+  EXPECT_EQ(rows, 4);  // 2 conditions x 2 algorithms
+  std::ifstream claims(path("report/killable/claims.md"));
+  const std::string text((std::istreambuf_iterator<char>(claims)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("needs hbmo-tabu, aco and pso"), std::string::npos) << text;  // random and pso only
+  // Bad databases write nothing.
+  const Result missing = run("report " + path("none.db").string() + " -o " + path("bad").string());
+  EXPECT_EQ(missing.code, 1);
+  EXPECT_FALSE(std::filesystem::exists(path("bad")));
+  std::ofstream(path("foreign.db")) << "not a database";
+  const Result foreign = run("report " + path("foreign.db").string() + " -o " + path("bad").string());
+  EXPECT_EQ(foreign.code, 1);
+  EXPECT_NE(foreign.err.find("not a SQLite database"), std::string::npos) << foreign.err;
+  EXPECT_FALSE(std::filesystem::exists(path("bad")));
+}
+
 TEST_F(CliExperiments, ExportHasOneRowPerRunAndEveryColumnNamed) {
   const std::string db = path("r.db").string();
   ASSERT_EQ(run("run " + path("spec.toml").string() + " --db " + db + " --quiet").code, 0);

@@ -1,0 +1,209 @@
+#include "analysis/report.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "analysis/claims.hpp"
+#include "analysis/paper_table1.hpp"
+#include "analysis/text_table.hpp"
+#include "core/atomic_file.hpp"
+#include "core/error.hpp"
+#include "experiments/store.hpp"
+
+namespace swarmbench {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string num(double v, int digits = 2) { return std::isfinite(v) ? fmt::format("{:.{}f}", v, digits) : "-"; }
+std::string sci(double v) { return std::isfinite(v) ? fmt::format("{:.3g}", v) : "-"; }
+std::string with_ci(const stats::Interval& i) { return fmt::format("{:.2f} [{:.2f}, {:.2f}]", i.estimate, i.lo, i.hi); }
+
+// The paper's Table 1 value of (problem, algorithm), or NaN.
+double paper_value(int problem, const std::string& algorithm, bool atpd) {
+  for (const PaperRow& row : paper_table1()) {
+    if (row.problem != problem) continue;
+    for (std::size_t a = 0; a < paper_algorithms.size(); ++a) {
+      if (algorithm == paper_algorithms[a]) return atpd ? row.atpd[a] : row.autd[a];
+    }
+  }
+  return std::nan("");
+}
+
+bool is_table1_experiment(const RunSet& s) { return s.experiment == "table1"; }
+
+TextTable summary_table(const RunSet& s) {
+  const bool paper = is_table1_experiment(s);
+  TextTable t;
+  t.caption = fmt::format("{}: per condition and algorithm, the mean over runs with a 95% bootstrap interval; "
+                          "collisions per run by kind; costs per planning step{}",
+                          s.experiment, paper ? "; * marks the lowest of a condition, ours and the paper's" : "");
+  t.header = {"condition", "algorithm", "runs", "ATPD", "ATPD per robot", "AUTD", "success", "box blocked",
+              "box swept", "robot", "wall", "evaluations", "screen calls", "CPU ms"};
+  if (paper) t.header.insert(t.header.end(), {"paper ATPD", "paper AUTD"});
+  std::map<std::pair<std::size_t, std::size_t>, std::vector<const RunRecord*>> cells;
+  for (const RunRecord& r : s.runs) cells[{r.condition, r.variant}].push_back(&r);
+  for (std::size_t c = 0; c < s.conditions.size(); ++c) {
+    // The lowest mean ATPD of the condition, ours and the paper's, for the marks.
+    double best = INFINITY;
+    double best_paper = INFINITY;
+    for (std::size_t v = 0; v < s.variants.size(); ++v) {
+      const auto it = cells.find({c, v});
+      if (it == cells.end()) continue;
+      double sum = 0.0;
+      for (const RunRecord* r : it->second) sum += r->tpd;
+      best = std::min(best, sum / static_cast<double>(it->second.size()));
+      if (paper) best_paper = std::min(best_paper, paper_value(s.conditions[c].problem, s.variants[v], true));
+    }
+    for (std::size_t v = 0; v < s.variants.size(); ++v) {
+      const auto it = cells.find({c, v});
+      if (it == cells.end()) continue;
+      const auto& runs = it->second;
+      std::vector<double> tpd, per_robot, autd;
+      double success = 0, blocked = 0, swept = 0, robot = 0, wall = 0, steps = 0, evals = 0, screens = 0, cpu = 0;
+      for (const RunRecord* r : runs) {
+        tpd.push_back(r->tpd);
+        per_robot.push_back(metric_value(*r, Metric::atpd_per_robot));
+        autd.push_back(r->autd);
+        success += r->success ? 1 : 0;
+        blocked += r->box_blocked;
+        swept += r->box_swept;
+        robot += r->robot_collisions;
+        wall += r->wall;
+        steps += r->steps;
+        evals += r->evaluations;
+        screens += r->screens;
+        cpu += r->cpu_seconds;
+      }
+      const auto n = static_cast<double>(runs.size());
+      const std::uint64_t seed = 1 + c * s.variants.size() + v;  // fixed per cell: the same report every time
+      const stats::Interval atpd = stats::bootstrap_mean(tpd, 0.95, 2000, seed);
+      std::vector<std::string> row{s.conditions[c].label, s.variants[v], std::to_string(runs.size()),
+                                   with_ci(atpd) + (paper && atpd.estimate == best ? " *" : ""),
+                                   with_ci(stats::bootstrap_mean(per_robot, 0.95, 2000, seed)),
+                                   with_ci(stats::bootstrap_mean(autd, 0.95, 2000, seed)),
+                                   fmt::format("{:.0f}%", 100.0 * success / n), num(blocked / n), num(swept / n),
+                                   num(robot / n), num(wall / n), num(steps > 0 ? evals / steps : 0.0, 1),
+                                   num(steps > 0 ? screens / steps : 0.0, 1),
+                                   num(steps > 0 ? 1e3 * cpu / steps : 0.0, 3)};
+      if (paper) {
+        const double pa = paper_value(s.conditions[c].problem, s.variants[v], true);
+        row.push_back(num(pa) + (pa == best_paper ? " *" : ""));
+        row.push_back(num(paper_value(s.conditions[c].problem, s.variants[v], false)));
+      }
+      t.rows.push_back(std::move(row));
+    }
+  }
+  return t;
+}
+
+TextTable comparisons_table(const RunSet& s) {
+  TextTable t;
+  t.caption = fmt::format("{}: every pair of algorithms, paired Wilcoxon signed-rank over (condition, run) pairs, "
+                          "Holm-adjusted per metric; A = P(first lower) + P(tie)/2",
+                          s.experiment);
+  t.header = {"metric", "first", "second", "pairs", "z", "p", "p (Holm)", "A (first lower)"};
+  for (const Metric m : {Metric::atpd, Metric::autd}) {
+    for (const PairComparison& c : compare_all_pairs(s, m)) {
+      t.rows.push_back({metric_name(m), s.variants[c.a], s.variants[c.b], std::to_string(c.test.n), num(c.test.z),
+                        sci(c.test.p_value), sci(c.p_holm), num(c.a_lower, 3)});
+    }
+  }
+  return t;
+}
+
+TextTable ranks_table(const RunSet& s) {
+  TextTable t;
+  t.header = {"metric", "blocks", "Friedman chi2", "p", "Nemenyi CD"};
+  for (const auto& v : s.variants) t.header.push_back("mean rank " + v);
+  for (const Metric m : {Metric::atpd, Metric::autd}) {
+    const RankTest r = rank_variants(s, m);
+    if (r.friedman.mean_ranks.empty()) continue;
+    std::vector<std::string> row{metric_name(m), std::to_string(r.blocks), num(r.friedman.statistic),
+                                 sci(r.friedman.p_value), num(r.critical_difference, 3)};
+    for (const double mr : r.friedman.mean_ranks) row.push_back(num(mr, 3));
+    t.rows.push_back(std::move(row));
+  }
+  t.caption = fmt::format("{}: Friedman over the (condition, run) blocks where every algorithm ran; rank 1 = lowest; "
+                          "two algorithms differ at alpha = 0.05 when their mean ranks differ by more than the CD",
+                          s.experiment);
+  return t;
+}
+
+TextTable claims_table(const RunSet& s) {
+  TextTable t;
+  t.caption = fmt::format("{}: the paper's claims (protocol section 7), alpha = 0.05", s.experiment);
+  t.header = {"claim", "", "conditions", "verdict", "test", "statistic", "p", "effect size", "rows"};
+  for (const ClaimResult& c : judge_claims(s)) {
+    const bool tested = c.verdict != Verdict::not_tested;
+    t.rows.push_back({c.id, c.claim, c.group, verdict_name(c.verdict), c.test, tested ? sci(c.statistic) : "-",
+                      tested ? sci(c.p_value) : "-", c.effect.empty() ? "-" : c.effect, c.rows.empty() ? "-" : c.rows});
+  }
+  return t;
+}
+
+struct Written {
+  std::vector<std::string> files;
+  std::vector<fs::path> inputs;  // the databases: never a target
+};
+
+void write_file(const fs::path& path, const std::string& text, Written& w) {
+  AtomicFile f(path, "--output", w.inputs);
+  f.stream() << text;
+  f.commit();
+  w.files.push_back(path.string());
+}
+
+template <typename Write>
+std::string render(const TextTable& t, Write write) {
+  std::ostringstream s;
+  (t.*write)(s);
+  return s.str();
+}
+
+}  // namespace
+
+std::vector<std::string> write_report(const std::vector<std::string>& databases, const std::string& dir) {
+  if (databases.empty()) throw Error("report: no database given");
+  // Everything is read and computed first, so a bad database writes nothing.
+  std::vector<RunSet> sets;
+  Written w;
+  for (const std::string& path : databases) {
+    for (const auto& f : database_files(path)) w.inputs.push_back(f);
+    sql::Database db = open_results(path);
+    sets.push_back(load_runs(db));
+  }
+  std::map<std::string, int> seen;
+  std::ostringstream index;
+  index << "# swarmbench report\n\n";
+  for (std::size_t i = 0; i < sets.size(); ++i) {
+    const RunSet& s = sets[i];
+    const int copies = seen[s.experiment]++;
+    const std::string name = copies == 0 ? s.experiment : fmt::format("{}-{}", s.experiment, copies + 1);
+    const fs::path folder = fs::path(dir) / name;
+    fs::create_directories(folder);
+    const std::vector<std::pair<std::string, TextTable>> tables{{"claims", claims_table(s)},
+                                                                 {"summary", summary_table(s)},
+                                                                 {"comparisons", comparisons_table(s)},
+                                                                 {"ranks", ranks_table(s)}};
+    std::ostringstream page;
+    page << "# " << s.experiment << "\n\nFrom `" << databases[i] << "`: " << s.runs.size() << " runs, "
+         << s.conditions.size() << " conditions, " << s.variants.size() << " algorithms.\n";
+    for (const auto& [stem, table] : tables) {
+      write_file(folder / (stem + ".md"), render(table, &TextTable::write_markdown), w);
+      write_file(folder / (stem + ".csv"), render(table, &TextTable::write_csv), w);
+      write_file(folder / (stem + ".tex"), render(table, &TextTable::write_latex), w);
+      page << "\n## " << stem << "\n\n" << render(table, &TextTable::write_markdown);
+    }
+    write_file(folder / "index.md", page.str(), w);
+    index << "- [" << name << "](" << name << "/index.md): " << databases[i] << "\n";
+  }
+  write_file(fs::path(dir) / "index.md", index.str(), w);
+  return w.files;
+}
+
+}  // namespace swarmbench

@@ -1,0 +1,18 @@
+#pragma once
+// `swarmbench report DB... -o DIR`: from results databases alone, per experiment a
+// folder DIR/<experiment>/ with the summary table (means with 95% bootstrap intervals,
+// per-robot ATPD, success, collisions by kind, costs per step; the paper's values beside
+// for Table 1), the pairwise comparisons (paired Wilcoxon, Holm, Vargha-Delaney A), the
+// Friedman ranks with Nemenyi's critical difference, and the claims C1-C8 with their
+// verdicts; each table as Markdown, CSV and LaTeX, and an index.md per experiment and
+// for DIR. Every file is written whole or not at all (AtomicFile).
+#include <string>
+#include <vector>
+
+namespace swarmbench {
+
+// Returns the files written. Throws Error for a missing or foreign database or one
+// with no stored runs, before anything is written.
+std::vector<std::string> write_report(const std::vector<std::string>& databases, const std::string& dir);
+
+}  // namespace swarmbench

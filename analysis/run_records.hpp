@@ -1,0 +1,57 @@
+#pragma once
+// Every stored run of a results database, one record each, with its condition and
+// variant: what the report's tables and tests are computed from.
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "experiments/sqlite.hpp"
+
+namespace swarmbench {
+
+struct RunRecord {
+  std::size_t condition = 0;
+  std::size_t variant = 0;
+  int run = 0;
+  double tpd = 0.0;
+  double autd = 0.0;
+  bool success = false;
+  int robots = 0;
+  int steps = 0;
+  int box_blocked = 0;
+  int box_swept = 0;
+  int robot_collisions = 0;
+  int wall = 0;
+  double evaluations = 0.0;
+  double screens = 0.0;
+  double cpu_seconds = 0.0;
+};
+
+struct ConditionInfo {
+  std::string label;
+  int problem = 0;
+  int robots = 0;
+  int obstacles = 0;
+  double speed = 0.0;
+  std::string group;  // the label without its problem (label_without_problem)
+};
+
+struct RunSet {
+  std::string experiment;
+  int runs_per_cell = 0;
+  std::vector<ConditionInfo> conditions;
+  std::vector<std::string> variants;  // labels
+  std::vector<RunRecord> runs;        // by task id
+
+  // Index of the variant labelled `label`, or variants.size().
+  std::size_t variant(const std::string& label) const;
+  // The groups of conditions, in order of first appearance.
+  std::vector<std::string> groups() const;
+  // The same set with only the runs of conditions in `group`.
+  RunSet only_group(const std::string& group) const;
+};
+
+// Throws Error("<experiment>: has no stored runs") for an experiment with none.
+RunSet load_runs(sql::Database& db);
+
+}  // namespace swarmbench

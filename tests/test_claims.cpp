@@ -1,0 +1,131 @@
+// The claims' verdicts on constructed run sets, where the truth is known: a clear
+// difference is supported in its direction and contradicted in the other; no
+// difference is inconclusive; a missing algorithm is not tested.
+#include "analysis/claims.hpp"
+
+#include <gtest/gtest.h>
+
+#include "core/random.hpp"
+
+namespace swarmbench {
+namespace {
+
+// Paper-like grid: n in {5, 10, 15} x m in {10, 20, 30} (problems 1..9), 10 runs; TPD
+// per robot = base + n + 2 m (+ the algorithm's shift) + noise.
+RunSet grid(double hbmo_shift, double noise = 4.0, std::uint64_t seed = 1) {
+  RunSet s;
+  s.experiment = "constructed";
+  s.runs_per_cell = 10;
+  s.variants = {"hbmo-tabu", "aco", "pso"};
+  int problem = 1;
+  for (const int n : {5, 10, 15}) {
+    for (const int m : {10, 20, 30}) {
+      s.conditions.push_back({"problem=" + std::to_string(problem), problem, n, m, 16.0, "all problems"});
+      ++problem;
+    }
+  }
+  Rng rng(seed);
+  for (std::size_t c = 0; c < s.conditions.size(); ++c) {
+    for (int run = 1; run <= 10; ++run) {
+      const double world = 10.0 * rng.normal();  // a world's difficulty, shared by the algorithms
+      for (std::size_t v = 0; v < 3; ++v) {
+        RunRecord r;
+        r.condition = c;
+        r.variant = v;
+        r.run = run;
+        r.robots = s.conditions[c].robots;
+        const double per_robot = 100.0 + r.robots + 2.0 * s.conditions[c].obstacles + world +
+                                 (v == 0 ? hbmo_shift : 0.0) + noise * rng.normal();
+        r.tpd = per_robot * r.robots;
+        r.autd = per_robot;
+        r.box_blocked = v == 0 ? 0 : 1;
+        s.runs.push_back(r);
+      }
+    }
+  }
+  return s;
+}
+
+ClaimResult find(const std::vector<ClaimResult>& claims, const std::string& id) {
+  for (const auto& c : claims) {
+    if (c.id == id) return c;
+  }
+  throw std::runtime_error("no claim " + id);
+}
+
+TEST(Claims, ALowerSubjectIsSupportedAndAHigherOneContradicted) {
+  const std::vector<ClaimResult> lower = judge_claims(grid(-5.0));
+  EXPECT_EQ(find(lower, "C1").verdict, Verdict::supported);
+  EXPECT_EQ(find(lower, "C2").verdict, Verdict::supported);
+  EXPECT_LT(find(lower, "C1").p_value, 1e-4);  // an effect of 0.9 sd over 90 pairs: z near -7
+  EXPECT_LT(find(lower, "C1").statistic, 0.0);
+  const std::vector<ClaimResult> higher = judge_claims(grid(+5.0));
+  EXPECT_EQ(find(higher, "C1").verdict, Verdict::contradicted);
+  EXPECT_EQ(find(higher, "C2").verdict, Verdict::contradicted);
+}
+
+TEST(Claims, NoDifferenceIsInconclusiveAtTheNominalRate) {
+  // Under the null the verdict is rarely anything else: at alpha = 0.05 with Holm over
+  // two rivals, fewer than 5% of 60 seeds should be decided either way.
+  int decided = 0;
+  for (std::uint64_t seed = 1; seed <= 60; ++seed) {
+    decided += find(judge_claims(grid(0.0, 4.0, seed)), "C1").verdict != Verdict::inconclusive ? 1 : 0;
+  }
+  EXPECT_LE(decided, 8);
+}
+
+TEST(Claims, TrendsInNAndMAreFoundOnPerRobotValues) {
+  const std::vector<ClaimResult> claims = judge_claims(grid(0.0));
+  EXPECT_EQ(find(claims, "C3").verdict, Verdict::supported);  // per robot rises with n
+  EXPECT_EQ(find(claims, "C4").verdict, Verdict::supported);  // and with m
+  EXPECT_NE(find(claims, "C3").rows.find("blocks"), std::string::npos);
+}
+
+TEST(Claims, CollisionsContradictC8AndMissingAlgorithmsAreNotTested) {
+  RunSet s = grid(0.0);
+  EXPECT_EQ(find(judge_claims(s), "C8").verdict, Verdict::supported);  // hbmo-tabu never hit a box here
+  s.runs.front().box_swept = 1;
+  EXPECT_EQ(find(judge_claims(s), "C8").verdict, Verdict::contradicted);
+  s.variants = {"hbmo-tabu", "greedy", "oracle"};
+  const ClaimResult c1 = find(judge_claims(s), "C1");
+  EXPECT_EQ(c1.verdict, Verdict::not_tested);
+  EXPECT_NE(c1.test.find("needs"), std::string::npos);
+  EXPECT_EQ(find(judge_claims(s), "C5").verdict, Verdict::not_tested);
+}
+
+TEST(Claims, GroupsAreJudgedApart) {
+  RunSet s = grid(-3.0);
+  RunSet other = grid(+3.0, 4.0, 2);
+  // A second accounting: the same problems labelled apart, where hbmo-tabu is worse.
+  const std::size_t offset = s.conditions.size();
+  for (ConditionInfo c : other.conditions) {
+    c.label += " screen_cost=1";
+    c.group = "screen_cost=1";
+    s.conditions.push_back(c);
+  }
+  for (RunRecord r : other.runs) {
+    r.condition += offset;
+    s.runs.push_back(r);
+  }
+  const std::vector<ClaimResult> claims = judge_claims(s);
+  ASSERT_EQ(claims.size(), 16U);
+  EXPECT_EQ(claims[0].group, "all problems");
+  EXPECT_EQ(claims[0].verdict, Verdict::supported);
+  EXPECT_EQ(claims[8].group, "screen_cost=1");
+  EXPECT_EQ(claims[8].verdict, Verdict::contradicted);
+}
+
+TEST(Claims, PairwiseComparisonsAreHolmAdjustedAndSigned) {
+  const std::vector<PairComparison> pairs = compare_all_pairs(grid(-3.0), Metric::atpd);
+  ASSERT_EQ(pairs.size(), 3U);  // hbmo-aco, hbmo-pso, aco-pso
+  EXPECT_LT(pairs[0].test.z, 0.0);
+  EXPECT_GT(pairs[0].a_lower, 0.5);
+  for (const auto& p : pairs) EXPECT_GE(p.p_holm, p.test.p_value);
+  const RankTest ranks = rank_variants(grid(-3.0), Metric::atpd);
+  EXPECT_EQ(ranks.blocks, 90U);
+  EXPECT_LT(ranks.friedman.mean_ranks[0], ranks.friedman.mean_ranks[1]);
+  EXPECT_GT(ranks.critical_difference, 0.0);
+}
+
+}  // namespace
+}  // namespace swarmbench
