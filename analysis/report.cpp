@@ -185,7 +185,9 @@ std::vector<std::string> write_report(const std::vector<std::string>& databases,
     const int copies = seen[s.experiment]++;
     const std::string name = copies == 0 ? s.experiment : fmt::format("{}-{}", s.experiment, copies + 1);
     const fs::path folder = fs::path(dir) / name;
-    fs::create_directories(folder);
+    std::error_code error;
+    fs::create_directories(folder, error);
+    if (error) throw Error(fmt::format("--output: cannot create {}: {}", folder.string(), error.message()));
     const std::vector<std::pair<std::string, TextTable>> tables{{"claims", claims_table(s)},
                                                                  {"summary", summary_table(s)},
                                                                  {"comparisons", comparisons_table(s)},

@@ -69,6 +69,9 @@ TEST_F(CliExperiments, ReportWritesEveryTableInThreeFormatsFromTheDatabaseAlone)
   EXPECT_EQ(foreign.code, 1);
   EXPECT_NE(foreign.err.find("not a SQLite database"), std::string::npos) << foreign.err;
   EXPECT_FALSE(std::filesystem::exists(path("bad")));
+  const Result into_file = run("report " + db + " -o " + db);
+  EXPECT_EQ(into_file.code, 1);
+  EXPECT_NE(into_file.err.find("--output: cannot create"), std::string::npos) << into_file.err;
 }
 
 TEST_F(CliExperiments, ExportHasOneRowPerRunAndEveryColumnNamed) {
