@@ -5,6 +5,8 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
+#include "analysis/text_table.hpp"
+
 namespace swarmbench {
 namespace {
 
@@ -15,19 +17,6 @@ constexpr double canvas = 800.0;  // pixels for the workspace
 constexpr double pad = 20.0;
 constexpr double header = 70.0;
 
-std::string escape(const std::string& s) {
-  std::string e;
-  for (const char c : s) {
-    switch (c) {
-      case '&': e += "&amp;"; break;
-      case '<': e += "&lt;"; break;
-      case '>': e += "&gt;"; break;
-      case '"': e += "&quot;"; break;
-      default: e += c;
-    }
-  }
-  return e;
-}
 
 class Plot {
  public:
@@ -82,7 +71,7 @@ void write_episode_svg(const Recording& rec, const EpisodeMetrics& m, const std:
              total_w, total_h);
   fmt::print(out, R"(<rect width="100%" height="100%" fill="white"/>)" "\n");
   fmt::print(out, R"(<text x="{}" y="28" font-size="18" font-weight="bold">{}</text>)" "\n", pad,
-             escape(title));
+             html_escape(title));
   fmt::print(out,
              R"(<text x="{}" y="52">steps {} of {}; captured {}/{}; TPD {:.1f}; AUTD {:.1f}; )"
              R"(collisions: {} obstacle, {} robot</text>)" "\n",

@@ -9,17 +9,11 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
+#include "analysis/text_table.hpp"
 #include "core/error.hpp"
 
 namespace swarmbench {
 namespace {
-
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (const char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
-}
 
 std::string json_string(const std::string& s) {
   std::string q = "\"";

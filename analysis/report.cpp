@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "analysis/claims.hpp"
+#include "analysis/figures.hpp"
 #include "analysis/paper_table1.hpp"
 #include "analysis/text_table.hpp"
 #include "core/atomic_file.hpp"
@@ -169,17 +170,25 @@ std::string render(const TextTable& t, Write write) {
 
 std::vector<std::string> write_report(const std::vector<std::string>& databases, const std::string& dir) {
   if (databases.empty()) throw Error("report: no database given");
-  // Everything is read and computed first, so a bad database writes nothing.
+  // Everything is read first, so a bad database writes nothing.
   std::vector<RunSet> sets;
+  std::vector<sql::Database> open;
   Written w;
   for (const std::string& path : databases) {
     for (const auto& f : database_files(path)) w.inputs.push_back(f);
-    sql::Database db = open_results(path);
-    sets.push_back(load_runs(db));
+    open.push_back(open_results(path));
+    sets.push_back(load_runs(open.back()));
   }
   std::map<std::string, int> seen;
   std::ostringstream index;
+  std::ostringstream html;
   index << "# swarmbench report\n\n";
+  html << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>swarmbench report</title>\n"
+       << "<style>body{font-family:sans-serif;margin:2em;max-width:90em}table{border-collapse:collapse;margin:1em 0;"
+          "font-size:0.85em}caption{text-align:left;font-weight:bold;padding:0.3em 0}th,td{border:1px solid #bbb;"
+          "padding:0.2em 0.5em}td.n{text-align:right;font-variant-numeric:tabular-nums}th{background:#eee}"
+          "figure{display:inline-block;margin:1em}img{max-width:45em;border:1px solid #ddd}</style></head><body>\n"
+       << "<h1>swarmbench report</h1>\n";
   for (std::size_t i = 0; i < sets.size(); ++i) {
     const RunSet& s = sets[i];
     const int copies = seen[s.experiment]++;
@@ -192,19 +201,35 @@ std::vector<std::string> write_report(const std::vector<std::string>& databases,
                                                                  {"summary", summary_table(s)},
                                                                  {"comparisons", comparisons_table(s)},
                                                                  {"ranks", ranks_table(s)}};
+    const std::vector<FigureFile> figures = draw_figures(s, open[i], folder, w.inputs, w.files);
     std::ostringstream page;
-    page << "# " << s.experiment << "\n\nFrom `" << databases[i] << "`: " << s.runs.size() << " runs, "
-         << s.conditions.size() << " conditions, " << s.variants.size() << " algorithms.\n";
+    const std::string from = fmt::format("From {}: {} runs, {} conditions, {} algorithms.", databases[i],
+                                         s.runs.size(), s.conditions.size(), s.variants.size());
+    page << "# " << s.experiment << "\n\n" << from << "\n";
+    html << "<section id=\"" << html_escape(name) << "\">\n<h2>" << html_escape(s.experiment) << "</h2>\n<p>"
+         << html_escape(from) << "</p>\n";
     for (const auto& [stem, table] : tables) {
       write_file(folder / (stem + ".md"), render(table, &TextTable::write_markdown), w);
       write_file(folder / (stem + ".csv"), render(table, &TextTable::write_csv), w);
       write_file(folder / (stem + ".tex"), render(table, &TextTable::write_latex), w);
       page << "\n## " << stem << "\n\n" << render(table, &TextTable::write_markdown);
+      html << render(table, &TextTable::write_html);
+      if (stem == "claims") {
+        for (const FigureFile& f : figures) {
+          page << "\n![" << f.caption << "](" << f.stem << ".svg)\n";
+          html << "<figure><img src=\"" << html_escape(name + "/" + f.stem) << ".svg\" alt=\"" << html_escape(f.caption)
+               << "\"><figcaption>" << html_escape(f.caption) << " (data: " << html_escape(f.stem)
+               << ".dat, script: " << html_escape(f.stem) << ".gp)</figcaption></figure>\n";
+        }
+      }
     }
     write_file(folder / "index.md", page.str(), w);
     index << "- [" << name << "](" << name << "/index.md): " << databases[i] << "\n";
+    html << "</section>\n";
   }
+  html << "</body></html>\n";
   write_file(fs::path(dir) / "index.md", index.str(), w);
+  write_file(fs::path(dir) / "index.html", html.str(), w);
   return w.files;
 }
 

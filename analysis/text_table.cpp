@@ -5,13 +5,6 @@
 namespace swarmbench {
 namespace {
 
-std::string csv_cell(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (const char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
-
 std::string latex_cell(const std::string& s) {
   std::string out;
   for (const char c : s) {
@@ -54,10 +47,10 @@ void TextTable::write_markdown(std::ostream& out) const {
 }
 
 void TextTable::write_csv(std::ostream& out) const {
-  for (std::size_t c = 0; c < header.size(); ++c) out << (c ? "," : "") << csv_cell(header[c]);
+  for (std::size_t c = 0; c < header.size(); ++c) out << (c ? "," : "") << csv_field(header[c]);
   out << "\n";
   for (const auto& row : rows) {
-    for (std::size_t c = 0; c < row.size(); ++c) out << (c ? "," : "") << csv_cell(row[c]);
+    for (std::size_t c = 0; c < row.size(); ++c) out << (c ? "," : "") << csv_field(row[c]);
     out << "\n";
   }
 }
@@ -75,6 +68,41 @@ void TextTable::write_latex(std::ostream& out) const {
     out << " \\\\\n";
   }
   out << "\\bottomrule\n\\end{tabular}\n\\end{table}\n";
+}
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (const char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+std::string html_escape(const std::string& s) {
+  std::string out;
+  for (const char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+void TextTable::write_html(std::ostream& out) const {
+  out << "<table>\n";
+  if (!caption.empty()) out << "<caption>" << html_escape(caption) << "</caption>\n";
+  out << "<thead><tr>";
+  for (const auto& h : header) out << "<th>" << html_escape(h) << "</th>";
+  out << "</tr></thead>\n<tbody>\n";
+  for (const auto& row : rows) {
+    out << "<tr>";
+    for (const auto& cell : row) out << (numeric(cell) ? "<td class=\"n\">" : "<td>") << html_escape(cell) << "</td>";
+    out << "</tr>\n";
+  }
+  out << "</tbody></table>\n";
 }
 
 }  // namespace swarmbench

@@ -1,6 +1,6 @@
 #pragma once
-// A table of text cells written three ways: Markdown (the report's pages), CSV (for
-// other tools; RFC 4180 quoting) and LaTeX with booktabs rules (for papers).
+// A table of text cells written four ways: Markdown (the report's pages), CSV (for
+// other tools; RFC 4180 quoting), LaTeX with booktabs rules (for papers) and HTML.
 #include <ostream>
 #include <string>
 #include <vector>
@@ -15,6 +15,13 @@ struct TextTable {
   void write_markdown(std::ostream& out) const;
   void write_csv(std::ostream& out) const;
   void write_latex(std::ostream& out) const;
+  // A <table> with its caption, cells escaped.
+  void write_html(std::ostream& out) const;
 };
+
+// Text escaped for HTML (and SVG).
+std::string html_escape(const std::string& s);
+// A CSV field, quoted when it must be (RFC 4180).
+std::string csv_field(const std::string& s);
 
 }  // namespace swarmbench

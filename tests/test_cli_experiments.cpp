@@ -41,7 +41,7 @@ TEST_F(CliExperiments, RunPrintsTheTableAndResumeSaysSo) {
   EXPECT_NE(table.out.find("pso"), std::string::npos);
 }
 
-TEST_F(CliExperiments, ReportWritesEveryTableInThreeFormatsFromTheDatabaseAlone) {
+TEST_F(CliExperiments, ReportWritesEveryTableAndFigureFromTheDatabaseAlone) {
   const std::string db = path("r.db").string();
   ASSERT_EQ(run("run " + path("spec.toml").string() + " --db " + db + " --quiet").code, 0);
   const std::string dir = path("report").string();
@@ -52,6 +52,17 @@ TEST_F(CliExperiments, ReportWritesEveryTableInThreeFormatsFromTheDatabaseAlone)
       EXPECT_TRUE(std::filesystem::is_regular_file(path("report/killable/" + std::string(stem) + ext))) << stem << ext;
     }
   }
+  // The figures, each with its data and script beside it, and the page that shows them.
+  for (const char* figure : {"tpd_box", "tpd_collisions", "utd"}) {
+    for (const char* ext : {".svg", ".png", ".dat", ".gp"}) {
+      const auto file = path("report/killable/" + std::string(figure) + ext);
+      EXPECT_TRUE(std::filesystem::is_regular_file(file) && std::filesystem::file_size(file) > 100) << figure << ext;
+    }
+  }
+  std::ifstream page(path("report/index.html"));
+  const std::string html((std::istreambuf_iterator<char>(page)), std::istreambuf_iterator<char>());
+  EXPECT_NE(html.find("<img src=\"killable/utd.svg\""), std::string::npos);
+  EXPECT_EQ(html.find("http"), std::string::npos);  // nothing from the network
   std::ifstream summary(path("report/killable/summary.csv"));
   std::string line;
   int rows = -1;  // the header
