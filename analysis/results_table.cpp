@@ -202,7 +202,8 @@ void print_table1_comparison(const ResultsTable& t, std::ostream& out) {
   if (complete < 25) fmt::print(out, "({} of 25 problems have all three algorithms' runs; averages are over those)\n", complete);
   fmt::print(out,
              "Claims C1/C2 (hbmo-tabu lowest ATPD / AUTD): ours in {} and {} of {} problems, the paper's in {} and {} "
-             "of 25.\nA verdict with p-values and effect sizes needs the statistics report; these are means only.\n",
+             "of 25.\nThese are means only; `swarmbench report DB -o DIR` gives each claim a verdict with its test, "
+             "p-value and effect size.\n",
              lowest[0][0], lowest[2][0], complete, lowest[1][0], lowest[3][0]);
 }
 
