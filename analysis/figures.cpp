@@ -11,6 +11,7 @@
 
 #include <fmt/format.h>
 
+#include "analysis/statistics.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 
@@ -62,6 +63,13 @@ void run_gnuplot(const fs::path& dir, const std::string& script) {
   }
 }
 
+// Plot clauses as one gnuplot command's continuation lines.
+std::string joined(const std::vector<std::string>& plots) {
+  std::string out;
+  for (std::size_t i = 0; i < plots.size(); ++i) out += (i ? ", \\\n     " : "") + plots[i];
+  return out;
+}
+
 // The terminals: one script draws the figure twice.
 std::string terminals(const std::string& stem, const std::string& plot) {
   return fmt::format(
@@ -98,7 +106,7 @@ std::string tpd_collisions(const RunSet& s, const Writer& w) {
   w.write("tpd_collisions.dat", data.str());
   std::string plot = "set title 'TPD against collisions, one point per run'\nset xlabel 'collisions per run (all kinds)'\n"
                      "set ylabel 'TPD (distance units)'\nset key outside right\nset grid\nplot ";
-  for (std::size_t i = 0; i < plots.size(); ++i) plot += (i ? ", \\\n     " : "") + plots[i];
+  plot += joined(plots);
   return terminals("tpd_collisions", plot);
 }
 
@@ -152,8 +160,40 @@ std::string utd_curves(const RunSet& s, sql::Database& db, const Writer& w) {
   w.write("utd.dat", data.str());
   std::string plot = "set title 'UTD(t) / UTD(0), mean over runs with a 95% band'\nset xlabel 't (steps)'\n"
                      "set ylabel 'UTD(t) / UTD(0)'\nset key top right\nset grid\nset yrange [0:*]\nplot ";
-  for (std::size_t i = 0; i < plots.size(); ++i) plot += (i ? ", \\\n     " : "") + plots[i];
+  plot += joined(plots);
   return terminals("utd", plot);
+}
+
+// Kaplan-Meier curves of the robots' capture times per algorithm, a robot never captured
+// censored at its condition's horizon H.
+std::string capture_curves(const RunSet& s, sql::Database& db, const Writer& w) {
+  std::vector<std::vector<double>> times(s.variants.size());
+  std::vector<std::vector<std::uint8_t>> seen(s.variants.size());
+  sql::Statement q(db, "SELECT tasks.variant, robots.capture_step, conditions.horizon FROM robots "
+                       "JOIN tasks USING (task_id) JOIN conditions USING (condition)");
+  while (q.step()) {
+    const auto v = static_cast<std::size_t>(q.integer(0));
+    if (v >= times.size()) continue;
+    const bool captured = q.kind(1) != sql::Statement::Kind::null;
+    times[v].push_back(captured ? q.real(1) : q.real(2));
+    seen[v].push_back(captured ? 1 : 0);
+  }
+  std::ostringstream data;
+  data << "# per algorithm (blocks separated by two blank lines): t S(t), the share of robots not yet captured\n";
+  std::vector<std::string> plots;
+  for (std::size_t v = 0; v < s.variants.size(); ++v) {
+    data << "# " << s.variants[v] << "\n0 1\n";
+    for (const stats::SurvivalStep& step : stats::kaplan_meier(times[v], seen[v])) {
+      data << fmt::format("{} {}\n", step.time, step.survival);
+    }
+    data << "\n\n";
+    plots.push_back(fmt::format("'capture.dat' index {} using 1:2 with steps lw 2 title {}", v, quoted(s.variants[v])));
+  }
+  w.write("capture.dat", data.str());
+  std::string plot = "set title 'Robots not yet captured (Kaplan-Meier, censored at H)'\nset xlabel 't (steps)'\n"
+                     "set ylabel 'share of robots not captured'\nset key top right\nset grid\nset yrange [0:1]\nplot ";
+  plot += joined(plots);
+  return terminals("capture", plot);
 }
 
 }  // namespace
@@ -166,6 +206,8 @@ std::vector<FigureFile> draw_figures(const RunSet& s, sql::Database& db, const f
       {{"tpd_collisions", "TPD against collisions, one point per run: the trade-off ATPD alone hides"},
        tpd_collisions(s, w)},
       {{"utd", "UTD(t) / UTD(0) per algorithm, mean over runs with a 95% band"}, utd_curves(s, db, w)},
+      {{"capture", "capture times per algorithm: the share of robots not yet captured (Kaplan-Meier, censored at H)"},
+       capture_curves(s, db, w)},
   };
   std::vector<FigureFile> out;
   for (const auto& [figure, script] : figures) {

@@ -147,6 +147,25 @@ TextTable claims_table(const RunSet& s) {
   return t;
 }
 
+// Where every run came from: seeds, parameters, code version, host, compiler.
+TextTable provenance_table(const RunSet& s, sql::Database& db) {
+  TextTable t;
+  t.caption = fmt::format("{}: provenance of every run", s.experiment);
+  t.header = {"task", "condition", "algorithm", "run", "world seed", "optimizer seed", "parameters", "version",
+              "commit", "compiler", "build", "host", "finished (UTC)"};
+  sql::Statement q(db,
+                   "SELECT task_id, conditions.label, variants.label, tasks.run, world_seed, optimizer_seed, "
+                   "params_json, swarmbench_version, git_describe, compiler, build_type, host, finished_utc FROM runs "
+                   "JOIN tasks USING (task_id) JOIN conditions USING (condition) JOIN variants USING (variant) "
+                   "ORDER BY task_id");
+  while (q.step()) {
+    std::vector<std::string> row;
+    for (int c = 0; c < 13; ++c) row.push_back(c == 0 || c == 3 ? std::to_string(q.integer(c)) : q.text(c));
+    t.rows.push_back(std::move(row));
+  }
+  return t;
+}
+
 struct Written {
   std::vector<std::string> files;
   std::vector<fs::path> inputs;  // the databases: never a target
@@ -200,7 +219,8 @@ std::vector<std::string> write_report(const std::vector<std::string>& databases,
     const std::vector<std::pair<std::string, TextTable>> tables{{"claims", claims_table(s)},
                                                                  {"summary", summary_table(s)},
                                                                  {"comparisons", comparisons_table(s)},
-                                                                 {"ranks", ranks_table(s)}};
+                                                                 {"ranks", ranks_table(s)},
+                                                                 {"provenance", provenance_table(s, open[i])}};
     const std::vector<FigureFile> figures = draw_figures(s, open[i], folder, w.inputs, w.files);
     std::ostringstream page;
     const std::string from = fmt::format("From {}: {} runs, {} conditions, {} algorithms.", databases[i],

@@ -3,10 +3,11 @@
 // folder DIR/<experiment>/ with the summary table (means with 95% bootstrap intervals,
 // per-robot ATPD, success, collisions by kind, costs per step; the paper's values beside
 // for Table 1), the pairwise comparisons (paired Wilcoxon, Holm, Vargha-Delaney A), the
-// Friedman ranks with Nemenyi's critical difference, and the claims C1-C8 with their
-// verdicts; each table as Markdown, CSV and LaTeX; the figures of analysis/figures.hpp;
-// an index.md per experiment and for DIR, and DIR/index.html with the tables and the
-// figures. Every file is written whole or not at all (AtomicFile).
+// Friedman ranks with Nemenyi's critical difference, the claims C1-C8 with their
+// verdicts, and every run's provenance (seeds, parameters, version, host); each table
+// as Markdown, CSV and LaTeX; the figures of analysis/figures.hpp; an index.md per
+// experiment and for DIR, and DIR/index.html with the tables and the figures. Every
+// file is written whole or not at all (AtomicFile).
 #include <string>
 #include <vector>
 

@@ -47,13 +47,13 @@ TEST_F(CliExperiments, ReportWritesEveryTableAndFigureFromTheDatabaseAlone) {
   const std::string dir = path("report").string();
   const Result r = run("report " + db + " -o " + dir);
   ASSERT_EQ(r.code, 0) << r.err;
-  for (const char* stem : {"claims", "summary", "comparisons", "ranks"}) {
+  for (const char* stem : {"claims", "summary", "comparisons", "ranks", "provenance"}) {
     for (const char* ext : {".md", ".csv", ".tex"}) {
       EXPECT_TRUE(std::filesystem::is_regular_file(path("report/killable/" + std::string(stem) + ext))) << stem << ext;
     }
   }
   // The figures, each with its data and script beside it, and the page that shows them.
-  for (const char* figure : {"tpd_box", "tpd_collisions", "utd"}) {
+  for (const char* figure : {"tpd_box", "tpd_collisions", "utd", "capture"}) {
     for (const char* ext : {".svg", ".png", ".dat", ".gp"}) {
       const auto file = path("report/killable/" + std::string(figure) + ext);
       EXPECT_TRUE(std::filesystem::is_regular_file(file) && std::filesystem::file_size(file) > 100) << figure << ext;
@@ -63,6 +63,7 @@ TEST_F(CliExperiments, ReportWritesEveryTableAndFigureFromTheDatabaseAlone) {
   const std::string html((std::istreambuf_iterator<char>(page)), std::istreambuf_iterator<char>());
   EXPECT_NE(html.find("<img src=\"killable/utd.svg\""), std::string::npos);
   EXPECT_EQ(html.find("http"), std::string::npos);  // nothing from the network
+  EXPECT_NE(html.find("provenance of every run"), std::string::npos);
   std::ifstream summary(path("report/killable/summary.csv"));
   std::string line;
   int rows = -1;  // the header
