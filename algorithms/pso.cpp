@@ -34,8 +34,9 @@ void PsoOptimizer::minimize(Evaluator& ev, const Eigen::MatrixXd& warm_start, Rn
   Eigen::VectorXd pf = f;
 
   const Eigen::Index k = settings_.neighbours;
+  const bool global = k == 0 || 2 * k + 1 >= n;  // the ring covers everyone: one best for all
   auto neighbourhood_best = [&](Eigen::Index i) {
-    if (k == 0 || 2 * k + 1 >= n) {
+    if (global) {
       Eigen::Index best = 0;
       pf.minCoeff(&best);
       return best;
@@ -77,8 +78,8 @@ void PsoOptimizer::minimize(Evaluator& ev, const Eigen::MatrixXd& warm_start, Rn
   Eigen::MatrixXd batch(d, n);
   while (ev.remaining() > 0) {
     if (settings_.synchronous) {
-      if (k == 0 || 2 * k + 1 >= n) {
-        std::fill(guide.begin(), guide.end(), neighbourhood_best(0));  // one global best for all
+      if (global) {
+        std::fill(guide.begin(), guide.end(), neighbourhood_best(0));
       } else {
         for (Eigen::Index i = 0; i < n; ++i) guide[static_cast<std::size_t>(i)] = neighbourhood_best(i);
       }

@@ -101,14 +101,18 @@ void Screen(benchmark::State& state, bool culled) {
 BENCHMARK_CAPTURE(Screen, reference, false)->Arg(0)->Arg(25)->Arg(100)->Arg(400);
 BENCHMARK_CAPTURE(Screen, culled, true)->Arg(0)->Arg(25)->Arg(100)->Arg(400);
 
+// One planning step on `objective` at the default budget and screen cost.
+void plan_on(const Objective& objective, Optimizer& opt, std::uint64_t seed) {
+  const StepProblemParams params;
+  Evaluator ev(objective, static_cast<std::size_t>(params.budget_per_robot) * objective.dimension(), params.screen_cost);
+  Rng rng(seed);
+  opt.minimize(ev, Eigen::MatrixXd::Zero(objective.dimension(), 2), rng);
+  benchmark::DoNotOptimize(ev.best_f());
+}
+
 // One planning step as the planner runs it: the problem built, the budget metered.
 void plan_once(const Fixture& s, Optimizer& opt, std::uint64_t seed) {
-  const StepProblem p = s.walk.problem(s.walk.active());
-  const StepProblemParams params;
-  Evaluator ev(p, static_cast<std::size_t>(params.budget_per_robot) * p.dimension(), params.screen_cost);
-  Rng rng(seed);
-  opt.minimize(ev, Eigen::MatrixXd::Zero(p.dimension(), 2), rng);
-  benchmark::DoNotOptimize(ev.best_f());
+  plan_on(s.walk.problem(s.walk.active()), opt, seed);
 }
 
 void Step(benchmark::State& state, const char* algorithm) {
@@ -172,10 +176,7 @@ void StepOverhead(benchmark::State& state, const char* algorithm) {
     state.PauseTiming();
     const StepProblem p = s.walk.problem(s.walk.active());
     Recorder rec(p);
-    const StepProblemParams params;
-    Evaluator ev(rec, static_cast<std::size_t>(params.budget_per_robot) * p.dimension(), params.screen_cost);
-    Rng rng(seed++);
-    opt->minimize(ev, Eigen::MatrixXd::Zero(p.dimension(), 2), rng);
+    plan_on(rec, *opt, seed++);
     Eigen::Index widest = 0;
     for (const Eigen::MatrixXd& X : rec.evaluated) widest = std::max(widest, X.cols());
     Eigen::VectorXd f(widest);

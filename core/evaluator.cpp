@@ -74,8 +74,7 @@ bool Evaluator::is_tabu(const Eigen::Ref<const Eigen::VectorXd>& x, std::vector<
 
 bool Evaluator::evaluate(const Eigen::VectorXd& x, double& value) {
   Eigen::Matrix<double, 1, 1> f;  // on the stack: a single evaluation allocates nothing
-  if (affordable(x) == 0) return false;
-  evaluate_affordable(x, f);
+  if (evaluate_into(x, f) == 0) return false;
   value = f(0);
   return true;
 }

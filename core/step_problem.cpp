@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -38,16 +39,6 @@ StepProblem::StepProblem(StepProblemInput input) : input_(std::move(input)) {
 
 namespace {
 
-// Appends to `out` what `keep` accepts and returns the range it fills.
-template <typename T, typename In, typename Keep>
-auto append_if(std::vector<T>& out, const In& in, Keep keep) {
-  const auto begin = static_cast<std::uint32_t>(out.size());
-  for (const auto& item : in) {
-    if (keep(item)) out.push_back(item);
-  }
-  return std::pair{begin, static_cast<std::uint32_t>(out.size())};
-}
-
 // Lower bounds, per axis, on the distance from a segment (its extent [lo, hi]) to a
 // box, and from the origin to a segment a-b: each a culling test, never an answer.
 double axis_gap(const Vec2& lo, const Vec2& hi, const Box& box) {
@@ -59,46 +50,65 @@ double origin_gap(const Vec2& a, const Vec2& b) {
   return std::max({lo.x(), lo.y(), -hi.x(), -hi.y()});
 }
 
+// The exact distances, or infinity when the bound already puts them at `cut` or beyond
+// (so no test below cut can hold): the segment p-q (extent [lo, hi]) to a box, and the
+// closest approach of p-q to the path a-b.
+double near_box_distance(const Vec2& p, const Vec2& q, const Vec2& lo, const Vec2& hi, const Box& box, double cut) {
+  return axis_gap(lo, hi, box) >= cut ? std::numeric_limits<double>::infinity() : segment_box_distance(p, q, box);
+}
+double near_approach(const Vec2& p, const Vec2& q, const Vec2& a, const Vec2& b, double cut) {
+  return origin_gap(p - a, q - b) >= cut ? std::numeric_limits<double>::infinity() : closest_approach(p, q, a, b);
+}
+
 }  // namespace
 
 void StepProblem::cull() {
   const Knowledge& k = *input_.knowledge;
   std::vector<std::uint8_t> decided(k.robots.size(), 0);
   for (const int i : input_.decision) decided[static_cast<std::size_t>(i)] = 1;
-  auto range = [](std::pair<std::uint32_t, std::uint32_t> r) { return Range{r.first, r.second}; };
+  const auto size = [](const auto& v) { return static_cast<std::uint32_t>(v.size()); };
   for (std::size_t s = 0; s < slots_.size(); ++s) {
     Slot& slot = slots_[s];
     const int i = input_.decision[s];
-    // A move of length v_i changes any distance from p_i by at most v_i.
+    // A move of length v_i changes any distance from p_i by at most v_i. F sees every
+    // region within reach; the screen leaves out one the robot already stands in.
     const double box_reach = slot.speed + clearance_ + slack_;
-    const std::vector<Box>& regions = (*input_.local_tabu)[i].regions;
-    slot.regions = range(append_if(regions_, regions, [&](const Box& b) { return point_box_distance(slot.p, b) < box_reach; }));
-    // The screen leaves out a region the robot already stands in (see is_tabu).
-    slot.screened = range(append_if(screened_, regions, [&](const Box& b) {
+    slot.regions.begin = size(regions_);
+    slot.screened.begin = size(screened_);
+    for (const Box& b : (*input_.local_tabu)[i].regions) {
       const double d = point_box_distance(slot.p, b);
-      return !(d < clearance_) && d < box_reach;
-    }));
-    slot.mates.begin = static_cast<std::uint32_t>(mates_.size());
+      if (!(d < box_reach)) continue;
+      regions_.push_back(b);
+      if (!(d < clearance_)) screened_.push_back(b);
+    }
+    slot.regions.end = size(regions_);
+    slot.screened.end = size(screened_);
+    slot.mates.begin = size(mates_);
     for (std::size_t s2 = s + 1; s2 < slots_.size(); ++s2) {
       if ((slot.p - slots_[s2].p).norm() < slot.speed + slots_[s2].speed + spacing_ + slack_) {
         mates_.push_back(static_cast<std::uint32_t>(s2));
       }
     }
-    slot.mates.end = static_cast<std::uint32_t>(mates_.size());
-    slot.others.begin = static_cast<std::uint32_t>(others_.size());
+    slot.mates.end = size(mates_);
+    slot.others.begin = size(others_);
     for (std::size_t j = 0; j < k.robots.size(); ++j) {
       if (k.active[j] == 0 || decided[j] != 0) continue;
       const Vec2& pj = k.robots[j];
       const Vec2& qj = input_.fixed_next[j];
       if ((slot.p - pj).norm() < slot.speed + (qj - pj).norm() + spacing_ + slack_) others_.push_back({pj, qj});
     }
-    slot.others.end = static_cast<std::uint32_t>(others_.size());
+    slot.others.end = size(others_);
+    // Likewise the global list, and the screen never blames the current position.
     const double visit_reach = slot.speed + rho_ + slack_;
-    const auto visited = input_.global_tabu->visited(i);
-    slot.visited = range(append_if(visited_, visited, [&](const Vec2& v) { return (v - slot.p).norm() < visit_reach; }));
-    slot.revisits = range(append_if(revisits_, visited, [&](const Vec2& v) {
-      return v != slot.p && (v - slot.p).norm() < visit_reach;
-    }));
+    slot.visited.begin = size(visited_);
+    slot.revisits.begin = size(revisits_);
+    for (const Vec2& v : input_.global_tabu->visited(i)) {
+      if (!((v - slot.p).norm() < visit_reach)) continue;
+      visited_.push_back(v);
+      if (v != slot.p) revisits_.push_back(v);
+    }
+    slot.visited.end = size(visited_);
+    slot.revisits.end = size(revisits_);
   }
 }
 
@@ -153,21 +163,16 @@ FitnessTerms StepProblem::terms(const Eigen::Ref<const Eigen::VectorXd>& x) cons
     const Vec2 lo = p.cwiseMin(q);
     const Vec2 hi = p.cwiseMax(q);
     for (std::uint32_t b = slot.regions.begin; b < slot.regions.end; ++b) {
-      if (axis_gap(lo, hi, regions_[b]) >= box_cut) continue;
-      const double d = segment_box_distance(p, q, regions_[b]);
+      const double d = near_box_distance(p, q, lo, hi, regions_[b], box_cut);
       if (d < clearance_) violate(clearance_ - d);
     }
     // Teammates by the world's swept test: the closest approach of the two paths.
     for (std::uint32_t m = slot.mates.begin; m < slot.mates.end; ++m) {
-      const std::uint32_t s2 = mates_[m];
-      if (origin_gap(p - slots_[s2].p, q - next[s2]) >= mate_cut) continue;
-      const double d = closest_approach(p, q, slots_[s2].p, next[s2]);
+      const double d = near_approach(p, q, slots_[mates_[m]].p, next[mates_[m]], mate_cut);
       if (d < spacing_) violate(spacing_ - d);
     }
     for (std::uint32_t o = slot.others.begin; o < slot.others.end; ++o) {
-      const Path& other = others_[o];
-      if (origin_gap(p - other.from, q - other.to) >= mate_cut) continue;
-      const double d = closest_approach(p, q, other.from, other.to);
+      const double d = near_approach(p, q, others_[o].from, others_[o].to, mate_cut);
       if (d < spacing_) violate(spacing_ - d);
     }
     if (!(q.x() >= r && q.x() <= inner && q.y() >= r && q.y() <= inner)) {
@@ -188,8 +193,7 @@ bool StepProblem::slot_is_tabu(const Slot& slot, const Vec2& q, ScreenScope scop
   const Vec2 hi = slot.p.cwiseMax(q);
   const double box_cut = clearance_ + slack_;
   for (std::uint32_t b = slot.screened.begin; b < slot.screened.end; ++b) {
-    if (axis_gap(lo, hi, screened_[b]) >= box_cut) continue;
-    if (segment_box_distance(slot.p, q, screened_[b]) < clearance_) return true;
+    if (near_box_distance(slot.p, q, lo, hi, screened_[b], box_cut) < clearance_) return true;
   }
   if (scope == ScreenScope::hard_and_soft) {
     for (std::uint32_t v = slot.revisits.begin; v < slot.revisits.end; ++v) {
