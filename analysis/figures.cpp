@@ -123,10 +123,7 @@ std::string utd_curves(const RunSet& s, sql::Database& db, const Writer& w) {
     for (double& u : c) u = first > 0.0 ? u / first : 0.0;
   }
   std::map<long long, std::size_t> variant_of;
-  {
-    sql::Statement q(db, "SELECT task_id, variant FROM tasks JOIN runs USING (task_id)");
-    while (q.step()) variant_of[q.integer(0)] = static_cast<std::size_t>(q.integer(1));
-  }
+  for (const RunRecord& r : s.runs) variant_of[r.task] = r.variant;
   std::size_t length = 0;
   for (const auto& [task, c] : curves) length = std::max(length, c.size());
   std::ostringstream data;

@@ -10,6 +10,7 @@
 #include "analysis/claims.hpp"
 #include "analysis/figures.hpp"
 #include "analysis/paper_table1.hpp"
+#include "analysis/results_table.hpp"
 #include "analysis/text_table.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
@@ -35,7 +36,12 @@ double paper_value(int problem, const std::string& algorithm, bool atpd) {
   return std::nan("");
 }
 
-bool is_table1_experiment(const RunSet& s) { return s.experiment == "table1"; }
+// The rule of `swarmbench table`: the paper's 25 problems with its three algorithms.
+bool is_table1_experiment(const RunSet& s) {
+  std::vector<int> problems;
+  for (const ConditionInfo& c : s.conditions) problems.push_back(c.problem);
+  return is_table1(problems, s.variants);
+}
 
 TextTable summary_table(const RunSet& s) {
   const bool paper = is_table1_experiment(s);

@@ -8,6 +8,7 @@
 #include <fmt/ostream.h>
 
 #include "analysis/paper_table1.hpp"
+#include "analysis/run_records.hpp"
 
 namespace swarmbench {
 
@@ -25,24 +26,11 @@ std::string label_without_problem(const std::string& label) {
 
 ResultsTable load_results_table(sql::Database& db) {
   ResultsTable t;
-  {
-    sql::Statement q(db, "SELECT name, runs FROM experiment WHERE id = 1");
-    if (q.step()) {
-      t.experiment = q.text(0);
-      t.runs_per_cell = static_cast<int>(q.integer(1));
-    }
-  }
-  {
-    sql::Statement q(db, "SELECT label, problem, robots, obstacles FROM conditions ORDER BY condition");
-    while (q.step()) {
-      t.rows.push_back({q.text(0), static_cast<int>(q.integer(1)), static_cast<int>(q.integer(2)),
-                        static_cast<int>(q.integer(3))});
-    }
-  }
-  {
-    sql::Statement q(db, "SELECT label FROM variants ORDER BY variant");
-    while (q.step()) t.variants.push_back(q.text(0));
-  }
+  const RunSet layout = load_layout(db);
+  t.experiment = layout.experiment;
+  t.runs_per_cell = layout.runs_per_cell;
+  for (const ConditionInfo& c : layout.conditions) t.rows.push_back({c.label, c.problem, c.robots, c.obstacles});
+  t.variants = layout.variants;
   t.cells.assign(t.rows.size(), std::vector<Cell>(t.variants.size()));
   sql::Statement q(db,
                    "SELECT tasks.condition, tasks.variant, count(*), avg(runs.tpd), avg(runs.autd), avg(runs.success), "
@@ -131,15 +119,21 @@ void print_results_table(const ResultsTable& t, std::ostream& out) {
   }
 }
 
-bool is_table1(const ResultsTable& t) {
-  if (t.rows.size() != 25) return false;
+bool is_table1(const std::vector<int>& problems, const std::vector<std::string>& variants) {
+  if (problems.size() != 25) return false;
   for (std::size_t i = 0; i < 25; ++i) {
-    if (t.rows[i].problem != static_cast<int>(i) + 1) return false;
+    if (problems[i] != static_cast<int>(i) + 1) return false;
   }
   for (const char* a : paper_algorithms) {
-    if (std::find(t.variants.begin(), t.variants.end(), a) == t.variants.end()) return false;
+    if (std::find(variants.begin(), variants.end(), a) == variants.end()) return false;
   }
   return true;
+}
+
+bool is_table1(const ResultsTable& t) {
+  std::vector<int> problems;
+  for (const auto& row : t.rows) problems.push_back(row.problem);
+  return is_table1(problems, t.variants);
 }
 
 void print_table1_comparison(const ResultsTable& t, std::ostream& out) {

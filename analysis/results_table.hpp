@@ -53,7 +53,9 @@ ResultsTable pool_over_problems(const ResultsTable& table);
 // the evaluations, screen calls and CPU time.
 void print_results_table(const ResultsTable& table, std::ostream& out);
 
-// True when the table has the paper's problems 1..25 and hbmo-tabu, aco and pso.
+// True when the conditions are the paper's problems 1..25, in order, and the variants
+// include hbmo-tabu, aco and pso.
+bool is_table1(const std::vector<int>& problems, const std::vector<std::string>& variants);
 bool is_table1(const ResultsTable& table);
 // ATPD and AUTD of hbmo-tabu, aco and pso per problem beside the paper's Table 1, with
 // the averages and how often each algorithm is lowest, ours and the paper's.

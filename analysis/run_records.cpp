@@ -28,7 +28,7 @@ RunSet RunSet::only_group(const std::string& group) const {
   return out;
 }
 
-RunSet load_runs(sql::Database& db) {
+RunSet load_layout(sql::Database& db) {
   RunSet s;
   {
     sql::Statement q(db, "SELECT name, runs FROM experiment WHERE id = 1");
@@ -48,10 +48,15 @@ RunSet load_runs(sql::Database& db) {
     sql::Statement q(db, "SELECT label FROM variants ORDER BY variant");
     while (q.step()) s.variants.push_back(q.text(0));
   }
+  return s;
+}
+
+RunSet load_runs(sql::Database& db) {
+  RunSet s = load_layout(db);
   sql::Statement q(db,
                    "SELECT tasks.condition, tasks.variant, tasks.run, tpd, autd, success, robots, steps, "
                    "collisions_box_blocked, collisions_box_swept, collisions_robot, collisions_wall, evaluations, "
-                   "screen_calls, planning_cpu_seconds FROM runs JOIN tasks USING (task_id) ORDER BY task_id");
+                   "screen_calls, planning_cpu_seconds, task_id FROM runs JOIN tasks USING (task_id) ORDER BY task_id");
   while (q.step()) {
     RunRecord r;
     r.condition = static_cast<std::size_t>(q.integer(0));
@@ -69,6 +74,7 @@ RunSet load_runs(sql::Database& db) {
     r.evaluations = static_cast<double>(q.integer(12));
     r.screens = static_cast<double>(q.integer(13));
     r.cpu_seconds = q.real(14);
+    r.task = q.integer(15);
     if (r.condition >= s.conditions.size() || r.variant >= s.variants.size()) {
       throw Error(s.experiment + ": a run names a condition or variant the database does not have");
     }

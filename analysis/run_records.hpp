@@ -10,6 +10,7 @@
 namespace swarmbench {
 
 struct RunRecord {
+  long long task = 0;
   std::size_t condition = 0;
   std::size_t variant = 0;
   int run = 0;
@@ -51,7 +52,10 @@ struct RunSet {
   RunSet only_group(const std::string& group) const;
 };
 
-// Throws Error("<experiment>: has no stored runs") for an experiment with none.
+// The experiment's name, k, conditions and variants, without runs.
+RunSet load_layout(sql::Database& db);
+// The layout and every stored run. Throws Error("<experiment>: has no stored runs") for
+// an experiment with none.
 RunSet load_runs(sql::Database& db);
 
 }  // namespace swarmbench
