@@ -1,6 +1,8 @@
 #include "analysis/claims.hpp"
 
 #include <algorithm>
+#include <array>
+#include <tuple>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -47,12 +49,13 @@ void paired(const Blocks& b, std::size_t va, std::size_t vb, std::vector<double>
 std::string fixed(double v) { return fmt::format("{:.3g}", v); }
 
 // C1/C2: the subject lower than each rival, Holm over the rivals.
-ClaimResult lower_than_rivals(const RunSet& s, Metric m, const char* id, const char* words, double alpha) {
-  ClaimResult c{id, "", words, Verdict::not_tested, "", 0.0, 1.0, "", ""};
+ClaimResult lower_than_rivals(const RunSet& s, Metric m, const char* id, const std::string& words,
+                              const std::array<const char*, 2>& names, double alpha) {
+  ClaimResult c{id, "", words, Verdict::not_tested, "", 0.0, 1.0, "", "", ""};
   const std::size_t h = s.variant(subject);
-  const std::vector<std::size_t> rivals{s.variant("aco"), s.variant("pso")};
+  const std::vector<std::size_t> rivals{s.variant(names[0]), s.variant(names[1])};
   if (h == s.variants.size() || rivals[0] == s.variants.size() || rivals[1] == s.variants.size()) {
-    c.test = "needs hbmo-tabu, aco and pso in one experiment";
+    c.test = fmt::format("needs hbmo-tabu, {} and {} in one experiment", names[0], names[1]);
     return c;
   }
   const Blocks b = blocks_of(s, m);
@@ -84,69 +87,105 @@ ClaimResult lower_than_rivals(const RunSet& s, Metric m, const char* id, const c
       worst = i;
     }
   }
-  c.test = fmt::format("paired Wilcoxon signed-rank vs aco and pso (z of the deciding pair: {}), Holm over 2",
-                       s.variants[rivals[worst]]);
+  c.test = fmt::format("paired Wilcoxon signed-rank vs {} and {} (z of the deciding pair: {}), Holm over 2", names[0],
+                       names[1], s.variants[rivals[worst]]);
   c.statistic = tests[worst].z;
   c.p_value = adjusted[worst];
-  c.effect = fmt::format("A(hbmo-tabu lower) = {} vs aco, {} vs pso", fixed(a_lower[0]), fixed(a_lower[1]));
-  c.rows = fmt::format("{} (problem, run) pairs of {}, {}", pairs, m == Metric::atpd ? "TPD" : "AUTD", s.experiment);
+  c.effect = fmt::format("A(hbmo-tabu lower) = {} vs {}, {} vs {}", fixed(a_lower[0]), names[0], fixed(a_lower[1]),
+                         names[1]);
+  c.rows = fmt::format("{} (condition, run) pairs of {}, {}", pairs, m == Metric::atpd ? "TPD" : "AUTD", s.experiment);
   return c;
 }
 
-// C3/C4: the subject's value rising along `along` (robots or obstacles) with the other
-// fixed, by Page's test over blocks (the other's value, run).
-ClaimResult trend(const RunSet& s, bool along_robots, const char* id, const char* words, double alpha) {
-  ClaimResult c{id, "", words, Verdict::not_tested, "", 0.0, 1.0, "", ""};
+enum class Axis { robots, obstacles, speed };
+
+double axis_value(const ConditionInfo& c, Axis a) {
+  return a == Axis::robots ? c.robots : a == Axis::obstacles ? c.obstacles : c.speed;
+}
+const char* axis_symbol(Axis a) { return a == Axis::robots ? "n" : a == Axis::obstacles ? "m" : "v"; }
+
+// A trend claim: `value` of the subject's runs rising (or falling) along `axis` with the
+// other world axes fixed.
+struct TrendClaim {
+  const char* id;
+  const char* words;
+  Axis axis;
+  bool rising;        // the claimed direction
+  const char* value;  // what is compared, in words
+  double (*of)(const RunRecord&);
+};
+
+// Page's test over blocks (the other axes' values, run), levels in the claimed order.
+ClaimResult trend(const RunSet& s, const TrendClaim& t, double alpha) {
+  ClaimResult c{t.id, "", t.words, Verdict::not_tested, "", 0.0, 1.0, "", "", ""};
   const std::size_t h = s.variant(subject);
   if (h == s.variants.size()) {
     c.test = "needs hbmo-tabu";
     return c;
   }
-  // cell[(fixed value, run)][varied value] = the subject's per-robot TPD
-  std::map<std::pair<int, int>, std::map<int, double>> cells;
-  std::set<int> varied;
+  // cells[(other axes, run)][level] = the subject's value
+  std::map<std::tuple<double, double, double, int>, std::map<double, double>> cells;
+  std::set<double> levels;
   for (const RunRecord& r : s.runs) {
     if (r.variant != h) continue;
     const ConditionInfo& ci = s.conditions[r.condition];
-    const int v = along_robots ? ci.robots : ci.obstacles;
-    const int f = along_robots ? ci.obstacles : ci.robots;
-    cells[{f, r.run}][v] = metric_value(r, Metric::atpd_per_robot);
-    varied.insert(v);
+    std::array<double, 3> others{ci.robots * 1.0, ci.obstacles * 1.0, ci.speed};
+    others[static_cast<std::size_t>(t.axis)] = 0.0;
+    const double level = axis_value(ci, t.axis);
+    cells[{others[0], others[1], others[2], r.run}][level] = t.of(r);
+    levels.insert(level);
   }
   std::vector<std::vector<double>> blocks;
   std::vector<double> level;
   std::vector<double> value;
   for (const auto& [key, row] : cells) {
-    if (row.size() != varied.size()) continue;  // only complete rows of the grid
+    if (row.size() != levels.size()) continue;  // only complete rows of the grid
     std::vector<double> b;
     for (const auto& [v, x] : row) {
       b.push_back(x);
       level.push_back(v);
       value.push_back(x);
     }
+    if (!t.rising) std::reverse(b.begin(), b.end());
     blocks.push_back(std::move(b));
   }
-  if (varied.size() < 2 || blocks.size() < 2) {
-    c.test = fmt::format("needs hbmo-tabu on a grid of at least 2 values of {} at a fixed {}",
-                         along_robots ? "n" : "m", along_robots ? "m" : "n");
+  const char* sym = axis_symbol(t.axis);
+  if (levels.size() < 3 || blocks.size() < 2) {
+    c.test = fmt::format("needs hbmo-tabu at 3 or more values of {} with the other world axes fixed", sym);
     return c;
   }
-  const stats::Page up = stats::page_trend(blocks);
+  const stats::Page claimed = stats::page_trend(blocks);
   for (auto& b : blocks) std::reverse(b.begin(), b.end());
-  const stats::Page down = stats::page_trend(blocks);
-  c.verdict = up.p_value < alpha ? Verdict::supported : down.p_value < alpha ? Verdict::contradicted : Verdict::inconclusive;
-  c.test = fmt::format("Page's trend test, hbmo-tabu's per-robot TPD over {} = {}..{}", along_robots ? "n" : "m",
-                       *varied.begin(), *varied.rbegin());
-  c.statistic = up.z;
-  c.p_value = c.verdict == Verdict::contradicted ? down.p_value : up.p_value;
-  c.effect = fmt::format("Spearman rho = {}", fixed(stats::spearman(level, value).rho));
-  c.rows = fmt::format("{} blocks ({}, run) x {} levels, {}", blocks.size(), along_robots ? "m" : "n", varied.size(),
-                       s.experiment);
+  const stats::Page opposite = stats::page_trend(blocks);
+  c.verdict = claimed.p_value < alpha    ? Verdict::supported
+              : opposite.p_value < alpha ? Verdict::contradicted
+                                         : Verdict::inconclusive;
+  c.test = fmt::format("Page's trend test ({} along {}), hbmo-tabu's {} over {} = {}..{}",
+                       t.rising ? "rising" : "falling", sym, t.value, sym, *levels.begin(), *levels.rbegin());
+  c.statistic = claimed.z;
+  c.p_value = c.verdict == Verdict::contradicted ? opposite.p_value : claimed.p_value;
+  const bool constant = std::all_of(value.begin(), value.end(), [&](double x) { return x == value.front(); });
+  c.effect = constant ? fmt::format("every {} is {}", t.value, fixed(value.front()))
+                      : fmt::format("Spearman rho({}, {}) = {}", sym, t.value, fixed(stats::spearman(level, value).rho));
+  c.rows = fmt::format("{} blocks (other axes, run) x {} levels, {}", blocks.size(), levels.size(), s.experiment);
   return c;
 }
 
+double per_robot_tpd(const RunRecord& r) { return metric_value(r, Metric::atpd_per_robot); }
+double half_time(const RunRecord& r) { return r.t50; }
+double capture_time(const RunRecord& r) { return r.capture_time; }
+
+constexpr std::array<TrendClaim, 5> trend_claims{{
+    {"C3", "ATPD does not decrease with n at fixed m", Axis::robots, true, "per-robot TPD", per_robot_tpd},
+    {"C4", "ATPD increases with m at fixed n", Axis::obstacles, true, "per-robot TPD", per_robot_tpd},
+    {"C5", "lower speed v, slower AUTD fall-off", Axis::speed, false, "UTD half-time t50", half_time},
+    {"C6", "more robots, slower AUTD fall-off", Axis::robots, true, "UTD half-time t50", half_time},
+    {"C7", "more obstacles, longer to reach the goals", Axis::obstacles, true, "team capture time (censored at H)",
+     capture_time},
+}};
+
 ClaimResult never_hit(const RunSet& s) {
-  ClaimResult c{"C8", "", "no obstacle is ever hit", Verdict::not_tested, "", 0.0, 1.0, "", ""};
+  ClaimResult c{"C8", "", "no obstacle is ever hit", Verdict::not_tested, "", 0.0, 1.0, "", "", ""};
   const std::size_t h = s.variant(subject);
   if (h == s.variants.size()) {
     c.test = "needs hbmo-tabu";
@@ -165,14 +204,51 @@ ClaimResult never_hit(const RunSet& s) {
   c.test = "count of hbmo-tabu runs with a box collision (one is a counterexample)";
   c.statistic = static_cast<double>(hit);
   c.p_value = std::numeric_limits<double>::quiet_NaN();
-  c.effect = fmt::format("{} box collisions per run; {} of {} runs collision-free", fixed(contacts / runs), runs - hit, runs);
+  c.effect = fmt::format("box collisions per run: {}; {} of {} runs collision-free", fixed(contacts / runs), runs - hit, runs);
   c.rows = fmt::format("{} hbmo-tabu runs, {}", runs, s.experiment);
   return c;
 }
 
-ClaimResult needs_curves(const char* id, const char* words) {
-  return {id, "", words, Verdict::not_tested, "needs UTD(t) curves over a varied speed, n or m (the figure specs); not in this report yet",
-          0.0, std::numeric_limits<double>::quiet_NaN(), "", ""};
+// The screen cost shared by every run of `s`, or NaN when they differ.
+double shared_screen_cost(const RunSet& s) {
+  double cost = std::numeric_limits<double>::quiet_NaN();
+  for (const RunRecord& r : s.runs) {
+    const double c = s.conditions[r.condition].screen_cost;
+    if (std::isnan(cost)) cost = c;
+    if (c != cost) return std::numeric_limits<double>::quiet_NaN();
+  }
+  return cost;
+}
+
+// A group's label without its screen_cost word: groups equal up to the accounting.
+std::string without_screen_cost(const std::string& group) {
+  std::string out;
+  std::size_t start = 0;
+  while (start <= group.size()) {
+    const std::size_t end = std::min(group.find(' ', start), group.size());
+    const std::string word = group.substr(start, end - start);
+    if (!word.empty() && word.rfind("screen_cost=", 0) != 0) out += (out.empty() ? "" : " ") + word;
+    start = end + 1;
+  }
+  return out;
+}
+
+// A claim supported with the free screen (screen_cost = 0) but not at equal accounting
+// (screen_cost = 1) on otherwise equal conditions holds only with the free screen.
+void mark_free_screen_only(std::vector<ClaimResult>& claims, const std::vector<double>& screen_cost) {
+  for (std::size_t i = 0; i < claims.size(); ++i) {
+    if (screen_cost[i] != 0.0 || claims[i].verdict != Verdict::supported) continue;
+    for (std::size_t j = 0; j < claims.size(); ++j) {
+      if (screen_cost[j] != 1.0 || claims[j].id != claims[i].id || claims[j].claim != claims[i].claim ||
+          without_screen_cost(claims[j].group) != without_screen_cost(claims[i].group) ||
+          claims[j].verdict == Verdict::supported || claims[j].verdict == Verdict::not_tested) {
+        continue;
+      }
+      claims[i].note = fmt::format("holds only with the free screen: {} at equal accounting (screen_cost=1)",
+                                   verdict_name(claims[j].verdict));
+      claims[j].note = "supported only with the free screen (screen_cost=0)";
+    }
+  }
 }
 
 }  // namespace
@@ -241,22 +317,28 @@ RankTest rank_variants(const RunSet& s, Metric metric) {
 
 std::vector<ClaimResult> judge_claims(const RunSet& all, double alpha) {
   std::vector<ClaimResult> out;
+  std::vector<double> screen_cost;  // per claim, its group's
   for (const std::string& group : all.groups()) {
     const RunSet s = all.only_group(group);
     std::vector<ClaimResult> claims{
-        lower_than_rivals(s, Metric::atpd, "C1", "hbmo-tabu has lower ATPD than aco and pso", alpha),
-        lower_than_rivals(s, Metric::autd, "C2", "hbmo-tabu has lower AUTD than aco and pso", alpha),
-        trend(s, true, "C3", "ATPD does not decrease with n at fixed m", alpha),
-        trend(s, false, "C4", "ATPD increases with m at fixed n", alpha),
-        needs_curves("C5", "lower speed v, slower AUTD fall-off"),
-        needs_curves("C6", "more robots, slower AUTD fall-off"),
-        needs_curves("C7", "more obstacles, longer to reach the goals"),
-        never_hit(s)};
+        lower_than_rivals(s, Metric::atpd, "C1", "hbmo-tabu has lower ATPD than aco and pso", {"aco", "pso"}, alpha),
+        lower_than_rivals(s, Metric::autd, "C2", "hbmo-tabu has lower AUTD than aco and pso", {"aco", "pso"}, alpha)};
+    // The equal-information comparison, where the rivals have the screen too.
+    if (s.variant("aco-tabu") < s.variants.size() && s.variant("pso-tabu") < s.variants.size()) {
+      claims.push_back(lower_than_rivals(s, Metric::atpd, "C1", "equal information: lower ATPD than aco-tabu and pso-tabu",
+                                         {"aco-tabu", "pso-tabu"}, alpha));
+      claims.push_back(lower_than_rivals(s, Metric::autd, "C2", "equal information: lower AUTD than aco-tabu and pso-tabu",
+                                         {"aco-tabu", "pso-tabu"}, alpha));
+    }
+    for (const TrendClaim& t : trend_claims) claims.push_back(trend(s, t, alpha));
+    claims.push_back(never_hit(s));
     for (ClaimResult& c : claims) {
       c.group = group;
+      screen_cost.push_back(shared_screen_cost(s));
       out.push_back(std::move(c));
     }
   }
+  mark_free_screen_only(out, screen_cost);
   return out;
 }
 

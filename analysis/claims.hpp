@@ -54,10 +54,16 @@ struct ClaimResult {
   double p_value = 1.0;
   std::string effect;  // name = value
   std::string rows;    // which runs it used
+  std::string note;    // e.g. that it holds only with the free screen
 };
 
 // Every claim, judged in each group of conditions on its own (the fairness spec's two
-// screen accountings are two groups; Table 1 is one).
+// screen accountings are two groups; Table 1 is one; a figure spec's varied axis stays
+// inside its group). C1 and C2 are judged twice where aco-tabu and pso-tabu ran: against
+// the bare rivals and against the rivals with the screen (equal information). Trend
+// claims (C3-C7) use normalised measures: per-robot TPD, the UTD half-time t50, the
+// team's capture time censored at H. A claim supported only where the screen is free
+// (screen_cost = 0) and not at equal accounting (screen_cost = 1) says so in `note`.
 std::vector<ClaimResult> judge_claims(const RunSet& runs, double alpha = 0.05);
 
 }  // namespace swarmbench

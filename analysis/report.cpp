@@ -144,11 +144,12 @@ TextTable ranks_table(const RunSet& s) {
 TextTable claims_table(const RunSet& s) {
   TextTable t;
   t.caption = fmt::format("{}: the paper's claims (protocol section 7), alpha = 0.05", s.experiment);
-  t.header = {"claim", "", "conditions", "verdict", "test", "statistic", "p", "effect size", "rows"};
+  t.header = {"claim", "", "conditions", "verdict", "test", "statistic", "p", "effect size", "rows", "note"};
   for (const ClaimResult& c : judge_claims(s)) {
     const bool tested = c.verdict != Verdict::not_tested;
     t.rows.push_back({c.id, c.claim, c.group, verdict_name(c.verdict), c.test, tested ? sci(c.statistic) : "-",
-                      tested ? sci(c.p_value) : "-", c.effect.empty() ? "-" : c.effect, c.rows.empty() ? "-" : c.rows});
+                      tested ? sci(c.p_value) : "-", c.effect.empty() ? "-" : c.effect, c.rows.empty() ? "-" : c.rows,
+                      c.note.empty() ? "-" : c.note});
   }
   return t;
 }

@@ -1,11 +1,44 @@
 #include "analysis/run_records.hpp"
 
 #include <algorithm>
+#include <array>
+#include <map>
+#include <string_view>
 
-#include "analysis/results_table.hpp"
 #include "core/error.hpp"
 
 namespace swarmbench {
+namespace {
+
+// The label without the world-size axes a trend claim varies.
+std::string without_world_axes(const std::string& label) {
+  static constexpr std::array<std::string_view, 6> axes{"problem=", "robots=", "obstacles=", "speed=", "width=", "density="};
+  std::string out;
+  std::size_t start = 0;
+  while (start <= label.size()) {
+    const std::size_t end = std::min(label.find(' ', start), label.size());
+    const std::string_view word(label.data() + start, end - start);
+    const bool axis = std::any_of(axes.begin(), axes.end(), [&](std::string_view a) { return word.starts_with(a); });
+    if (!word.empty() && !axis) {
+      if (!out.empty()) out += ' ';
+      out.append(word);
+    }
+    start = end + 1;
+  }
+  return out.empty() ? "all conditions" : out;
+}
+
+// UTD half-time of one run's curve (t = 0, 1, ...), censored at `horizon`.
+double half_time(const std::vector<double>& utd, int horizon) {
+  if (utd.empty() || utd.front() <= 0.0) return 0.0;
+  const double half = 0.5 * utd.front();
+  for (std::size_t t = 1; t < utd.size(); ++t) {
+    if (utd[t] <= half) return static_cast<double>(t - 1) + (utd[t - 1] - half) / (utd[t - 1] - utd[t]);
+  }
+  return horizon;
+}
+
+}  // namespace
 
 std::size_t RunSet::variant(const std::string& label) const {
   return static_cast<std::size_t>(std::find(variants.begin(), variants.end(), label) - variants.begin());
@@ -38,10 +71,12 @@ RunSet load_layout(sql::Database& db) {
     }
   }
   {
-    sql::Statement q(db, "SELECT label, problem, robots, obstacles, speed FROM conditions ORDER BY condition");
+    sql::Statement q(db, "SELECT label, problem, robots, obstacles, speed, horizon, screen_cost FROM conditions "
+                         "ORDER BY condition");
     while (q.step()) {
       s.conditions.push_back({q.text(0), static_cast<int>(q.integer(1)), static_cast<int>(q.integer(2)),
-                              static_cast<int>(q.integer(3)), q.real(4), label_without_problem(q.text(0))});
+                              static_cast<int>(q.integer(3)), q.real(4), without_world_axes(q.text(0)),
+                              static_cast<int>(q.integer(5)), q.real(6)});
     }
   }
   {
@@ -53,6 +88,11 @@ RunSet load_layout(sql::Database& db) {
 
 RunSet load_runs(sql::Database& db) {
   RunSet s = load_layout(db);
+  std::map<long long, std::vector<double>> curves;  // task -> UTD(t), t = 0, 1, ...
+  {
+    sql::Statement q(db, "SELECT task_id, utd FROM steps ORDER BY task_id, t");
+    while (q.step()) curves[q.integer(0)].push_back(q.real(1));
+  }
   sql::Statement q(db,
                    "SELECT tasks.condition, tasks.variant, tasks.run, tpd, autd, success, robots, steps, "
                    "collisions_box_blocked, collisions_box_swept, collisions_robot, collisions_wall, evaluations, "
@@ -78,6 +118,9 @@ RunSet load_runs(sql::Database& db) {
     if (r.condition >= s.conditions.size() || r.variant >= s.variants.size()) {
       throw Error(s.experiment + ": a run names a condition or variant the database does not have");
     }
+    const int horizon = s.conditions[r.condition].horizon;
+    r.t50 = half_time(curves[r.task], horizon);
+    r.capture_time = r.success ? r.steps : horizon;
     s.runs.push_back(r);
   }
   if (s.runs.empty()) throw Error((s.experiment.empty() ? std::string("the experiment") : s.experiment) + ": has no stored runs");

@@ -26,6 +26,11 @@ struct RunRecord {
   double evaluations = 0.0;
   double screens = 0.0;
   double cpu_seconds = 0.0;
+  // The UTD half-time: the first (linearly interpolated) t with UTD(t) <= UTD(0) / 2,
+  // censored at the horizon H when UTD never halves; 0 when UTD(0) = 0.
+  double t50 = 0.0;
+  // The team's capture time: the step the last goal was captured, censored at H.
+  double capture_time = 0.0;
 };
 
 struct ConditionInfo {
@@ -34,7 +39,11 @@ struct ConditionInfo {
   int robots = 0;
   int obstacles = 0;
   double speed = 0.0;
-  std::string group;  // the label without its problem (label_without_problem)
+  // The label without its world-size axes (problem, robots, obstacles, speed, width,
+  // density): the conditions judged together, trends over those axes included.
+  std::string group;
+  int horizon = 0;
+  double screen_cost = 0.0;
 };
 
 struct RunSet {

@@ -20,7 +20,7 @@ RunSet grid(double hbmo_shift, double noise = 4.0, std::uint64_t seed = 1) {
   int problem = 1;
   for (const int n : {5, 10, 15}) {
     for (const int m : {10, 20, 30}) {
-      s.conditions.push_back({"problem=" + std::to_string(problem), problem, n, m, 16.0, "all problems"});
+      s.conditions.push_back({"problem=" + std::to_string(problem), problem, n, m, 16.0, "all conditions", 150, 1.0});
       ++problem;
     }
   }
@@ -109,10 +109,105 @@ TEST(Claims, GroupsAreJudgedApart) {
   }
   const std::vector<ClaimResult> claims = judge_claims(s);
   ASSERT_EQ(claims.size(), 16U);
-  EXPECT_EQ(claims[0].group, "all problems");
+  EXPECT_EQ(claims[0].group, "all conditions");
   EXPECT_EQ(claims[0].verdict, Verdict::supported);
   EXPECT_EQ(claims[8].group, "screen_cost=1");
   EXPECT_EQ(claims[8].verdict, Verdict::contradicted);
+}
+
+// hbmo-tabu alone along one world axis (levels 1..4 of speed, robots or obstacles), 20
+// runs sharing a world per run: t50 and the capture time are base + slope * level + noise.
+RunSet along(const std::string& axis, double slope, std::uint64_t seed = 1) {
+  RunSet s;
+  s.experiment = "constructed-" + axis;
+  s.runs_per_cell = 20;
+  s.variants = {"hbmo-tabu"};
+  for (int level = 1; level <= 4; ++level) {
+    ConditionInfo c{axis + "=" + std::to_string(4 * level), 0, 5, 5, 16.0, "all conditions", 150, 1.0};
+    if (axis == "speed") c.speed = 4 * level;
+    if (axis == "robots") c.robots = 4 * level;
+    if (axis == "obstacles") c.obstacles = 4 * level;
+    s.conditions.push_back(c);
+  }
+  Rng rng(seed);
+  for (int run = 1; run <= 20; ++run) {
+    const double world = 5.0 * rng.normal();
+    for (std::size_t c = 0; c < s.conditions.size(); ++c) {
+      RunRecord r;
+      r.condition = c;
+      r.run = run;
+      r.robots = s.conditions[c].robots;
+      r.t50 = 40.0 + world + slope * static_cast<double>(c) + 2.0 * rng.normal();
+      r.capture_time = r.t50 * 2.0;
+      s.runs.push_back(r);
+    }
+  }
+  return s;
+}
+
+TEST(Claims, FallOffTrendsAreJudgedOnHalfTimesAndCaptureTimes) {
+  // C5: t50 falls as v rises (lower v, slower fall-off); rising t50 contradicts it.
+  EXPECT_EQ(find(judge_claims(along("speed", -3.0)), "C5").verdict, Verdict::supported);
+  EXPECT_EQ(find(judge_claims(along("speed", +3.0)), "C5").verdict, Verdict::contradicted);
+  // C6: t50 rises with n; C7: the capture time rises with m.
+  EXPECT_EQ(find(judge_claims(along("robots", 3.0)), "C6").verdict, Verdict::supported);
+  EXPECT_EQ(find(judge_claims(along("obstacles", 3.0)), "C7").verdict, Verdict::supported);
+  EXPECT_EQ(find(judge_claims(along("obstacles", -3.0)), "C7").verdict, Verdict::contradicted);
+  // A flat axis is inconclusive at about the nominal rate; an axis not varied is not tested.
+  int decided = 0;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    decided += find(judge_claims(along("robots", 0.0, seed)), "C6").verdict != Verdict::inconclusive ? 1 : 0;
+  }
+  EXPECT_LE(decided, 6);
+  EXPECT_EQ(find(judge_claims(along("robots", 3.0)), "C5").verdict, Verdict::not_tested);
+}
+
+TEST(Claims, EqualInformationIsJudgedAndAFreeScreenWinIsSaidToHoldOnlyThere) {
+  // Two accountings of the same grid with the screened rivals: with the free screen
+  // hbmo-tabu is lower than every rival; at equal accounting it is not.
+  RunSet s = grid(-5.0);
+  s.variants = {"hbmo-tabu", "aco", "pso", "aco-tabu", "pso-tabu"};
+  const std::size_t base = s.runs.size();
+  for (std::size_t i = 0; i < base; ++i) {
+    if (s.runs[i].variant == 0) continue;
+    RunRecord r = s.runs[i];
+    r.variant += 2;  // aco-tabu, pso-tabu: the rivals' values again
+    s.runs.push_back(r);
+  }
+  for (ConditionInfo& c : s.conditions) {
+    c.label += " screen_cost=0";
+    c.group = "screen_cost=0";
+    c.screen_cost = 0.0;
+  }
+  RunSet equal = grid(0.0, 4.0, 3);
+  const std::size_t offset = s.conditions.size();
+  for (ConditionInfo c : equal.conditions) {
+    c.label += " screen_cost=1";
+    c.group = "screen_cost=1";
+    s.conditions.push_back(c);
+  }
+  for (RunRecord r : equal.runs) {
+    r.condition += offset;
+    s.runs.push_back(r);
+    if (r.variant > 0) {
+      r.variant += 2;
+      s.runs.push_back(r);
+    }
+  }
+  const std::vector<ClaimResult> claims = judge_claims(s);
+  int equal_information = 0;
+  for (const ClaimResult& c : claims) {
+    if (c.id != "C1") continue;
+    equal_information += c.claim.find("equal information") != std::string::npos ? 1 : 0;
+    if (c.group == "screen_cost=0") {
+      EXPECT_EQ(c.verdict, Verdict::supported) << c.claim;
+      EXPECT_NE(c.note.find("only with the free screen"), std::string::npos) << c.claim;
+    } else {
+      EXPECT_NE(c.verdict, Verdict::supported) << c.claim;
+      EXPECT_NE(c.note.find("only with the free screen"), std::string::npos) << c.claim;
+    }
+  }
+  EXPECT_EQ(equal_information, 2);  // one per accounting
 }
 
 TEST(Claims, PairwiseComparisonsAreHolmAdjustedAndSigned) {
