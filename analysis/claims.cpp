@@ -97,19 +97,12 @@ ClaimResult lower_than_rivals(const RunSet& s, Metric m, const char* id, const s
   return c;
 }
 
-enum class Axis { robots, obstacles, speed };
-
-double axis_value(const ConditionInfo& c, Axis a) {
-  return a == Axis::robots ? c.robots : a == Axis::obstacles ? c.obstacles : c.speed;
-}
-const char* axis_symbol(Axis a) { return a == Axis::robots ? "n" : a == Axis::obstacles ? "m" : "v"; }
-
 // A trend claim: `value` of the subject's runs rising (or falling) along `axis` with the
 // other world axes fixed.
 struct TrendClaim {
   const char* id;
   const char* words;
-  Axis axis;
+  WorldAxis axis;
   bool rising;        // the claimed direction
   const char* value;  // what is compared, in words
   double (*of)(const RunRecord&);
@@ -125,15 +118,14 @@ ClaimResult trend(const RunSet& s, const TrendClaim& t, double alpha) {
   }
   // cells[(other axes, run)][level] = the subject's value
   std::map<std::tuple<double, double, double, int>, std::map<double, double>> cells;
-  std::set<double> levels;
+  const std::vector<double> levels = s.levels(t.axis);
   for (const RunRecord& r : s.runs) {
     if (r.variant != h) continue;
     const ConditionInfo& ci = s.conditions[r.condition];
-    std::array<double, 3> others{ci.robots * 1.0, ci.obstacles * 1.0, ci.speed};
+    std::array<double, 3> others{ci.speed, ci.robots * 1.0, ci.obstacles * 1.0};  // in WorldAxis order
     others[static_cast<std::size_t>(t.axis)] = 0.0;
     const double level = axis_value(ci, t.axis);
     cells[{others[0], others[1], others[2], r.run}][level] = t.of(r);
-    levels.insert(level);
   }
   std::vector<std::vector<double>> blocks;
   std::vector<double> level;
@@ -161,7 +153,7 @@ ClaimResult trend(const RunSet& s, const TrendClaim& t, double alpha) {
               : opposite.p_value < alpha ? Verdict::contradicted
                                          : Verdict::inconclusive;
   c.test = fmt::format("Page's trend test ({} along {}), hbmo-tabu's {} over {} = {}..{}",
-                       t.rising ? "rising" : "falling", sym, t.value, sym, *levels.begin(), *levels.rbegin());
+                       t.rising ? "rising" : "falling", sym, t.value, sym, levels.front(), levels.back());
   c.statistic = claimed.z;
   c.p_value = c.verdict == Verdict::contradicted ? opposite.p_value : claimed.p_value;
   const bool constant = std::all_of(value.begin(), value.end(), [&](double x) { return x == value.front(); });
@@ -176,11 +168,11 @@ double half_time(const RunRecord& r) { return r.t50; }
 double capture_time(const RunRecord& r) { return r.capture_time; }
 
 constexpr std::array<TrendClaim, 5> trend_claims{{
-    {"C3", "ATPD does not decrease with n at fixed m", Axis::robots, true, "per-robot TPD", per_robot_tpd},
-    {"C4", "ATPD increases with m at fixed n", Axis::obstacles, true, "per-robot TPD", per_robot_tpd},
-    {"C5", "lower speed v, slower AUTD fall-off", Axis::speed, false, "UTD half-time t50", half_time},
-    {"C6", "more robots, slower AUTD fall-off", Axis::robots, true, "UTD half-time t50", half_time},
-    {"C7", "more obstacles, longer to reach the goals", Axis::obstacles, true, "team capture time (censored at H)",
+    {"C3", "ATPD does not decrease with n at fixed m", WorldAxis::robots, true, "per-robot TPD", per_robot_tpd},
+    {"C4", "ATPD increases with m at fixed n", WorldAxis::obstacles, true, "per-robot TPD", per_robot_tpd},
+    {"C5", "lower speed v, slower AUTD fall-off", WorldAxis::speed, false, "UTD half-time t50", half_time},
+    {"C6", "more robots, slower AUTD fall-off", WorldAxis::robots, true, "UTD half-time t50", half_time},
+    {"C7", "more obstacles, longer to reach the goals", WorldAxis::obstacles, true, "team capture time (censored at H)",
      capture_time},
 }};
 

@@ -1,24 +1,24 @@
 #pragma once
-// The report's figures, drawn by gnuplot (Debian's gnuplot-nox) from data files and
-// scripts written beside them, so that a user can restyle any figure and redraw it with
-// `gnuplot NAME.gp`. Each figure is written as SVG and PNG.
+// The report's figures of one experiment (analysis/gnuplot.hpp draws them):
+// - per run: TPD by algorithm (box plot), TPD against collisions, UTD(t)/UTD(0) with
+//   95% bands, Kaplan-Meier curves of capture times;
+// - the paper's Figures 6-11 wherever the experiment varies their axis
+//   (analysis/paper_figures.hpp);
+// - critical-difference diagrams, and heat maps over a swept parameter grid
+//   (analysis/comparison_figures.hpp).
 #include <filesystem>
 #include <string>
 #include <vector>
 
+#include "analysis/gnuplot.hpp"
 #include "analysis/run_records.hpp"
 #include "experiments/sqlite.hpp"
 
 namespace swarmbench {
 
-struct FigureFile {
-  std::string stem;     // "tpd_box"
-  std::string caption;
-};
-
-// Writes every figure of `runs` into `dir` (db for the per-step UTD curves); returns
-// them, and appends every file written to `files`. Throws Error when gnuplot is missing
-// or fails, naming the script.
+// Writes every figure of `runs` into `dir` (db for the per-step curves and the
+// variants' parameters); returns them, and appends every file written to `files`.
+// Throws Error when gnuplot is missing or fails, naming the script.
 std::vector<FigureFile> draw_figures(const RunSet& runs, sql::Database& db, const std::filesystem::path& dir,
                                      const std::vector<std::filesystem::path>& inputs,
                                      std::vector<std::string>& files);

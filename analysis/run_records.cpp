@@ -40,6 +40,22 @@ double half_time(const std::vector<double>& utd, int horizon) {
 
 }  // namespace
 
+double axis_value(const ConditionInfo& c, WorldAxis a) {
+  return a == WorldAxis::robots ? c.robots : a == WorldAxis::obstacles ? c.obstacles : c.speed;
+}
+const char* axis_symbol(WorldAxis a) { return a == WorldAxis::robots ? "n" : a == WorldAxis::obstacles ? "m" : "v"; }
+const char* axis_name(WorldAxis a) {
+  return a == WorldAxis::robots ? "robots" : a == WorldAxis::obstacles ? "obstacles" : "speed";
+}
+
+std::vector<double> RunSet::levels(WorldAxis axis) const {
+  std::vector<double> out;
+  for (const RunRecord& r : runs) out.push_back(axis_value(conditions[r.condition], axis));
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
 std::size_t RunSet::variant(const std::string& label) const {
   return static_cast<std::size_t>(std::find(variants.begin(), variants.end(), label) - variants.begin());
 }
@@ -57,6 +73,18 @@ RunSet RunSet::only_group(const std::string& group) const {
   out.runs.clear();
   for (const RunRecord& r : runs) {
     if (conditions[r.condition].group == group) out.runs.push_back(r);
+  }
+  return out;
+}
+
+std::map<long long, StepCurve> load_step_curves(sql::Database& db) {
+  std::map<long long, StepCurve> out;
+  sql::Statement q(db, "SELECT task_id, utd, planning_cpu_seconds FROM steps ORDER BY task_id, t");
+  while (q.step()) {
+    StepCurve& c = out[q.integer(0)];
+    const double cpu = q.kind(2) == sql::Statement::Kind::null ? 0.0 : q.real(2);
+    c.planning_cpu.push_back((c.planning_cpu.empty() ? 0.0 : c.planning_cpu.back()) + cpu);
+    c.utd.push_back(q.real(1));
   }
   return out;
 }
@@ -88,11 +116,7 @@ RunSet load_layout(sql::Database& db) {
 
 RunSet load_runs(sql::Database& db) {
   RunSet s = load_layout(db);
-  std::map<long long, std::vector<double>> curves;  // task -> UTD(t), t = 0, 1, ...
-  {
-    sql::Statement q(db, "SELECT task_id, utd FROM steps ORDER BY task_id, t");
-    while (q.step()) curves[q.integer(0)].push_back(q.real(1));
-  }
+  const std::map<long long, StepCurve> curves = load_step_curves(db);
   sql::Statement q(db,
                    "SELECT tasks.condition, tasks.variant, tasks.run, tpd, autd, success, robots, steps, "
                    "collisions_box_blocked, collisions_box_swept, collisions_robot, collisions_wall, evaluations, "
@@ -119,7 +143,8 @@ RunSet load_runs(sql::Database& db) {
       throw Error(s.experiment + ": a run names a condition or variant the database does not have");
     }
     const int horizon = s.conditions[r.condition].horizon;
-    r.t50 = half_time(curves[r.task], horizon);
+    const auto curve = curves.find(r.task);
+    r.t50 = curve == curves.end() ? horizon : half_time(curve->second.utd, horizon);
     r.capture_time = r.success ? r.steps : horizon;
     s.runs.push_back(r);
   }

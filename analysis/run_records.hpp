@@ -2,6 +2,7 @@
 // Every stored run of a results database, one record each, with its condition and
 // variant: what the report's tables and tests are computed from.
 #include <cstddef>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -46,6 +47,12 @@ struct ConditionInfo {
   double screen_cost = 0.0;
 };
 
+// The world-size axes a figure or a trend claim varies.
+enum class WorldAxis { speed, robots, obstacles };
+double axis_value(const ConditionInfo& c, WorldAxis a);
+const char* axis_symbol(WorldAxis a);  // "v", "n", "m"
+const char* axis_name(WorldAxis a);    // "speed", "robots", "obstacles"
+
 struct RunSet {
   std::string experiment;
   int runs_per_cell = 0;
@@ -59,7 +66,17 @@ struct RunSet {
   std::vector<std::string> groups() const;
   // The same set with only the runs of conditions in `group`.
   RunSet only_group(const std::string& group) const;
+  // The values of `axis` among the stored runs' conditions, ascending.
+  std::vector<double> levels(WorldAxis axis) const;
 };
+
+// One run's per-step record, t = 0, 1, ..., its last step.
+struct StepCurve {
+  std::vector<double> utd;          // UTD(t)
+  std::vector<double> planning_cpu;  // thread CPU seconds spent planning up to and including step t
+};
+// Every stored run's curve, by task id.
+std::map<long long, StepCurve> load_step_curves(sql::Database& db);
 
 // The experiment's name, k, conditions and variants, without runs.
 RunSet load_layout(sql::Database& db);

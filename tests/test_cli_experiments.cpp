@@ -86,6 +86,51 @@ TEST_F(CliExperiments, ReportWritesEveryTableAndFigureFromTheDatabaseAlone) {
   EXPECT_NE(into_file.err.find("--output: cannot create"), std::string::npos) << into_file.err;
 }
 
+TEST_F(CliExperiments, ReportDrawsThePapersFiguresAlongVariedAxesAndASweepsHeatMap) {
+  // A small grid over v, n and m, with pso swept over two parameters.
+  std::ofstream(path("grid.toml")) << R"(name = "grid"
+runs = 3
+master_seed = 5
+[world]
+speed = [8, 16]
+robots = [3, 4, 5]
+obstacles = [2, 4]
+horizon = 40
+[[algorithms]]
+name = "pso"
+params = { particles = [8, 16], vmax = [0.1, 0.25] }
+)";
+  const std::string db = path("grid.db").string();
+  ASSERT_EQ(run("run " + path("grid.toml").string() + " --db " + db + " --quiet").code, 0);
+  const Result r = run("report " + db + " -o " + path("report").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::vector<std::string> svgs;
+  for (const auto& e : std::filesystem::directory_iterator(path("report/grid"))) {
+    if (e.path().extension() == ".svg") svgs.push_back(e.path().stem().string());
+  }
+  const auto count = [&](const std::string& prefix) {
+    return std::count_if(svgs.begin(), svgs.end(), [&](const std::string& s) { return s.rfind(prefix, 0) == 0; });
+  };
+  EXPECT_EQ(count("autd_steps_speed_"), 4);      // Fig. 6, one per setting
+  EXPECT_EQ(count("autd_steps_robots_"), 4);     // Fig. 7
+  EXPECT_EQ(count("autd_time_robots_"), 4);      // Fig. 10
+  EXPECT_EQ(count("autd_time_obstacles_"), 4);   // Fig. 11
+  EXPECT_EQ(count("atpd_robots_"), 4);           // Fig. 8, a line per m
+  EXPECT_EQ(count("atpd_obstacles_"), 4);        // Fig. 9, a line per n
+  EXPECT_EQ(count("atpd_speed"), 1);             // one line per setting
+  EXPECT_EQ(count("cd_"), 2);                    // ATPD and AUTD
+  EXPECT_EQ(count("sweep_atpd_pso"), 1);         // particles x vmax
+  EXPECT_EQ(count("sweep_autd_pso"), 1);
+  std::ifstream data(path("report/grid/sweep_atpd_pso.dat"));
+  std::string line;
+  int cells = 0;
+  while (std::getline(data, line)) cells += !line.empty() && line[0] != '#' ? 1 : 0;
+  EXPECT_EQ(cells, 4);
+  std::ifstream fig6(path("report/grid/autd_steps_speed_pso_particles_8_vmax_0.1.dat"));
+  const std::string text((std::istreambuf_iterator<char>(fig6)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("# v = 8: 18 runs"), std::string::npos) << text;  // 3 n x 2 m x 3 runs per speed
+}
+
 TEST_F(CliExperiments, ExportHasOneRowPerRunAndEveryColumnNamed) {
   const std::string db = path("r.db").string();
   ASSERT_EQ(run("run " + path("spec.toml").string() + " --db " + db + " --quiet").code, 0);

@@ -1,0 +1,111 @@
+#include "analysis/gnuplot.hpp"
+
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cerrno>
+#include <cstring>
+
+#include <fmt/format.h>
+
+#include "core/atomic_file.hpp"
+#include "core/error.hpp"
+
+extern char** environ;
+
+namespace swarmbench {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Runs `gnuplot script` in `dir`; the script writes NAME.svg and NAME.png there.
+void run_gnuplot(const fs::path& dir, const std::string& script) {
+  std::vector<std::string> args{"gnuplot", script};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addchdir_np(&actions, dir.c_str());
+  pid_t pid = 0;
+  const int rc = posix_spawnp(&pid, "gnuplot", &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc == ENOENT) throw Error("report: gnuplot not found; install Debian's gnuplot-nox (scripts/install-deps)");
+  if (rc != 0) throw Error(fmt::format("report: cannot start gnuplot: {}", std::strerror(rc)));
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    throw Error(fmt::format("report: gnuplot failed on {}", (dir / script).string()));
+  }
+}
+
+}  // namespace
+
+void FigureWriter::write(const std::string& name, const std::string& text) const {
+  AtomicFile f(dir / name, "--output", inputs);
+  f.stream() << text;
+  f.commit();
+  files.push_back((dir / name).string());
+}
+
+void FigureWriter::draw(const Figure& figure) const {
+  const std::string& stem = figure.file.stem;
+  write(stem + ".gp", figure.script);
+  run_gnuplot(dir, stem + ".gp");
+  files.push_back((dir / (stem + ".svg")).string());
+  files.push_back((dir / (stem + ".png")).string());
+}
+
+std::string gp_quoted(const std::string& s) {
+  std::string out = "'";
+  for (const char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
+  return out + "'";
+}
+
+std::string gp_joined(const std::vector<std::string>& plots) {
+  std::string out;
+  for (std::size_t i = 0; i < plots.size(); ++i) out += (i ? ", \\\n     " : "") + plots[i];
+  return out;
+}
+
+std::string gp_terminals(const std::string& stem, const std::string& plot) {
+  return fmt::format(
+      "set terminal svg size 720,450 dynamic noenhanced font 'sans,12' background '#ffffff'\nset output '{0}.svg'\n{1}\n"
+      "set terminal pngcairo size 1080,675 noenhanced font 'sans,13'\nset output '{0}.png'\nreplot\n",
+      stem, plot);
+}
+
+std::vector<BandPoint> mean_band(const std::vector<const std::vector<double>*>& curves, AfterEnd after_end) {
+  std::size_t length = 0;
+  for (const auto* c : curves) length = std::max(length, c->size());
+  std::vector<BandPoint> out(length);
+  const auto n = static_cast<double>(curves.size());
+  for (std::size_t t = 0; t < length && n > 0; ++t) {
+    double sum = 0.0;
+    double squares = 0.0;
+    for (const auto* c : curves) {
+      const double x = t < c->size() ? (*c)[t] : after_end == AfterEnd::zero || c->empty() ? 0.0 : c->back();
+      sum += x;
+      squares += x * x;
+    }
+    const double mean = sum / n;
+    const double sd = n > 1 ? std::sqrt(std::max(0.0, (squares - n * mean * mean) / (n - 1))) : 0.0;
+    const double half = 1.96 * sd / std::sqrt(n);
+    out[t] = {mean, mean - half, mean + half};
+  }
+  return out;
+}
+
+std::string file_safe(const std::string& label) {
+  std::string out;
+  for (const char c : label) {
+    out += std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '.' ? c : '_';
+  }
+  return out;
+}
+
+}  // namespace swarmbench
