@@ -1,5 +1,6 @@
 #include "analysis/figures.hpp"
 
+#include <algorithm>
 #include <map>
 #include <sstream>
 
@@ -16,14 +17,22 @@ namespace fs = std::filesystem;
 
 Figure tpd_box(const RunSet& s, const FigureWriter& w) {
   std::ostringstream data;
-  data << "# algorithm TPD: one line per run\n";
-  for (const RunRecord& r : s.runs) data << fmt::format("\"{}\" {}\n", s.variants[r.variant], r.tpd);
+  data << "# algorithm index, TPD, algorithm: one line per run\n";
+  std::vector<std::size_t> runs(s.variants.size(), 0);
+  for (const RunRecord& r : s.runs) {
+    data << fmt::format("{} {} \"{}\"\n", r.variant + 1, r.tpd, s.variants[r.variant]);
+    ++runs[r.variant];
+  }
   w.write("tpd_box.dat", data.str());
-  return {{"tpd_box", "TPD per run, by algorithm (box: quartiles; whiskers: 1.5 IQR)"},
-          gp_terminals("tpd_box",
-                   "set title 'TPD per run, by algorithm'\nset ylabel 'TPD (distance units)'\nset xlabel 'algorithm'\n"
-                   "set style data boxplot\nset style boxplot sorted nooutliers\nset boxwidth 0.5\nset key off\n"
-                   "set grid ytics\nplot 'tpd_box.dat' using (1):2:(0.5):1 lc rgb '#3465a4'")};
+  // gnuplot draws no box of fewer than 3 values: then every run is a point.
+  const bool boxes = *std::min_element(runs.begin(), runs.end()) >= 3;
+  const std::string style = boxes ? "set style data boxplot\nset style boxplot sorted nooutliers\nset boxwidth 0.5\n"
+                                    "plot 'tpd_box.dat' using (1):2:(0.5):3 lc rgb '#3465a4'"
+                                  : "plot 'tpd_box.dat' using 1:2:xtic(3) with points pt 7 lc rgb '#3465a4'";
+  return {{"tpd_box", boxes ? "TPD per run, by algorithm (box: quartiles; whiskers: 1.5 IQR)" : "TPD per run, by algorithm"},
+          gp_terminals("tpd_box", fmt::format("set title 'TPD per run, by algorithm'\nset ylabel 'TPD (distance units)'\n"
+                                              "set xlabel 'algorithm'\nset key off\nset xrange [0.5:{}]\nset grid ytics\n{}",
+                                              static_cast<double>(s.variants.size()) + 0.5, style))};
 }
 
 Figure tpd_collisions(const RunSet& s, const FigureWriter& w) {

@@ -1,6 +1,8 @@
 #include "analysis/gnuplot.hpp"
 
 #include <spawn.h>
+#include <stdlib.h>
+#include <unistd.h>
 #include <sys/wait.h>
 
 #include <algorithm>
@@ -22,7 +24,13 @@ namespace {
 namespace fs = std::filesystem;
 
 // Runs `gnuplot script` in `dir`; the script writes NAME.svg and NAME.png there.
+// gnuplot's messages are kept aside and shown only when it fails: its warnings about
+// an empty range or a crowded key are not the user's business otherwise.
 void run_gnuplot(const fs::path& dir, const std::string& script) {
+  char log_name[] = "/tmp/swarmbench-gnuplot-XXXXXX";
+  const int log = mkstemp(log_name);
+  if (log < 0) throw Error(fmt::format("report: cannot make a temporary file for gnuplot: {}", std::strerror(errno)));
+  unlink(log_name);
   std::vector<std::string> args{"gnuplot", script};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
@@ -30,16 +38,30 @@ void run_gnuplot(const fs::path& dir, const std::string& script) {
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addchdir_np(&actions, dir.c_str());
+  posix_spawn_file_actions_adddup2(&actions, log, STDERR_FILENO);
   pid_t pid = 0;
   const int rc = posix_spawnp(&pid, "gnuplot", &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
-  if (rc == ENOENT) throw Error("report: gnuplot not found; install Debian's gnuplot-nox (scripts/install-deps)");
-  if (rc != 0) throw Error(fmt::format("report: cannot start gnuplot: {}", std::strerror(rc)));
+  if (rc != 0) {
+    close(log);
+    if (rc == ENOENT) throw Error("report: gnuplot not found; install Debian's gnuplot-nox (scripts/install-deps)");
+    throw Error(fmt::format("report: cannot start gnuplot: {}", std::strerror(rc)));
+  }
   int status = 0;
   while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
+  std::string messages;
+  char buffer[4096];
+  lseek(log, 0, SEEK_SET);
+  for (ssize_t got; (got = read(log, buffer, sizeof buffer)) > 0 && messages.size() < 65536;) {
+    messages.append(buffer, static_cast<std::size_t>(got));
+  }
+  close(log);
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    throw Error(fmt::format("report: gnuplot failed on {}", (dir / script).string()));
+    while (!messages.empty() && (messages.back() == '\n' || messages.back() == ' ')) messages.pop_back();
+    const std::size_t last = messages.rfind('\n');
+    throw Error(fmt::format("report: gnuplot failed on {}: {}", (dir / script).string(),
+                            last == std::string::npos ? messages : messages.substr(last + 1)));
   }
 }
 

@@ -1,5 +1,7 @@
 #include "analysis/report.hpp"
 
+#include <unistd.h>
+
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -154,6 +156,20 @@ TextTable claims_table(const RunSet& s) {
   return t;
 }
 
+TextTable failures_table(const RunSet& s) {
+  TextTable t;
+  t.caption = s.failures.empty()
+                  ? fmt::format("{}: no task failed", s.experiment)
+                  : fmt::format("{}: {} tasks failed; rerunning the same command retries them", s.experiment,
+                                s.failures.size());
+  t.header = {"task", "condition", "algorithm", "run", "failed (UTC)", "message"};
+  for (const FailedTask& f : s.failures) {
+    t.rows.push_back({std::to_string(f.task), s.conditions.at(f.condition).label, s.variants.at(f.variant),
+                      std::to_string(f.run), f.failed_utc, f.message});
+  }
+  return t;
+}
+
 // Where every run came from: seeds, parameters, code version, host, compiler.
 TextTable provenance_table(const RunSet& s, sql::Database& db) {
   TextTable t;
@@ -192,19 +208,10 @@ std::string render(const TextTable& t, Write write) {
   return s.str();
 }
 
-}  // namespace
-
-std::vector<std::string> write_report(const std::vector<std::string>& databases, const std::string& dir) {
-  if (databases.empty()) throw Error("report: no database given");
-  // Everything is read first, so a bad database writes nothing.
-  std::vector<RunSet> sets;
-  std::vector<sql::Database> open;
-  Written w;
-  for (const std::string& path : databases) {
-    for (const auto& f : database_files(path)) w.inputs.push_back(f);
-    open.push_back(open_results(path));
-    sets.push_back(load_runs(open.back()));
-  }
+// Writes the whole report into `stage`; its warnings name the files as they will be in `dir`.
+ReportSummary write_staged(const std::vector<std::string>& databases, std::vector<RunSet>& sets,
+                           std::vector<sql::Database>& open, const fs::path& stage, const std::string& dir, Written& w) {
+  ReportSummary summary;
   std::map<std::string, int> seen;
   std::ostringstream index;
   std::ostringstream html;
@@ -219,19 +226,26 @@ std::vector<std::string> write_report(const std::vector<std::string>& databases,
     const RunSet& s = sets[i];
     const int copies = seen[s.experiment]++;
     const std::string name = copies == 0 ? s.experiment : fmt::format("{}-{}", s.experiment, copies + 1);
-    const fs::path folder = fs::path(dir) / name;
-    std::error_code error;
-    fs::create_directories(folder, error);
-    if (error) throw Error(fmt::format("--output: cannot create {}: {}", folder.string(), error.message()));
+    const fs::path folder = stage / name;
+    fs::create_directories(folder);
     const std::vector<std::pair<std::string, TextTable>> tables{{"claims", claims_table(s)},
                                                                  {"summary", summary_table(s)},
                                                                  {"comparisons", comparisons_table(s)},
                                                                  {"ranks", ranks_table(s)},
+                                                                 {"failures", failures_table(s)},
                                                                  {"provenance", provenance_table(s, open[i])}};
     const std::vector<FigureFile> figures = draw_figures(s, open[i], folder, w.inputs, w.files);
     std::ostringstream page;
-    const std::string from = fmt::format("From {}: {} runs, {} conditions, {} algorithms.", databases[i],
-                                         s.runs.size(), s.conditions.size(), s.variants.size());
+    const std::size_t missing = s.tasks - s.runs.size() - s.failures.size();
+    std::string from = fmt::format("From {}: {} of {} tasks stored, {} failed, {} not run yet; {} conditions, {} algorithms.",
+                                   databases[i], s.runs.size(), s.tasks, s.failures.size(), missing,
+                                   s.conditions.size(), s.variants.size());
+    if (!s.failures.empty() || missing > 0) {
+      from += " Failed and missing tasks leave their (condition, run) blocks incomplete; every paired comparison, "
+              "rank test and claim leaves those blocks out (failures lists the failed tasks).";
+      summary.warnings.push_back(fmt::format("{}: {} of {} tasks failed and {} not run yet; see {}", s.experiment,
+                                             s.failures.size(), s.tasks, missing, (fs::path(dir) / name / "failures.md").string()));
+    }
     page << "# " << s.experiment << "\n\n" << from << "\n";
     html << "<section id=\"" << html_escape(name) << "\">\n<h2>" << html_escape(s.experiment) << "</h2>\n<p>"
          << html_escape(from) << "</p>\n";
@@ -255,9 +269,69 @@ std::vector<std::string> write_report(const std::vector<std::string>& databases,
     html << "</section>\n";
   }
   html << "</body></html>\n";
-  write_file(fs::path(dir) / "index.md", index.str(), w);
-  write_file(fs::path(dir) / "index.html", html.str(), w);
-  return w.files;
+  write_file(stage / "index.md", index.str(), w);
+  write_file(stage / "index.html", html.str(), w);
+  summary.files = std::move(w.files);
+  return summary;
+}
+
+
+// Moves every staged file to its place under `dir`, after checking that none of them
+// would replace an input.
+std::vector<std::string> publish(const std::vector<std::string>& staged, const fs::path& stage, const fs::path& dir,
+                                 const std::vector<fs::path>& inputs) {
+  std::vector<std::pair<fs::path, fs::path>> moves;
+  for (const std::string& f : staged) {
+    const fs::path target = dir / fs::relative(f, stage);
+    for (const fs::path& in : inputs) {
+      std::error_code ec;
+      if (fs::equivalent(target, in, ec)) {
+        throw Error(fmt::format("--output: {} is an input of the report; refusing to replace it", target.string()));
+      }
+    }
+    moves.emplace_back(f, target);
+  }
+  std::vector<std::string> out;
+  for (const auto& [from, to] : moves) {
+    fs::create_directories(to.parent_path());
+    fs::rename(from, to);
+    out.push_back(to.string());
+  }
+  return out;
+}
+
+}  // namespace
+
+ReportSummary write_report(const std::vector<std::string>& databases, const std::string& dir) {
+  if (databases.empty()) throw Error("report: no database given");
+  // Everything is read first, so a bad database writes nothing.
+  std::vector<RunSet> sets;
+  std::vector<sql::Database> open;
+  Written w;
+  for (const std::string& path : databases) {
+    for (const auto& f : database_files(path)) w.inputs.push_back(f);
+    open.push_back(open_results(path));
+    sets.push_back(load_runs(open.back()));
+  }
+  std::error_code error;
+  fs::create_directories(dir, error);
+  if (error || !fs::is_directory(dir)) {
+    throw Error(fmt::format("--output: cannot create {}: {}", dir, error ? error.message() : "not a directory"));
+  }
+  // The report is made in a hidden folder beside its place and moved there whole, so a
+  // failure (gnuplot, a full disk) leaves the folder as it was.
+  const fs::path stage = fs::path(dir) / fmt::format(".swarmbench-report-{}", ::getpid());
+  fs::remove_all(stage, error);
+  try {
+    fs::create_directories(stage);
+    ReportSummary summary = write_staged(databases, sets, open, stage, dir, w);
+    summary.files = publish(summary.files, stage, dir, w.inputs);
+    fs::remove_all(stage);
+    return summary;
+  } catch (...) {
+    fs::remove_all(stage, error);
+    throw;
+  }
 }
 
 }  // namespace swarmbench

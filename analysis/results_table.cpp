@@ -32,6 +32,7 @@ ResultsTable load_results_table(sql::Database& db) {
   for (const ConditionInfo& c : layout.conditions) t.rows.push_back({c.label, c.problem, c.robots, c.obstacles});
   t.variants = layout.variants;
   t.cells.assign(t.rows.size(), std::vector<Cell>(t.variants.size()));
+  t.failed = load_failures(db).size();
   sql::Statement q(db,
                    "SELECT tasks.condition, tasks.variant, count(*), avg(runs.tpd), avg(runs.autd), avg(runs.success), "
                    "avg(runs.collisions_obstacle + runs.collisions_robot + runs.collisions_wall), total(runs.steps), total(runs.evaluations), "
@@ -75,6 +76,7 @@ ResultsTable pool_over_problems(const ResultsTable& t) {
   ResultsTable out;
   out.experiment = t.experiment;
   out.runs_per_cell = t.runs_per_cell;
+  out.failed = t.failed;
   out.variants = t.variants;
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
     const std::string label = label_without_problem(t.rows[i].label);
@@ -116,6 +118,10 @@ void print_results_table(const ResultsTable& t, std::ostream& out) {
                  number(c, c.collisions), number(c, c.per_step(c.evaluations)), number(c, c.per_step(c.screens)),
                  c.runs > 0 ? fmt::format("{:.3f}", 1e3 * c.per_step(c.cpu_seconds)) : "-");
     }
+  }
+  if (t.failed > 0) {
+    fmt::print(out, "{} tasks failed and are in no cell; `swarmbench report` lists them, and rerunning retries them\n",
+               t.failed);
   }
 }
 

@@ -36,6 +36,7 @@ struct ResultsTable {
   std::vector<Row> rows;               // conditions
   std::vector<std::string> variants;   // labels
   std::vector<std::vector<Cell>> cells;  // [row][variant]
+  std::size_t failed = 0;                // tasks that failed (not in any cell)
 };
 
 ResultsTable load_results_table(sql::Database& db);

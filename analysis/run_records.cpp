@@ -5,6 +5,8 @@
 #include <map>
 #include <string_view>
 
+#include <fmt/format.h>
+
 #include "core/error.hpp"
 
 namespace swarmbench {
@@ -82,9 +84,22 @@ std::map<long long, StepCurve> load_step_curves(sql::Database& db) {
   sql::Statement q(db, "SELECT task_id, utd, planning_cpu_seconds FROM steps ORDER BY task_id, t");
   while (q.step()) {
     StepCurve& c = out[q.integer(0)];
-    const double cpu = q.kind(2) == sql::Statement::Kind::null ? 0.0 : q.real(2);
-    c.planning_cpu.push_back((c.planning_cpu.empty() ? 0.0 : c.planning_cpu.back()) + cpu);
     c.utd.push_back(q.real(1));
+    c.planning_cpu.push_back(c.spent);
+    c.spent += q.kind(2) == sql::Statement::Kind::null ? 0.0 : q.real(2);  // the plan made at t, for t + 1
+  }
+  return out;
+}
+
+std::vector<FailedTask> load_failures(sql::Database& db) {
+  std::vector<FailedTask> out;
+  sql::Statement has(db, "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'failures'");
+  if (!has.step() || has.integer(0) == 0) return out;
+  sql::Statement f(db, "SELECT task_id, condition, variant, run, message, failed_utc FROM failures "
+                       "JOIN tasks USING (task_id) ORDER BY task_id");
+  while (f.step()) {
+    out.push_back({f.integer(0), static_cast<std::size_t>(f.integer(1)), static_cast<std::size_t>(f.integer(2)),
+                   static_cast<int>(f.integer(3)), f.text(4), f.text(5)});
   }
   return out;
 }
@@ -110,6 +125,10 @@ RunSet load_layout(sql::Database& db) {
   {
     sql::Statement q(db, "SELECT label FROM variants ORDER BY variant");
     while (q.step()) s.variants.push_back(q.text(0));
+  }
+  {
+    sql::Statement q(db, "SELECT count(*) FROM tasks");
+    if (q.step()) s.tasks = static_cast<std::size_t>(q.integer(0));
   }
   return s;
 }
@@ -148,7 +167,13 @@ RunSet load_runs(sql::Database& db) {
     r.capture_time = r.success ? r.steps : horizon;
     s.runs.push_back(r);
   }
-  if (s.runs.empty()) throw Error((s.experiment.empty() ? std::string("the experiment") : s.experiment) + ": has no stored runs");
+  s.failures = load_failures(db);
+  if (s.runs.empty()) {
+    const std::string name = s.experiment.empty() ? std::string("the experiment") : s.experiment;
+    if (s.failures.empty()) throw Error(name + ": has no stored runs");
+    throw Error(fmt::format("{}: has no stored runs; {} of its {} tasks failed, the first (task {}) with: {}", name,
+                            s.failures.size(), s.tasks, s.failures.front().task, s.failures.front().message));
+  }
   return s;
 }
 

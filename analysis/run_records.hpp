@@ -34,6 +34,16 @@ struct RunRecord {
   double capture_time = 0.0;
 };
 
+// A task that threw instead of storing a run (table failures), until a rerun stores it.
+struct FailedTask {
+  long long task = 0;
+  std::size_t condition = 0;
+  std::size_t variant = 0;
+  int run = 0;
+  std::string message;
+  std::string failed_utc;
+};
+
 struct ConditionInfo {
   std::string label;
   int problem = 0;
@@ -59,6 +69,8 @@ struct RunSet {
   std::vector<ConditionInfo> conditions;
   std::vector<std::string> variants;  // labels
   std::vector<RunRecord> runs;        // by task id
+  std::vector<FailedTask> failures;   // by task id
+  std::size_t tasks = 0;              // in the experiment: stored, failed or not run yet
 
   // Index of the variant labelled `label`, or variants.size().
   std::size_t variant(const std::string& label) const;
@@ -73,15 +85,19 @@ struct RunSet {
 // One run's per-step record, t = 0, 1, ..., its last step.
 struct StepCurve {
   std::vector<double> utd;          // UTD(t)
-  std::vector<double> planning_cpu;  // thread CPU seconds spent planning up to and including step t
+  std::vector<double> planning_cpu;  // thread CPU seconds of the plans that led to UTD(t): steps 0..t-1
+  double spent = 0.0;                // all of them, the last step's plan included
 };
 // Every stored run's curve, by task id.
 std::map<long long, StepCurve> load_step_curves(sql::Database& db);
 
+// The recorded failures, by task id (none in a database written before they were).
+std::vector<FailedTask> load_failures(sql::Database& db);
+
 // The experiment's name, k, conditions and variants, without runs.
 RunSet load_layout(sql::Database& db);
-// The layout and every stored run. Throws Error("<experiment>: has no stored runs") for
-// an experiment with none.
+// The layout, every stored run and every recorded failure. Throws Error for an
+// experiment with no stored run ("<experiment>: has no stored runs", with its failures).
 RunSet load_runs(sql::Database& db);
 
 }  // namespace swarmbench

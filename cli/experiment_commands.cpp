@@ -156,8 +156,9 @@ void add_experiments(CLI::App& app, int& exit_code) {
   report->add_option("db", rf->dbs, "Results databases")->required();
   report->add_option("-o,--output", rf->dir, "Folder to write into (made if missing)")->required();
   report->callback([rf] {
-    const std::vector<std::string> files = write_report(rf->dbs, rf->dir);
-    fmt::print("report: {} files in {} (start at {}/index.md)\n", files.size(), rf->dir, rf->dir);
+    const ReportSummary written = write_report(rf->dbs, rf->dir);
+    for (const std::string& w : written.warnings) fmt::print(stderr, "report: {}\n", w);
+    fmt::print("report: {} files in {} (start at {}/index.md)\n", written.files.size(), rf->dir, rf->dir);
   });
 
   struct TuneFlags {

@@ -70,11 +70,18 @@ RunSummary run_experiment(const ExperimentSpec& spec, Store& store, const RunOpt
             progress.tick();
           } catch (const std::exception& e) {
             const Task t = spec.task(id);
+            const std::string what = e.what();
+            std::string recorded;
+            try {
+              store.save_failure(id, what);
+            } catch (const std::exception& s) {
+              recorded = fmt::format(" (and it could not be recorded: {})", s.what());
+            }
             std::lock_guard lock(error_mutex);
             if (!first_error) {
               first_error = std::make_exception_ptr(Error(fmt::format(
-                  "task {} ({}, {}, run {}): {}", t.id, spec.condition(t.condition).label,
-                  spec.variant(t.variant).label, t.run, e.what())));
+                  "task {} ({}, {}, run {}): {}{}", t.id, spec.condition(t.condition).label,
+                  spec.variant(t.variant).label, t.run, what, recorded)));
             }
             failed.store(true);
           }

@@ -66,6 +66,14 @@ CREATE TABLE trajectories (
   x REAL NOT NULL, y REAL NOT NULL, captured INTEGER NOT NULL, PRIMARY KEY (task_id, t, kind, id));
 )sql";
 
+// Tasks that threw, one row each until a rerun stores their run. Created on every open
+// for writing, so the schema version is unchanged: older databases simply gain it.
+constexpr const char* failures_schema = R"sql(
+CREATE TABLE IF NOT EXISTS failures (
+  task_id INTEGER PRIMARY KEY REFERENCES tasks, message TEXT NOT NULL, failed_utc TEXT NOT NULL,
+  host TEXT NOT NULL, swarmbench_version TEXT NOT NULL, git_describe TEXT NOT NULL);
+)sql";
+
 std::string utc_now() {
   const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
   std::tm tm{};
@@ -288,6 +296,7 @@ Store::Store(const std::string& path, const ExperimentSpec& spec)
     create(db_, spec);
   }
   check_runs_have_tasks(db_);  // before anything is written
+  db_.exec(failures_schema);   // databases written before failures were recorded lack it
   db_.exec("PRAGMA journal_mode = WAL");
   db_.exec("PRAGMA synchronous = NORMAL");
 }
@@ -368,6 +377,16 @@ void Store::save(const TaskResult& r) {
       for (std::size_t k = 0; k < f.boxes.size(); ++k) put(f, "box", k, f.boxes[k], 0);
     }
   }
+  sql::Statement(db_, "DELETE FROM failures WHERE task_id = ?").bind(1, id).run();
+  tx.commit();
+}
+
+void Store::save_failure(std::size_t id, const std::string& message) {
+  std::lock_guard lock(mutex_);
+  sql::Transaction tx(db_);
+  sql::Statement f(db_, "INSERT OR REPLACE INTO failures VALUES (?, ?, ?, ?, ?, ?)");
+  f.bind(1, static_cast<std::int64_t>(id)).bind(2, message).bind(3, utc_now()).bind(4, host_name());
+  f.bind(5, std::string(build_info::version)).bind(6, std::string(build_info::git_describe)).run();
   tx.commit();
 }
 

@@ -61,7 +61,11 @@ class Store {
 
   // finished()[id] is true when task id has a stored run.
   std::vector<bool> finished();
+  // Stores a run in one transaction; a failure recorded for the task before goes.
   void save(const TaskResult& result);
+  // Records that task `id` failed with `message` (table failures), in its own
+  // transaction: a failed task is reported, never silently missing, and a rerun retries it.
+  void save_failure(std::size_t id, const std::string& message);
   const std::string& path() const { return db_.path(); }
 
  private:

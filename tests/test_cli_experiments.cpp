@@ -131,6 +131,52 @@ params = { particles = [8, 16], vmax = [0.1, 0.25] }
   EXPECT_NE(text.find("# v = 8: 18 runs"), std::string::npos) << text;  // 3 n x 2 m x 3 runs per speed
 }
 
+TEST_F(CliExperiments, AFailedTaskIsStoredAsSuchAndTheReportListsIt) {
+  // 120 robots cannot be placed in a 150-wide arena: that condition's tasks throw.
+  std::ofstream(path("crowded.toml")) << R"(name = "crowded"
+runs = 2
+master_seed = 3
+[world]
+robots = [3, 120]
+obstacles = 2
+width = 150
+horizon = 30
+[[algorithms]]
+name = "random"
+)";
+  const std::string db = path("crowded.db").string();
+  const std::string command = "run " + path("crowded.toml").string() + " --db " + db + " --threads 1 --quiet";
+  for (int attempt = 0; attempt < 2; ++attempt) {  // a rerun retries it and fails again, recorded once
+    const Result r = run(command);
+    EXPECT_EQ(r.code, 1);
+    EXPECT_NE(r.err.find("task 2 (robots=120, random, run 1): scenario.placement"), std::string::npos) << r.err;
+  }
+  {
+    Database d(db, Database::Mode::read_only);
+    Statement q(d, "SELECT task_id, message FROM failures");
+    ASSERT_TRUE(q.step());
+    EXPECT_EQ(q.integer(0), 2);
+    EXPECT_NE(q.text(1).find("no valid start and goal"), std::string::npos);
+    EXPECT_FALSE(q.step());
+  }
+  const Result table = run("table " + db);
+  EXPECT_EQ(table.code, 0);
+  EXPECT_NE(table.out.find("1 tasks failed and are in no cell"), std::string::npos) << table.out;
+  const Result report = run("report " + db + " -o " + path("report").string());
+  ASSERT_EQ(report.code, 0) << report.err;
+  EXPECT_NE(report.err.find("crowded: 1 of 4 tasks failed and 1 not run yet"), std::string::npos) << report.err;
+  std::ifstream failures(path("report/crowded/failures.md"));
+  const std::string text((std::istreambuf_iterator<char>(failures)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("| 2 | robots=120 | random | 1 |"), std::string::npos) << text;
+  std::ifstream page(path("report/crowded/index.md"));
+  const std::string index((std::istreambuf_iterator<char>(page)), std::istreambuf_iterator<char>());
+  EXPECT_NE(index.find("2 of 4 tasks stored, 1 failed, 1 not run yet"), std::string::npos) << index;
+  // No hidden staging folder is left behind.
+  for (const auto& e : std::filesystem::directory_iterator(path("report"))) {
+    EXPECT_NE(e.path().filename().string().front(), '.') << e.path();
+  }
+}
+
 TEST_F(CliExperiments, ExportHasOneRowPerRunAndEveryColumnNamed) {
   const std::string db = path("r.db").string();
   ASSERT_EQ(run("run " + path("spec.toml").string() + " --db " + db + " --quiet").code, 0);

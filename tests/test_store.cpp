@@ -82,6 +82,30 @@ TEST_F(StoreTest, CreatesEveryTaskAndStoresRuns) {
   EXPECT_THROW(store.save(run_task(spec, 5, false)), Error);  // never twice
 }
 
+TEST_F(StoreTest, AFailureIsRecordedUntilARerunStoresTheTask) {
+  const ExperimentSpec spec = parse_spec(tiny_spec, "tiny.toml");
+  const auto failures = [&] {
+    sql::Database db = open_results(path("r.db"));
+    sql::Statement q(db, "SELECT task_id, message FROM failures ORDER BY task_id");
+    std::string out;
+    while (q.step()) out += fmt::format("{}: {}\n", q.integer(0), q.text(1));
+    return out;
+  };
+  {
+    Store store(path("r.db"), spec);
+    store.save_failure(2, "first");
+    store.save_failure(2, "second");  // the newest reason replaces the older
+    store.save_failure(7, "other");
+  }
+  EXPECT_EQ(failures(), "2: second\n7: other\n");
+  {
+    Store store(path("r.db"), spec);
+    EXPECT_FALSE(store.finished()[2]);  // a failed task is retried
+    store.save(run_task(spec, 2, false));
+  }
+  EXPECT_EQ(failures(), "7: other\n");
+}
+
 TEST_F(StoreTest, TrajectoriesAreStoredOnRequest) {
   const ExperimentSpec spec = parse_spec(tiny_spec, "tiny.toml");
   {
