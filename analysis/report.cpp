@@ -254,7 +254,8 @@ ReportSummary write_staged(const std::vector<std::string>& databases, std::vecto
       write_file(folder / (stem + ".csv"), render(table, &TextTable::write_csv), w);
       write_file(folder / (stem + ".tex"), render(table, &TextTable::write_latex), w);
       page << "\n## " << stem << "\n\n" << render(table, &TextTable::write_markdown);
-      html << render(table, &TextTable::write_html);
+      html << "<h3 id=\"" << html_escape(name + "-" + stem) << "\">" << html_escape(stem) << "</h3>\n"
+           << render(table, &TextTable::write_html);
       if (stem == "claims") {
         for (const FigureFile& f : figures) {
           page << "\n![" << f.caption << "](" << f.stem << ".svg)\n";
@@ -301,6 +302,21 @@ std::vector<std::string> publish(const std::vector<std::string>& staged, const f
 }
 
 }  // namespace
+
+void print_claims(const std::string& database, std::ostream& out) {
+  sql::Database db = open_results(database);
+  const RunSet s = load_runs(db);
+  TextTable t;
+  t.header = {"claim", "", "conditions", "verdict", "statistic", "p", "effect size", "note"};
+  for (const ClaimResult& c : judge_claims(s)) {
+    const bool tested = c.verdict != Verdict::not_tested;
+    t.rows.push_back({c.id, c.claim, c.group, verdict_name(c.verdict), tested ? sci(c.statistic) : "-",
+                      tested ? sci(c.p_value) : "-", tested ? c.effect : c.test, c.note.empty() ? "-" : c.note});
+  }
+  out << fmt::format("{}: the paper's claims at alpha = 0.05 ({} runs; tests and rows: swarmbench report)\n\n",
+                     s.experiment, s.runs.size());
+  t.write_markdown(out);
+}
 
 ReportSummary write_report(const std::vector<std::string>& databases, const std::string& dir) {
   if (databases.empty()) throw Error("report: no database given");

@@ -8,6 +8,7 @@
 // as Markdown, CSV and LaTeX; the figures of analysis/figures.hpp; an index.md per
 // experiment and for DIR, and DIR/index.html with the tables and the figures. Every
 // file is written whole or not at all (AtomicFile).
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -23,5 +24,9 @@ struct ReportSummary {
 // and counted on the experiment's page; they and tasks not run yet leave their
 // (condition, run) blocks incomplete, which every paired comparison leaves out.
 ReportSummary write_report(const std::vector<std::string>& databases, const std::string& dir);
+
+// `swarmbench claims DB`: the claims' verdicts as a Markdown table, in short (the
+// report's claims table also gives each test and the rows it used).
+void print_claims(const std::string& database, std::ostream& out);
 
 }  // namespace swarmbench

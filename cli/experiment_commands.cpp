@@ -161,6 +161,11 @@ void add_experiments(CLI::App& app, int& exit_code) {
     fmt::print("report: {} files in {} (start at {}/index.md)\n", written.files.size(), rf->dir, rf->dir);
   });
 
+  auto claims_db = std::make_shared<std::string>();
+  CLI::App* claims = app.add_subcommand("claims", "Print the verdicts on the paper's claims C1-C8 from a database");
+  claims->add_option("db", *claims_db, "Results database")->required();
+  claims->callback([claims_db] { print_claims(*claims_db, std::cout); });
+
   struct TuneFlags {
     std::string db;
     std::size_t top = 10;

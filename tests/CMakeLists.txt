@@ -71,6 +71,12 @@ add_test(NAME audit_trajectory
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/audit_trajectory.py $<TARGET_FILE:swarmbench>
                  ${CMAKE_CURRENT_BINARY_DIR}/audit)
 set_tests_properties(audit_trajectory PROPERTIES LABELS long)
+# The HTML report in headless chromium: every table and figure present and visible; the
+# screenshot stays as the artefact, browser/report-screenshot.png. Label "long".
+add_test(NAME browser_report
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/browser_report.py $<TARGET_FILE:swarmbench>
+                 ${CMAKE_CURRENT_BINARY_DIR}/browser)
+set_tests_properties(browser_report PROPERTIES LABELS long)
 # GCC 12 reports a false -Wrestrict inside std::string at -O3 (GCC bug 105651); with the
 # precompiled header it also reports false -Wstringop-overflow and -Warray-bounds there,
 # so the command-line tests do without it.

@@ -72,6 +72,10 @@ TEST_F(CliExperiments, ReportWritesEveryTableAndFigureFromTheDatabaseAlone) {
   std::ifstream claims(path("report/killable/claims.md"));
   const std::string text((std::istreambuf_iterator<char>(claims)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("needs hbmo-tabu, aco and pso"), std::string::npos) << text;  // random and pso only
+  const Result claims_printed = run("claims " + db);
+  EXPECT_EQ(claims_printed.code, 0) << claims_printed.err;
+  EXPECT_NE(claims_printed.out.find("| C8 | no obstacle is ever hit |"), std::string::npos) << claims_printed.out;
+  EXPECT_EQ(run("claims " + path("none.db").string()).code, 1);
   // Bad databases write nothing.
   const Result missing = run("report " + path("none.db").string() + " -o " + path("bad").string());
   EXPECT_EQ(missing.code, 1);

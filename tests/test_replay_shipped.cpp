@@ -21,7 +21,7 @@ TEST_F(ReplayShipped, EveryFig6TaskReplaysBitForBit) {
   ASSERT_EQ(run_result.code, 0) << run_result.err;
   const Result r = run("replay " + db + " --all");
   EXPECT_EQ(r.code, 0) << r.err;
-  EXPECT_NE(r.out.find("swarmbench replay: 20 tasks,"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("swarmbench replay: 240 tasks,"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("DIFFER"), std::string::npos) << r.out;
 }
 

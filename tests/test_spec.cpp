@@ -35,8 +35,8 @@ name = "random"
 
 TEST(Spec, ShippedSpecsParseWithTheirSizes) {
   const std::vector<std::pair<std::string, std::size_t>> sizes{
-      {"table1", 375}, {"fig6", 20}, {"fig7", 25}, {"fig8", 125}, {"fig9", 125}, {"fig10", 25},
-      {"fig11", 25}, {"hbmo-sweep", 1440}, {"aco-sweep", 1440}, {"pso-sweep", 1440}, {"velocity-sweep", 90},
+      {"table1", 375}, {"fig6", 240}, {"fig7", 300}, {"fig8", 1500}, {"fig9", 1500}, {"fig10", 300},
+      {"fig11", 300}, {"hbmo-sweep", 1440}, {"aco-sweep", 1440}, {"pso-sweep", 1440}, {"velocity-sweep", 90},
       {"ablation", 875}, {"fairness", 2000}, {"scaling", 60}};
   EXPECT_EQ(shipped_spec_names().size(), sizes.size());
   for (const auto& [name, tasks] : sizes) {
