@@ -7,8 +7,11 @@
 #include <fmt/format.h>
 
 #include "analysis/comparison_figures.hpp"
+#include "analysis/episode_svg.hpp"
 #include "analysis/paper_figures.hpp"
 #include "analysis/statistics.hpp"
+#include "core/error.hpp"
+#include "experiments/replay.hpp"
 
 namespace swarmbench {
 namespace {
@@ -126,6 +129,38 @@ Figure capture_curves(const RunSet& s, sql::Database& db, const FigureWriter& w)
           gp_terminals("capture", plot)};
 }
 
+// The paper's Figure 5, one episode's picture: hbmo-tabu's (or the first algorithm's)
+// run of median TPD, replayed from the database's own spec (a task is a pure function
+// of spec and id, and the replay is checked bit for bit against what was stored).
+std::vector<FigureFile> episode_figure(const RunSet& s, sql::Database& db, const FigureWriter& w) {
+  std::size_t subject = s.variant("hbmo-tabu");
+  if (subject == s.variants.size()) subject = 0;
+  std::vector<const RunRecord*> runs;
+  for (const RunRecord& r : s.runs) {
+    if (r.variant == subject) runs.push_back(&r);
+  }
+  if (runs.empty()) return {};
+  std::sort(runs.begin(), runs.end(), [](const RunRecord* a, const RunRecord* b) {
+    return a->tpd != b->tpd ? a->tpd < b->tpd : a->task < b->task;
+  });
+  const RunRecord& median = *runs[(runs.size() - 1) / 2];
+  ReplayReport rep;
+  try {
+    rep = replay_task(db, static_cast<std::size_t>(median.task));
+  } catch (const Error&) {
+    return {};  // another build's spec: its runs are not this build's to redraw
+  }
+  if (rep.differing() > 0 || !rep.result.recording) return {};
+  std::ostringstream svg;
+  write_episode_svg(*rep.result.recording, rep.result.metrics,
+                    fmt::format("Figure 5 of the paper: task {} ({})", rep.task_id, rep.label), svg);
+  w.write("episode.svg", svg.str());
+  return {{"episode", fmt::format("Figure 5 of the paper: one episode, {}'s run of median TPD (task {}: {}), "
+                                  "replayed bit for bit from the database; boxes dashed where they started, robots' "
+                                  "paths from squares, goals' tracks dashed, collisions as red crosses",
+                                  s.variants[subject], rep.task_id, rep.label)}};
+}
+
 }  // namespace
 
 std::vector<FigureFile> draw_figures(const RunSet& s, sql::Database& db, const fs::path& dir,
@@ -136,7 +171,7 @@ std::vector<FigureFile> draw_figures(const RunSet& s, sql::Database& db, const f
   for (Figure& f : paper_figures(s, curves, w)) figures.push_back(std::move(f));
   for (Figure& f : critical_difference_diagrams(s, w)) figures.push_back(std::move(f));
   for (Figure& f : sweep_heat_maps(s, db, w)) figures.push_back(std::move(f));
-  std::vector<FigureFile> out;
+  std::vector<FigureFile> out = episode_figure(s, db, w);
   for (const Figure& f : figures) {
     w.draw(f);
     out.push_back(f.file);

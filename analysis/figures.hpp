@@ -1,5 +1,6 @@
 #pragma once
 // The report's figures of one experiment (analysis/gnuplot.hpp draws them):
+// - the paper's Figure 5: one episode's picture, replayed from the database;
 // - per run: TPD by algorithm (box plot), TPD against collisions, UTD(t)/UTD(0) with
 //   95% bands, Kaplan-Meier curves of capture times;
 // - the paper's Figures 6-11 wherever the experiment varies their axis
