@@ -212,19 +212,6 @@ double shared_screen_cost(const RunSet& s) {
   return cost;
 }
 
-// A group's label without its screen_cost word: groups equal up to the accounting.
-std::string without_screen_cost(const std::string& group) {
-  std::string out;
-  std::size_t start = 0;
-  while (start <= group.size()) {
-    const std::size_t end = std::min(group.find(' ', start), group.size());
-    const std::string word = group.substr(start, end - start);
-    if (!word.empty() && word.rfind("screen_cost=", 0) != 0) out += (out.empty() ? "" : " ") + word;
-    start = end + 1;
-  }
-  return out;
-}
-
 // A claim supported with the free screen (screen_cost = 0) but not at equal accounting
 // (screen_cost = 1) on otherwise equal conditions holds only with the free screen.
 void mark_free_screen_only(std::vector<ClaimResult>& claims, const std::vector<double>& screen_cost) {
@@ -232,7 +219,7 @@ void mark_free_screen_only(std::vector<ClaimResult>& claims, const std::vector<d
     if (screen_cost[i] != 0.0 || claims[i].verdict != Verdict::supported) continue;
     for (std::size_t j = 0; j < claims.size(); ++j) {
       if (screen_cost[j] != 1.0 || claims[j].id != claims[i].id || claims[j].claim != claims[i].claim ||
-          without_screen_cost(claims[j].group) != without_screen_cost(claims[i].group) ||
+          label_without(claims[j].group, {"screen_cost="}, "") != label_without(claims[i].group, {"screen_cost="}, "") ||
           claims[j].verdict == Verdict::supported || claims[j].verdict == Verdict::not_tested) {
         continue;
       }

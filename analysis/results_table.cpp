@@ -13,15 +13,7 @@
 namespace swarmbench {
 
 std::string label_without_problem(const std::string& label) {
-  std::string out;
-  std::size_t start = 0;
-  while (start <= label.size()) {
-    const std::size_t end = std::min(label.find(' ', start), label.size());
-    const std::string word = label.substr(start, end - start);
-    if (!word.empty() && word.rfind("problem=", 0) != 0) out += (out.empty() ? "" : " ") + word;
-    start = end + 1;
-  }
-  return out.empty() ? "all problems" : out;
+  return label_without(label, {"problem="}, "all problems");
 }
 
 ResultsTable load_results_table(sql::Database& db) {

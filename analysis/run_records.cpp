@@ -1,7 +1,6 @@
 #include "analysis/run_records.hpp"
 
 #include <algorithm>
-#include <array>
 #include <map>
 #include <string_view>
 
@@ -11,24 +10,6 @@
 
 namespace swarmbench {
 namespace {
-
-// The label without the world-size axes a trend claim varies.
-std::string without_world_axes(const std::string& label) {
-  static constexpr std::array<std::string_view, 6> axes{"problem=", "robots=", "obstacles=", "speed=", "width=", "density="};
-  std::string out;
-  std::size_t start = 0;
-  while (start <= label.size()) {
-    const std::size_t end = std::min(label.find(' ', start), label.size());
-    const std::string_view word(label.data() + start, end - start);
-    const bool axis = std::any_of(axes.begin(), axes.end(), [&](std::string_view a) { return word.starts_with(a); });
-    if (!word.empty() && !axis) {
-      if (!out.empty()) out += ' ';
-      out.append(word);
-    }
-    start = end + 1;
-  }
-  return out.empty() ? "all conditions" : out;
-}
 
 // UTD half-time of one run's curve (t = 0, 1, ...), censored at `horizon`.
 double half_time(const std::vector<double>& utd, int horizon) {
@@ -41,6 +22,23 @@ double half_time(const std::vector<double>& utd, int horizon) {
 }
 
 }  // namespace
+
+std::string label_without(const std::string& label, std::initializer_list<std::string_view> keys,
+                          const std::string& empty) {
+  std::string out;
+  std::size_t start = 0;
+  while (start <= label.size()) {
+    const std::size_t end = std::min(label.find(' ', start), label.size());
+    const std::string_view word(label.data() + start, end - start);
+    const bool dropped = std::any_of(keys.begin(), keys.end(), [&](std::string_view k) { return word.starts_with(k); });
+    if (!word.empty() && !dropped) {
+      if (!out.empty()) out += ' ';
+      out.append(word);
+    }
+    start = end + 1;
+  }
+  return out.empty() ? empty : out;
+}
 
 double axis_value(const ConditionInfo& c, WorldAxis a) {
   return a == WorldAxis::robots ? c.robots : a == WorldAxis::obstacles ? c.obstacles : c.speed;
@@ -118,7 +116,9 @@ RunSet load_layout(sql::Database& db) {
                          "ORDER BY condition");
     while (q.step()) {
       s.conditions.push_back({q.text(0), static_cast<int>(q.integer(1)), static_cast<int>(q.integer(2)),
-                              static_cast<int>(q.integer(3)), q.real(4), without_world_axes(q.text(0)),
+                              static_cast<int>(q.integer(3)), q.real(4),
+                              label_without(q.text(0), {"problem=", "robots=", "obstacles=", "speed=", "width=", "density="},
+                                            "all conditions"),
                               static_cast<int>(q.integer(5)), q.real(6)});
     }
   }

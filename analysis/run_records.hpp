@@ -2,8 +2,10 @@
 // Every stored run of a results database, one record each, with its condition and
 // variant: what the report's tables and tests are computed from.
 #include <cstddef>
+#include <initializer_list>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "experiments/sqlite.hpp"
@@ -81,6 +83,11 @@ struct RunSet {
   // The values of `axis` among the stored runs' conditions, ascending.
   std::vector<double> levels(WorldAxis axis) const;
 };
+
+// `label` ("problem=3 screen_cost=1") without its words that start with any of
+// `keys` ("problem="), or `empty` when no word is left.
+std::string label_without(const std::string& label, std::initializer_list<std::string_view> keys,
+                          const std::string& empty);
 
 // One run's per-step record, t = 0, 1, ..., its last step.
 struct StepCurve {

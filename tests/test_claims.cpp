@@ -46,6 +46,26 @@ RunSet grid(double hbmo_shift, double noise = 4.0, std::uint64_t seed = 1) {
   return s;
 }
 
+// Appends `other`'s conditions to `s` as group `group` (labels suffixed), with its runs;
+// each rival's run (variant > 0) is also added as variant + `rival_copy_offset` when
+// that is not 0 (aco-tabu and pso-tabu with the bare rivals' values).
+void append_group(RunSet& s, const RunSet& other, const std::string& group, std::size_t rival_copy_offset) {
+  const std::size_t offset = s.conditions.size();
+  for (ConditionInfo c : other.conditions) {
+    c.label += " " + group;
+    c.group = group;
+    s.conditions.push_back(c);
+  }
+  for (RunRecord r : other.runs) {
+    r.condition += offset;
+    s.runs.push_back(r);
+    if (rival_copy_offset > 0 && r.variant > 0) {
+      r.variant += rival_copy_offset;
+      s.runs.push_back(r);
+    }
+  }
+}
+
 ClaimResult find(const std::vector<ClaimResult>& claims, const std::string& id) {
   for (const auto& c : claims) {
     if (c.id == id) return c;
@@ -95,18 +115,8 @@ TEST(Claims, CollisionsContradictC8AndMissingAlgorithmsAreNotTested) {
 
 TEST(Claims, GroupsAreJudgedApart) {
   RunSet s = grid(-3.0);
-  RunSet other = grid(+3.0, 4.0, 2);
   // A second accounting: the same problems labelled apart, where hbmo-tabu is worse.
-  const std::size_t offset = s.conditions.size();
-  for (ConditionInfo c : other.conditions) {
-    c.label += " screen_cost=1";
-    c.group = "screen_cost=1";
-    s.conditions.push_back(c);
-  }
-  for (RunRecord r : other.runs) {
-    r.condition += offset;
-    s.runs.push_back(r);
-  }
+  append_group(s, grid(+3.0, 4.0, 2), "screen_cost=1", 0);
   const std::vector<ClaimResult> claims = judge_claims(s);
   ASSERT_EQ(claims.size(), 16U);
   EXPECT_EQ(claims[0].group, "all conditions");
@@ -179,21 +189,7 @@ TEST(Claims, EqualInformationIsJudgedAndAFreeScreenWinIsSaidToHoldOnlyThere) {
     c.group = "screen_cost=0";
     c.screen_cost = 0.0;
   }
-  RunSet equal = grid(0.0, 4.0, 3);
-  const std::size_t offset = s.conditions.size();
-  for (ConditionInfo c : equal.conditions) {
-    c.label += " screen_cost=1";
-    c.group = "screen_cost=1";
-    s.conditions.push_back(c);
-  }
-  for (RunRecord r : equal.runs) {
-    r.condition += offset;
-    s.runs.push_back(r);
-    if (r.variant > 0) {
-      r.variant += 2;
-      s.runs.push_back(r);
-    }
-  }
+  append_group(s, grid(0.0, 4.0, 3), "screen_cost=1", 2);
   const std::vector<ClaimResult> claims = judge_claims(s);
   int equal_information = 0;
   for (const ClaimResult& c : claims) {
