@@ -49,10 +49,11 @@ TextTable summary_table(const RunSet& s) {
   const bool paper = is_table1_experiment(s);
   TextTable t;
   t.caption = fmt::format("{}: per condition and algorithm, the mean over runs with a 95% bootstrap interval; "
+                          "TPD below ideal: the share of TPD from robots whose path was shorter than the ideal pursuer's; "
                           "collisions per run by kind; costs per planning step{}",
                           s.experiment, paper ? "; * marks the lowest of a condition, ours and the paper's" : "");
-  t.header = {"condition", "algorithm", "runs", "ATPD", "ATPD per robot", "AUTD", "success", "box blocked",
-              "box swept", "robot", "wall", "evaluations", "screen calls", "CPU ms"};
+  t.header = {"condition", "algorithm", "runs", "ATPD", "ATPD per robot", "AUTD", "success", "TPD below ideal",
+              "box blocked", "box swept", "robot", "wall", "evaluations", "screen calls", "CPU ms"};
   if (paper) t.header.insert(t.header.end(), {"paper ATPD", "paper AUTD"});
   std::map<std::pair<std::size_t, std::size_t>, std::vector<const RunRecord*>> cells;
   for (const RunRecord& r : s.runs) cells[{r.condition, r.variant}].push_back(&r);
@@ -74,11 +75,14 @@ TextTable summary_table(const RunSet& s) {
       const auto& runs = it->second;
       std::vector<double> tpd, per_robot, autd;
       double success = 0, blocked = 0, swept = 0, robot = 0, wall = 0, steps = 0, evals = 0, screens = 0, cpu = 0;
+      double tpd_sum = 0, below = 0;
       for (const RunRecord* r : runs) {
         tpd.push_back(r->tpd);
         per_robot.push_back(metric_value(*r, Metric::atpd_per_robot));
         autd.push_back(r->autd);
         success += r->success ? 1 : 0;
+        tpd_sum += r->tpd;
+        below += r->tpd_below_ideal;
         blocked += r->box_blocked;
         swept += r->box_swept;
         robot += r->robot_collisions;
@@ -95,7 +99,9 @@ TextTable summary_table(const RunSet& s) {
                                    with_ci(atpd) + (paper && atpd.estimate == best ? " *" : ""),
                                    with_ci(stats::bootstrap_mean(per_robot, 0.95, 2000, seed)),
                                    with_ci(stats::bootstrap_mean(autd, 0.95, 2000, seed)),
-                                   fmt::format("{:.0f}%", 100.0 * success / n), num(blocked / n), num(swept / n),
+                                   fmt::format("{:.0f}%", 100.0 * success / n),
+                                   tpd_sum > 0 ? fmt::format("{:.1f}%", 100.0 * below / tpd_sum) : "-", num(blocked / n),
+                                   num(swept / n),
                                    num(robot / n), num(wall / n), num(steps > 0 ? evals / steps : 0.0, 1),
                                    num(steps > 0 ? screens / steps : 0.0, 1),
                                    num(steps > 0 ? 1e3 * cpu / steps : 0.0, 3)};

@@ -136,6 +136,12 @@ RunSet load_layout(sql::Database& db) {
 RunSet load_runs(sql::Database& db) {
   RunSet s = load_layout(db);
   const std::map<long long, StepCurve> curves = load_step_curves(db);
+  std::map<long long, double> below;  // task -> sum of P_ideal - L over robots short of the ideal
+  {
+    sql::Statement q(db, "SELECT task_id, total(ideal_path_length - path_length) FROM robots "
+                         "WHERE path_length < ideal_path_length GROUP BY task_id");
+    while (q.step()) below[q.integer(0)] = q.real(1);
+  }
   sql::Statement q(db,
                    "SELECT tasks.condition, tasks.variant, tasks.run, tpd, autd, success, robots, steps, "
                    "collisions_box_blocked, collisions_box_swept, collisions_robot, collisions_wall, evaluations, "
@@ -165,6 +171,8 @@ RunSet load_runs(sql::Database& db) {
     const auto curve = curves.find(r.task);
     r.t50 = curve == curves.end() ? horizon : half_time(curve->second.utd, horizon);
     r.capture_time = r.success ? r.steps : horizon;
+    const auto short_of_ideal = below.find(r.task);
+    r.tpd_below_ideal = short_of_ideal == below.end() ? 0.0 : short_of_ideal->second;
     s.runs.push_back(r);
   }
   s.failures = load_failures(db);

@@ -34,6 +34,9 @@ struct RunRecord {
   double t50 = 0.0;
   // The team's capture time: the step the last goal was captured, censored at H.
   double capture_time = 0.0;
+  // The part of TPD from robots whose path was shorter than the ideal pursuer's:
+  // the sum of P_ideal - L over them (TPD sums |L - P_ideal| over every robot).
+  double tpd_below_ideal = 0.0;
 };
 
 // A task that threw instead of storing a run (table failures), until a rerun stores it.
