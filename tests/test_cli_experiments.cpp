@@ -68,7 +68,9 @@ TEST_F(CliExperiments, ReportWritesEveryTableAndFigureFromTheDatabaseAlone) {
   std::string line;
   int rows = -1;  // the header
   while (std::getline(summary, line)) {
-    if (rows++ == -1) EXPECT_NE(line.find("TPD below ideal"), std::string::npos) << line;
+    if (rows++ == -1) {
+      EXPECT_NE(line.find("TPD below ideal"), std::string::npos) << line;
+    }
   }
   EXPECT_EQ(rows, 4);  // 2 conditions x 2 algorithms
   std::ifstream claims(path("report/killable/claims.md"));
