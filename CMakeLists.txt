@@ -5,6 +5,12 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Unity builds: a few source files per compiler run, so headers (CLI11, GoogleTest,
+# Eigen, fmt) and their template instantiations are compiled once per batch, not once
+# per file. Halves the clean build that CI runs twice; -DCMAKE_UNITY_BUILD=OFF for
+# one file per run while editing.
+set(CMAKE_UNITY_BUILD ON CACHE BOOL "Compile sources in batches")
+set(CMAKE_UNITY_BUILD_BATCH_SIZE 6 CACHE STRING "Sources per unity batch")
 
 option(SWARMBENCH_WERROR "Treat compiler warnings as errors" OFF)
 option(SWARMBENCH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)

@@ -133,11 +133,11 @@ Figure capture_curves(const RunSet& s, sql::Database& db, const FigureWriter& w)
 // run of median TPD, replayed from the database's own spec (a task is a pure function
 // of spec and id, and the replay is checked bit for bit against what was stored).
 std::vector<FigureFile> episode_figure(const RunSet& s, sql::Database& db, const FigureWriter& w) {
-  std::size_t subject = s.variant("hbmo-tabu");
-  if (subject == s.variants.size()) subject = 0;
+  std::size_t shown = s.variant("hbmo-tabu");
+  if (shown == s.variants.size()) shown = 0;
   std::vector<const RunRecord*> runs;
   for (const RunRecord& r : s.runs) {
-    if (r.variant == subject) runs.push_back(&r);
+    if (r.variant == shown) runs.push_back(&r);
   }
   if (runs.empty()) return {};
   std::sort(runs.begin(), runs.end(), [](const RunRecord* a, const RunRecord* b) {
@@ -158,7 +158,7 @@ std::vector<FigureFile> episode_figure(const RunSet& s, sql::Database& db, const
   return {{"episode", fmt::format("Figure 5 of the paper: one episode, {}'s run of median TPD (task {}: {}), "
                                   "replayed bit for bit from the database; boxes dashed where they started, robots' "
                                   "paths from squares, goals' tracks dashed, collisions as red crosses",
-                                  s.variants[subject], rep.task_id, rep.label)}};
+                                  s.variants[shown], rep.task_id, rep.label)}};
 }
 
 }  // namespace

@@ -10,3 +10,6 @@ add_library(swarmbench_experiments
 target_link_libraries(swarmbench_experiments
   PUBLIC swarmbench_core swarmbench_scenarios swarmbench_algorithms
   PRIVATE swarmbench_toml TBB::tbb SQLite::SQLite3 swarmbench_options)
+# spec.cpp's types with external linkage hold types of its anonymous namespace, which
+# GCC flags (-Wsubobject-linkage) once the file is included in a unity batch.
+set_source_files_properties(spec.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
