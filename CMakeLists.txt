@@ -16,6 +16,7 @@ option(SWARMBENCH_WERROR "Treat compiler warnings as errors" OFF)
 option(SWARMBENCH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SWARMBENCH_BUILD_TESTS "Build the test suite" ON)
 option(SWARMBENCH_BUILD_BENCH "Build the measurements in bench/ (the sanitizer preset leaves them out)" ON)
+option(SWARMBENCH_MPI "Build the distributed runner (--mpi) when MPI is found" ON)
 option(SWARMBENCH_FUZZ "Build the libFuzzer targets (clang) instead of the programs" OFF)
 
 include(cmake/embed.cmake)

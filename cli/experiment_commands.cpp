@@ -3,7 +3,9 @@
 #include <csignal>
 #include <filesystem>
 #include <iostream>
+#include <functional>
 #include <memory>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -14,6 +16,7 @@
 #include "cli/commands.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "experiments/mpi_runner.hpp"
 #include "experiments/progress.hpp"
 #include "experiments/runner.hpp"
 #include "experiments/spec.hpp"
@@ -69,6 +72,7 @@ struct RunFlags {
   int threads = 0;
   bool trajectories = false;
   bool quiet = false;
+  bool mpi = false;
 };
 
 void add_run_flags(CLI::App* sub, RunFlags& f) {
@@ -76,6 +80,9 @@ void add_run_flags(CLI::App* sub, RunFlags& f) {
   sub->add_option("--threads", f.threads, "Worker threads (default: every core)")->check(CLI::Range(1, 4096));
   sub->add_flag("--trajectories", f.trajectories, "Also store every frame of every run (large)");
   sub->add_flag("--quiet", f.quiet, "No progress on stderr");
+  sub->add_flag("--mpi", f.mpi,
+                "Run across the ranks of an MPI job (mpirun -np N swarmbench ... --mpi): rank 0 stores, the others "
+                "run tasks, --threads per worker (default: the node's cores over its workers)");
 }
 
 // Table 1 beside the paper's (then its costs, pooled), or the table by condition or
@@ -118,6 +125,76 @@ int run_spec(const ExperimentSpec& spec, const RunFlags& f) {
   return s.interrupted ? 128 + (interrupt_signal.load() != 0 ? interrupt_signal.load() : SIGINT) : 0;
 }
 
+// `run ... --mpi` on every rank of an MPI job (experiments/mpi_runner.hpp). Only rank 0
+// prints; a worker that cannot go on exits 1 quietly, since rank 0 says why.
+int run_spec_mpi(const std::function<ExperimentSpec()>& load, const RunFlags& f) {
+  const InterruptScope signals;
+  const MpiSession mpi;
+  const bool root = mpi.rank() == 0;
+  if (mpi.size() < 2) {  // before anything is read or created
+    throw Error("--mpi: this job has 1 rank; allowed 2 or more (rank 0 stores, the others run tasks): "
+                "mpirun -np 3 swarmbench run SPEC --mpi");
+  }
+  std::optional<ExperimentSpec> spec;
+  std::string error;
+  try {
+    spec = load();
+  } catch (const Error& e) {
+    error = e.what();
+  }
+  if (!mpi.same_spec(spec ? spec->hash : "")) {
+    if (!root) return 1;
+    throw Error(!error.empty() ? error
+                               : "--mpi: another rank could not read the spec or read another one; every rank must "
+                                 "read the same spec file");
+  }
+  std::optional<Store> store;
+  if (root) {
+    try {
+      store.emplace(f.db.empty() ? default_db(*spec) : f.db, *spec);
+    } catch (const Error& e) {
+      error = e.what();
+    }
+  }
+  if (!mpi.agree(error.empty())) {
+    if (!root) return 1;
+    throw Error(error);
+  }
+  RunOptions options;
+  options.threads = f.threads;
+  options.trajectories = f.trajectories;
+  options.progress = !f.quiet && root;
+  if (root) {
+    fmt::print("swarmbench: experiment '{}' ({}), {} tasks = {} conditions x {} variants x {} runs, on {} MPI ranks "
+               "(rank 0 stores, {} run tasks)\n",
+               spec->name, spec->hash, spec->task_count(), spec->condition_count(), spec->variant_count(), spec->runs,
+               mpi.size(), mpi.size() - 1);
+    fmt::print("  results in {}\n", store->path());
+    std::fflush(stdout);
+  }
+  const MpiRunSummary m = run_experiment_mpi(mpi, *spec, root ? &*store : nullptr, options, interrupted);
+  if (!root) return 0;
+  const RunSummary& s = m.run;
+  fmt::print("  {} runs stored before, {} now, {} of {} in all ({})\n", s.stored_before, s.completed,
+             s.stored_before + s.completed, s.total, format_duration(s.seconds));
+  for (const WorkerStats& w : m.workers) {
+    fmt::print("  rank {} ({}): {} tasks, {:.2f} s CPU in {:.2f} s\n", w.rank, w.host, w.tasks, w.cpu_seconds,
+               w.wall_seconds);
+  }
+  fmt::print("  rank 0 (storing): {:.2f} s CPU\n", m.coordinator_cpu_seconds);
+  std::fflush(stdout);
+  if (s.interrupted) {
+    fmt::print(stderr, "swarmbench: interrupted: every finished run is stored; run the same command again to finish the "
+                       "{} missing runs\n",
+               s.total - s.stored_before - s.completed);
+  }
+  store.reset();
+  sql::Database read = open_results(f.db.empty() ? default_db(*spec) : f.db);
+  fmt::print("\n");
+  print_table(read, spec->pooled_table, std::cout);
+  return s.interrupted ? 128 + (interrupt_signal.load() != 0 ? interrupt_signal.load() : SIGINT) : 0;
+}
+
 }  // namespace
 
 void add_experiments(CLI::App& app, int& exit_code) {
@@ -125,13 +202,19 @@ void add_experiments(CLI::App& app, int& exit_code) {
   CLI::App* run = app.add_subcommand("run", "Run an experiment spec (TOML; docs/experiments.md) into a results database");
   run->add_option("spec", run_flags->spec, "The spec file")->required();
   add_run_flags(run, *run_flags);
-  run->callback([run_flags, &exit_code] { exit_code = run_spec(load_spec(run_flags->spec), *run_flags); });
+  run->callback([run_flags, &exit_code] {
+    const RunFlags& f = *run_flags;
+    exit_code = f.mpi ? run_spec_mpi([&] { return load_spec(f.spec); }, f) : run_spec(load_spec(f.spec), f);
+  });
 
   auto repro_flags = std::make_shared<RunFlags>();
   CLI::App* repro = app.add_subcommand("reproduce", "Run a shipped spec by name (`swarmbench specs` lists them)");
   repro->add_option("name", repro_flags->spec, "The shipped spec's name")->required();
   add_run_flags(repro, *repro_flags);
-  repro->callback([repro_flags, &exit_code] { exit_code = run_spec(shipped_spec(repro_flags->spec), *repro_flags); });
+  repro->callback([repro_flags, &exit_code] {
+    const RunFlags& f = *repro_flags;
+    exit_code = f.mpi ? run_spec_mpi([&] { return shipped_spec(f.spec); }, f) : run_spec(shipped_spec(f.spec), f);
+  });
 
   struct TableFlags {
     std::string db;

@@ -5,11 +5,29 @@ list(SORT SHIPPED_SPECS)
 swarmbench_embed(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/shipped_specs.cpp FUNCTION shipped_specs FILES ${SHIPPED_SPECS})
 
 add_library(swarmbench_experiments
-  progress.cpp replay.cpp runner.cpp simulate.cpp spec.cpp sqlite.cpp store.cpp writer_lock.cpp
+  progress.cpp replay.cpp runner.cpp simulate.cpp spec.cpp sqlite.cpp store.cpp task_codec.cpp writer_lock.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/shipped_specs.cpp)
 target_link_libraries(swarmbench_experiments
   PUBLIC swarmbench_core swarmbench_scenarios swarmbench_algorithms
   PRIVATE swarmbench_toml TBB::tbb SQLite::SQLite3 swarmbench_options)
+# Distributed sweeps on MPI (Debian's OpenMPI) when the machine has it; without it,
+# --mpi says that this build has none.
+if(SWARMBENCH_MPI)
+  find_package(MPI COMPONENTS CXX)
+endif()
+if(MPI_CXX_FOUND)
+  target_sources(swarmbench_experiments PRIVATE mpi_runner.cpp)
+  target_link_libraries(swarmbench_experiments PRIVATE MPI::MPI_CXX)
+  message(STATUS "swarmbench: MPI ${MPI_CXX_VERSION} found; --mpi is available")
+else()
+  target_sources(swarmbench_experiments PRIVATE mpi_runner_none.cpp)
+  message(STATUS "swarmbench: no MPI; --mpi will say so")
+endif()
+if(MPI_CXX_FOUND)
+  set(SWARMBENCH_HAVE_MPI ON PARENT_SCOPE)
+else()
+  set(SWARMBENCH_HAVE_MPI OFF PARENT_SCOPE)
+endif()
 # spec.cpp's types with external linkage hold types of its anonymous namespace, which
 # GCC flags (-Wsubobject-linkage) once the file is included in a unity batch.
 set_source_files_properties(spec.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

@@ -40,6 +40,7 @@ TaskResult run_task(const ExperimentSpec& spec, std::size_t id, bool trajectorie
                     r.recording.planning_seconds};
   if (trajectories) out.recording = std::move(r.recording);
   out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  out.host = host_name();
   return out;
 }
 

@@ -336,7 +336,7 @@ void Store::save(const TaskResult& r) {
   run.bind(13, m.min_clearance_obstacle).bind(14, m.min_clearance_robot).bind(15, path).bind(16, ideal);
   run.bind(17, static_cast<std::int64_t>(m.evaluations)).bind(18, static_cast<std::int64_t>(m.screens));
   run.bind(19, m.planning_cpu_seconds).bind(20, m.planning_seconds).bind(21, r.wall_seconds);
-  run.bind(22, utc_now()).bind(23, host_name()).bind(24, std::string(build_info::version));
+  run.bind(22, utc_now()).bind(23, r.host.empty() ? host_name() : r.host).bind(24, std::string(build_info::version));
   run.bind(25, std::string(build_info::git_describe)).bind(26, std::string(build_info::compiler));
   run.bind(27, std::string(build_info::build_type));
   run.run();
@@ -381,11 +381,11 @@ void Store::save(const TaskResult& r) {
   tx.commit();
 }
 
-void Store::save_failure(std::size_t id, const std::string& message) {
+void Store::save_failure(std::size_t id, const std::string& message, const std::string& host) {
   std::lock_guard lock(mutex_);
   sql::Transaction tx(db_);
   sql::Statement f(db_, "INSERT OR REPLACE INTO failures VALUES (?, ?, ?, ?, ?, ?)");
-  f.bind(1, static_cast<std::int64_t>(id)).bind(2, message).bind(3, utc_now()).bind(4, host_name());
+  f.bind(1, static_cast<std::int64_t>(id)).bind(2, message).bind(3, utc_now()).bind(4, host.empty() ? host_name() : host);
   f.bind(5, std::string(build_info::version)).bind(6, std::string(build_info::git_describe)).run();
   tx.commit();
 }

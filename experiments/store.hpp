@@ -41,6 +41,7 @@ struct TaskResult {
   EpisodeMetrics metrics;
   StepCosts step_costs;
   double wall_seconds = 0.0;
+  std::string host;                    // where it ran (the store's host when empty)
   std::optional<Recording> recording;  // stored only when trajectories are asked for
 };
 
@@ -63,9 +64,10 @@ class Store {
   std::vector<bool> finished();
   // Stores a run in one transaction; a failure recorded for the task before goes.
   void save(const TaskResult& result);
-  // Records that task `id` failed with `message` (table failures), in its own
-  // transaction: a failed task is reported, never silently missing, and a rerun retries it.
-  void save_failure(std::size_t id, const std::string& message);
+  // Records that task `id` failed with `message` on `host` (table failures; empty: this
+  // host), in its own transaction: a failed task is reported, never silently missing,
+  // and a rerun retries it.
+  void save_failure(std::size_t id, const std::string& message, const std::string& host = "");
   const std::string& path() const { return db_.path(); }
 
  private:

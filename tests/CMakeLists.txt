@@ -77,6 +77,17 @@ add_test(NAME browser_report
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/browser_report.py $<TARGET_FILE:swarmbench>
                  ${CMAKE_CURRENT_BINARY_DIR}/browser)
 set_tests_properties(browser_report PROPERTIES LABELS long)
+# Distributed sweeps under mpirun -np 3: the local run's values, kill -9 of any rank then
+# a rerun. Label "long". A build without MPI checks instead that --mpi says so.
+if(SWARMBENCH_HAVE_MPI)
+  add_test(NAME mpi_sweep
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/mpi_sweep.py $<TARGET_FILE:swarmbench>
+                   ${CMAKE_CURRENT_BINARY_DIR}/mpi)
+  set_tests_properties(mpi_sweep PROPERTIES LABELS long)
+else()
+  add_test(NAME mpi_unavailable COMMAND swarmbench run ${PROJECT_SOURCE_DIR}/experiments/specs/fig6.toml --mpi)
+  set_tests_properties(mpi_unavailable PROPERTIES PASS_REGULAR_EXPRESSION "--mpi: this build of swarmbench has no MPI")
+endif()
 # GCC 12 reports a false -Wrestrict inside std::string at -O3 (GCC bug 105651); with the
 # precompiled header it also reports false -Wstringop-overflow and -Warray-bounds there,
 # so the command-line tests do without it.
