@@ -34,6 +34,7 @@ add_executable(swarmbench_tests
   test_step_problem_culling.cpp
   test_tabu.cpp
   test_tabu_screen.cpp
+  test_task_codec.cpp
   test_world.cpp)
 target_link_libraries(swarmbench_tests PRIVATE swarmbench_experiments swarmbench_analysis swarmbench_reference swarmbench_test_options)
 gtest_discover_tests(swarmbench_tests DISCOVERY_TIMEOUT 120)

@@ -1,0 +1,60 @@
+// A task result survives encoding bit for bit (what an MPI worker sends to rank 0), and
+// damaged bytes are refused.
+#include "experiments/task_codec.hpp"
+
+#include <bit>
+
+#include <gtest/gtest.h>
+
+#include "core/error.hpp"
+#include "experiments/runner.hpp"
+
+namespace swarmbench {
+namespace {
+
+const char* spec_text = R"(name = "codec"
+runs = 1
+master_seed = 3
+[world]
+robots = 4
+obstacles = 3
+horizon = 30
+[[algorithms]]
+name = "hbmo-tabu"
+)";
+
+TEST(TaskCodec, EveryStoredValueRoundTripsBitForBit) {
+  const ExperimentSpec spec = parse_spec(spec_text, "codec.toml");
+  const TaskResult r = run_task(spec, 0, true);
+  const std::string bytes = encode_task_result(r);
+  const TaskResult back = decode_task_result(bytes);
+  EXPECT_EQ(encode_task_result(back), bytes);
+  EXPECT_EQ(back.task.id, r.task.id);
+  EXPECT_EQ(back.world_seed, r.world_seed);
+  EXPECT_EQ(std::bit_cast<std::uint64_t>(back.metrics.tpd), std::bit_cast<std::uint64_t>(r.metrics.tpd));
+  EXPECT_EQ(back.metrics.utd, r.metrics.utd);
+  EXPECT_EQ(back.metrics.capture_step, r.metrics.capture_step);
+  EXPECT_EQ(back.step_costs.evaluations, r.step_costs.evaluations);
+  EXPECT_EQ(back.host, r.host);
+  ASSERT_TRUE(back.recording.has_value());
+  ASSERT_EQ(back.recording->frames.size(), r.recording->frames.size());
+  EXPECT_EQ(back.recording->frames.back().robots, r.recording->frames.back().robots);
+  EXPECT_EQ(back.recording->frames.back().captured, r.recording->frames.back().captured);
+  // Without a recording, none comes back.
+  EXPECT_FALSE(decode_task_result(encode_task_result(run_task(spec, 0, false))).recording.has_value());
+}
+
+TEST(TaskCodec, TruncatedOrForeignBytesAreRefused) {
+  const ExperimentSpec spec = parse_spec(spec_text, "codec.toml");
+  const std::string bytes = encode_task_result(run_task(spec, 0, false));
+  for (const std::size_t keep : {std::size_t{0}, std::size_t{7}, bytes.size() / 2, bytes.size() - 1}) {
+    EXPECT_THROW(decode_task_result(bytes.substr(0, keep)), Error) << keep;
+  }
+  EXPECT_THROW(decode_task_result(bytes + "x"), Error);
+  std::string foreign = bytes;
+  foreign[0] = 'X';
+  EXPECT_THROW(decode_task_result(foreign), Error);
+}
+
+}  // namespace
+}  // namespace swarmbench
