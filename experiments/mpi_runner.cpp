@@ -35,7 +35,7 @@ class Backoff {
  public:
   void idle() {
     std::this_thread::sleep_for(std::chrono::microseconds(wait_));
-    wait_ = std::min(wait_ * 2, 2000);
+    wait_ = std::min(wait_ * 2, 500);
   }
   void busy() { wait_ = 20; }
 
@@ -166,6 +166,9 @@ void work(const MpiSession& mpi, const ExperimentSpec& spec, const RunOptions& o
   const int threads = options.threads > 0 ? options.threads : std::max(1, hardware / std::max(1, mpi.workers_on_node()));
   const std::string host = host_name();
   tbb::task_arena arena(threads);
+  // One task more than threads: the next one waits in the arena while a request
+  // travels, so no thread idles for a round trip.
+  const int slots = threads + 1;
   tbb::concurrent_queue<Outcome> outcomes;
   int in_flight = 0;
   bool asked = false;
@@ -174,8 +177,8 @@ void work(const MpiSession& mpi, const ExperimentSpec& spec, const RunOptions& o
   Backoff backoff;
   while (true) {
     bool busy = false;
-    if (!no_more && !asked && in_flight < threads) {
-      const int wanted = threads - in_flight;
+    if (!no_more && !asked && in_flight < slots) {
+      const int wanted = slots - in_flight;
       MPI_Send(&wanted, sizeof wanted, MPI_CHAR, 0, request, MPI_COMM_WORLD);
       asked = true;
     }

@@ -6,8 +6,8 @@
 // Rank 0 coordinates: it alone opens and writes the results database (the same Store,
 // with the same per-run transactions, resume and refusals as a local run), hands out
 // task ids one request at a time, and stores each result as it arrives. Every other
-// rank is a worker: it asks for as many tasks as it has threads free, runs them on its
-// own TBB arena, and sends back each result (experiments/task_codec.hpp) as soon as it
+// rank is a worker: it keeps one task more than it has threads (so no thread waits for
+// a reply), asks for more as they finish, runs them on its own TBB arena, and sends back each result (experiments/task_codec.hpp) as soon as it
 // is done, so fast and slow tasks balance. A task is a pure function of (spec, id), so
 // the stored values are bit for bit those of a local run. Rank 0 waits by polling with
 // short sleeps, never by spinning a core.
