@@ -19,6 +19,7 @@
 #include <Eigen/Core>
 
 #include "core/evaluator.hpp"
+#include "core/local_policy.hpp"
 #include "core/random.hpp"
 
 namespace swarmbench {
@@ -33,6 +34,10 @@ class Optimizer {
   // settings cannot work within `budget` evaluations per call (say, a population larger
   // than the budget). Called before a run with the smallest budget it will be given.
   virtual void check_budget(std::size_t /*budget*/) const {}
+
+  // An algorithm that plans without searching (core/local_policy.hpp) returns itself
+  // here; the Planner then asks it for the moves and never calls minimize().
+  virtual LocalPolicy* local_policy() { return nullptr; }
 };
 
 using OptimizerPtr = std::unique_ptr<Optimizer>;

@@ -3,6 +3,7 @@
 #include <time.h>
 
 #include <chrono>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 
@@ -67,6 +68,33 @@ void Planner::record(const World& world) {
   for (int i = 0; i < world.robot_count(); ++i) global_.visit(i, world.state().robots[i]);
 }
 
+namespace {
+
+// A local policy's moves, checked: every active robot moves at most v, the rest stay.
+void plan_by_policy(const World& world, const Knowledge& k, LocalPolicy& policy, StepPlan& plan) {
+  const double cpu_start = thread_cpu_seconds();
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<Vec2> next = policy.next_positions(k, world.config());
+  plan.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  plan.cpu_seconds = thread_cpu_seconds() - cpu_start;
+  if (next.size() != k.robots.size()) throw std::logic_error("local policy: one next position per robot expected");
+  const double v = world.config().robot_speed;
+  for (std::size_t i = 0; i < next.size(); ++i) {
+    if (k.active[i] == 0) {
+      next[i] = k.robots[i];
+      continue;
+    }
+    const Vec2 move = next[i] - k.robots[i];
+    if (!move.allFinite() || move.norm() > v * (1.0 + 1e-12)) {
+      throw std::logic_error("local policy: a move longer than the robot speed v, or not finite");
+    }
+    plan.heading[i] = move.norm() > 0.0 ? std::atan2(move.y(), move.x()) : std::numeric_limits<double>::quiet_NaN();
+  }
+  plan.next = std::move(next);
+}
+
+}  // namespace
+
 StepPlan Planner::plan(const World& world, Optimizer& optimizer, Rng& rng) {
   const Knowledge k = options_.oracle ? Perception::observe_oracle(world) : perception_.observe(world);
   const std::vector<LocalTabuList> local = build_local_tabu(k);
@@ -74,6 +102,10 @@ StepPlan Planner::plan(const World& world, Optimizer& optimizer, Rng& rng) {
   plan.next = k.robots;
   plan.delta.assign(k.robots.size(), std::numeric_limits<double>::quiet_NaN());
   plan.heading = plan.delta;
+  if (LocalPolicy* policy = optimizer.local_policy()) {
+    plan_by_policy(world, k, *policy, plan);
+    return plan;
+  }
   StepProblemInput base{&world.config(), &options_.problem, &k, &local, &global_, {}, k.robots};
   std::vector<int> active;
   for (int i = 0; i < world.robot_count(); ++i) {

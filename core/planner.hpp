@@ -8,7 +8,8 @@
 // per robot in index order), hands each to the optimizer through an Evaluator with
 // budget B = budget_per_robot x (robots in the decision), each screen call charged
 // screen_cost of an evaluation, and returns every robot's
-// next position. After the world advances, record() appends the positions reached to
+// next position. An algorithm with a local policy (Optimizer::local_policy(),
+// core/local_policy.hpp) is asked for the moves instead, each checked to be at most v. After the world advances, record() appends the positions reached to
 // the global tabu list. One Planner per episode; not thread-safe.
 #include <cstddef>
 #include <vector>

@@ -36,6 +36,50 @@ TEST(Episode, GreedyReachesStaticGoalsInAnEmptyWorld) {
   for (const auto e : rec.evaluations) EXPECT_EQ(e, 1U);
 }
 
+// A local policy (core/local_policy.hpp) for the test: every robot straight at its
+// predicted goal at `fraction` of the speed.
+class StraightAt final : public Optimizer, public LocalPolicy {
+ public:
+  explicit StraightAt(double fraction) : fraction_(fraction) {}
+  std::string name() const override { return "straight"; }
+  void minimize(Evaluator&, const Eigen::MatrixXd&, Rng&) override { ADD_FAILURE() << "a policy is never asked to search"; }
+  LocalPolicy* local_policy() override { return this; }
+  std::vector<Vec2> next_positions(const Knowledge& k, const WorldConfig& config) override {
+    ++calls;
+    std::vector<Vec2> next = k.robots;
+    for (std::size_t i = 0; i < next.size(); ++i) {
+      const Vec2 to = k.goals_next[i] - k.robots[i];
+      const double step = std::min(fraction_ * config.robot_speed, to.norm());
+      if (step > 0.0) next[i] += step * to.normalized();
+    }
+    return next;
+  }
+  int calls = 0;
+
+ private:
+  double fraction_;
+};
+
+TEST(Episode, ALocalPolicyPlansWithoutEvaluationsAndWithinTheSpeed) {
+  const World w = make_world({{Vec2(100, 100), Vec2(148, 100)}, {Vec2(400, 400), Vec2(400, 300)}});
+  StraightAt half(0.5);
+  Rng rng(1);
+  const Recording rec = run_episode(w, half, {}, rng);
+  EXPECT_EQ(half.calls, rec.steps());
+  EXPECT_EQ(rec.steps(), 12);  // robot 1: 96 of 100 at 8 per step, then within r
+  EXPECT_EQ(rec.frames.back().captured, (std::vector<std::uint8_t>{1, 1}));
+  for (int t = 0; t < rec.steps(); ++t) {
+    EXPECT_EQ(rec.evaluations[t], 0U);
+    EXPECT_EQ(rec.screens[t], 0U);
+    for (std::size_t i = 0; i < 2; ++i) {
+      EXPECT_LE((rec.frames[t + 1].robots[i] - rec.frames[t].robots[i]).norm(), 8.0 + 1e-9);
+    }
+  }
+  // Faster than v is refused.
+  StraightAt too_fast(1.5);
+  EXPECT_THROW(run_episode(w, too_fast, {}, rng), std::logic_error);
+}
+
 TEST(Episode, RandomSearchSpendsExactlyTheBudget) {
   const World w = seeded_world(paper_problem(6), 1, 6, 1);
   for (const PlanningMode mode : {PlanningMode::centralized, PlanningMode::decentralized}) {
