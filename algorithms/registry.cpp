@@ -6,6 +6,7 @@
 #include "algorithms/baselines.hpp"
 #include "algorithms/es.hpp"
 #include "algorithms/hbmo.hpp"
+#include "algorithms/orca.hpp"
 #include "algorithms/pso.hpp"
 #include "core/error.hpp"
 
@@ -21,6 +22,7 @@ const std::vector<AlgorithmInfo>& algorithms() {
       random_info(/*tabu=*/false), random_info(/*tabu=*/true),
       greedy_info(),
       oracle_info(),
+      orca_info(),
   };
   return all;
 }

@@ -21,6 +21,7 @@ add_executable(swarmbench_tests
   test_standard_functions.cpp
   test_geometry.cpp
   test_metrics.cpp
+  test_orca.cpp
   test_orca_lp.cpp
   test_outputs.cpp
   test_perception.cpp

@@ -54,9 +54,13 @@ class Counting final : public Objective {
   Screen screen_;
 };
 
+// Every registered algorithm that answers through the Evaluator (all but the local
+// policies, such as orca, which never search F: test_orca.cpp).
 std::vector<std::string> all_names() {
   std::vector<std::string> names;
-  for (const auto& a : algorithms()) names.push_back(a.name);
+  for (const auto& a : algorithms()) {
+    if (make_optimizer(a.name)->local_policy() == nullptr) names.push_back(a.name);
+  }
   return names;
 }
 
@@ -182,6 +186,10 @@ TEST(Algorithms, EvaluationsPlusChargedScreensNeverExceedTheBudgetOnEveryStep) {
         const Recording rec = run_episode(w, *optimizer, options, rng);
         ASSERT_GT(rec.steps(), 0) << a.name;
         ASSERT_EQ(rec.screens.size(), rec.evaluations.size());
+        if (optimizer->local_policy() != nullptr) {  // asks F nothing
+          for (int t = 0; t < rec.steps(); ++t) EXPECT_EQ(rec.evaluations[t] + rec.screens[t], 0U) << a.name;
+          continue;
+        }
         std::size_t screens = 0;
         for (int t = 0; t < rec.steps(); ++t) {
           unsigned active = 0;
