@@ -20,7 +20,7 @@ import sys
 EPISODES = [  # (algorithm, problem, run): every registered algorithm
     ("hbmo-tabu", 7, 1), ("hbmo", 8, 2), ("aco", 9, 3), ("aco-tabu", 12, 4), ("pso", 13, 5),
     ("pso-tabu", 4, 1), ("es", 5, 2), ("es-tabu", 14, 3), ("random", 3, 4), ("random-tabu", 10, 5),
-    ("greedy", 15, 1), ("oracle", 6, 2), ("random", 23, 5),  # the last one meets a wall
+    ("greedy", 15, 1), ("oracle", 6, 2), ("orca", 11, 3), ("random", 23, 5),  # the last one meets a wall
 ]
 REL = 1e-9
 
