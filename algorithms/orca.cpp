@@ -218,7 +218,7 @@ AlgorithmInfo orca_info() {
       {"time_horizon_boxes", 4, 0, 50, true, false, false, "steps ahead a box's velocity obstacle reaches"},
       {"sub_steps", 1, 1, 64, false, false, true, "ORCA updates per world step (the world executes their sum as one straight move)"},
       {"neighbour_distance", 80, 0, 10000, false, false, false, "teammates farther than this are ignored"},
-      {"margin", 1, 0, 50, false, false, false, "added to every combined radius"},
+      {"margin", 0.5, 0, 50, false, false, false, "added to every combined radius"},
   };
   info.make = [](const Params& p) -> OptimizerPtr {
     return std::make_unique<OrcaPlanner>(OrcaSettings{p["time_horizon"], p["time_horizon_boxes"],

@@ -33,7 +33,7 @@ struct OrcaSettings {
   double time_horizon_boxes = 4.0;  // steps, for boxes
   int sub_steps = 1;
   double neighbour_distance = 80.0;
-  double margin = 1.0;  // added to every combined radius
+  double margin = 0.5;  // added to every combined radius
 };
 
 class OrcaPlanner final : public Optimizer, public LocalPolicy {

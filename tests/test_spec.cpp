@@ -37,7 +37,7 @@ TEST(Spec, ShippedSpecsParseWithTheirSizes) {
   const std::vector<std::pair<std::string, std::size_t>> sizes{
       {"table1", 375}, {"fig6", 240}, {"fig7", 300}, {"fig8", 1500}, {"fig9", 1500}, {"fig10", 300},
       {"fig11", 300}, {"hbmo-sweep", 1440}, {"aco-sweep", 1440}, {"pso-sweep", 1440}, {"velocity-sweep", 90},
-      {"ablation", 1000}, {"fairness", 2250}, {"scaling", 60}, {"baselines", 750}};
+      {"ablation", 1000}, {"fairness", 2250}, {"scaling", 60}, {"baselines", 750}, {"orca-sweep", 1440}};
   EXPECT_EQ(shipped_spec_names().size(), sizes.size());
   for (const auto& [name, tasks] : sizes) {
     const ExperimentSpec s = shipped_spec(name);
