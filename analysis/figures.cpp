@@ -163,10 +163,10 @@ std::vector<FigureFile> episode_figure(const RunSet& s, sql::Database& db, const
 
 }  // namespace
 
-std::vector<FigureFile> draw_figures(const RunSet& s, sql::Database& db, const fs::path& dir,
-                                     const std::vector<fs::path>& inputs, std::vector<std::string>& files) {
+std::vector<FigureFile> draw_figures(const RunSet& s, const std::map<long long, StepCurve>& curves,
+                                     sql::Database& db, const fs::path& dir, const std::vector<fs::path>& inputs,
+                                     std::vector<std::string>& files) {
   const FigureWriter w{dir, inputs, files};
-  const std::map<long long, StepCurve> curves = load_step_curves(db);
   std::vector<Figure> figures{tpd_box(s, w), tpd_collisions(s, w), utd_curves(s, curves, w), capture_curves(s, db, w)};
   for (Figure& f : paper_figures(s, curves, w)) figures.push_back(std::move(f));
   for (Figure& f : critical_difference_diagrams(s, w)) figures.push_back(std::move(f));

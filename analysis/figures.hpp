@@ -8,6 +8,7 @@
 // - critical-difference diagrams, and heat maps over a swept parameter grid
 //   (analysis/comparison_figures.hpp).
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -17,10 +18,12 @@
 
 namespace swarmbench {
 
-// Writes every figure of `runs` into `dir` (db for the per-step curves and the
-// variants' parameters); returns them, and appends every file written to `files`.
-// Throws Error when gnuplot is missing or fails, naming the script.
-std::vector<FigureFile> draw_figures(const RunSet& runs, sql::Database& db, const std::filesystem::path& dir,
+// Writes every figure of `runs` into `dir` (`curves`: load_step_curves of db; db for
+// the robots' capture times, the variants' parameters and the replayed episode);
+// returns them, and appends every file written to `files`. Throws Error when gnuplot is
+// missing or fails, naming the script.
+std::vector<FigureFile> draw_figures(const RunSet& runs, const std::map<long long, StepCurve>& curves,
+                                     sql::Database& db, const std::filesystem::path& dir,
                                      const std::vector<std::filesystem::path>& inputs,
                                      std::vector<std::string>& files);
 

@@ -214,9 +214,16 @@ std::string render(const TextTable& t, Write write) {
   return s.str();
 }
 
+// One database, read whole before anything is written.
+struct Input {
+  std::string path;
+  sql::Database db;
+  std::map<long long, StepCurve> curves;  // read once, for the runs' t50 and the figures
+  RunSet runs;
+};
+
 // Writes the whole report into `stage`; its warnings name the files as they will be in `dir`.
-ReportSummary write_staged(const std::vector<std::string>& databases, std::vector<RunSet>& sets,
-                           std::vector<sql::Database>& open, const fs::path& stage, const std::string& dir, Written& w) {
+ReportSummary write_staged(std::vector<Input>& inputs, const fs::path& stage, const std::string& dir, Written& w) {
   ReportSummary summary;
   std::map<std::string, int> seen;
   std::ostringstream index;
@@ -228,8 +235,8 @@ ReportSummary write_staged(const std::vector<std::string>& databases, std::vecto
           "padding:0.2em 0.5em}td.n{text-align:right;font-variant-numeric:tabular-nums}th{background:#eee}"
           "figure{display:inline-block;margin:1em}img{max-width:45em;border:1px solid #ddd}</style></head><body>\n"
        << "<h1>swarmbench report</h1>\n";
-  for (std::size_t i = 0; i < sets.size(); ++i) {
-    const RunSet& s = sets[i];
+  for (Input& in : inputs) {
+    const RunSet& s = in.runs;
     const int copies = seen[s.experiment]++;
     const std::string name = copies == 0 ? s.experiment : fmt::format("{}-{}", s.experiment, copies + 1);
     const fs::path folder = stage / name;
@@ -239,12 +246,12 @@ ReportSummary write_staged(const std::vector<std::string>& databases, std::vecto
                                                                  {"comparisons", comparisons_table(s)},
                                                                  {"ranks", ranks_table(s)},
                                                                  {"failures", failures_table(s)},
-                                                                 {"provenance", provenance_table(s, open[i])}};
-    const std::vector<FigureFile> figures = draw_figures(s, open[i], folder, w.inputs, w.files);
+                                                                 {"provenance", provenance_table(s, in.db)}};
+    const std::vector<FigureFile> figures = draw_figures(s, in.curves, in.db, folder, w.inputs, w.files);
     std::ostringstream page;
     const std::size_t missing = s.tasks - s.runs.size() - s.failures.size();
     std::string from = fmt::format("From {}: {} of {} tasks stored, {} failed, {} not run yet; {} conditions, {} algorithms.",
-                                   databases[i], s.runs.size(), s.tasks, s.failures.size(), missing,
+                                   in.path, s.runs.size(), s.tasks, s.failures.size(), missing,
                                    s.conditions.size(), s.variants.size());
     if (!s.failures.empty() || missing > 0) {
       from += " Failed and missing tasks leave their (condition, run) blocks incomplete; every paired comparison, "
@@ -272,7 +279,7 @@ ReportSummary write_staged(const std::vector<std::string>& databases, std::vecto
       }
     }
     write_file(folder / "index.md", page.str(), w);
-    index << "- [" << name << "](" << name << "/index.md): " << databases[i] << "\n";
+    index << "- [" << name << "](" << name << "/index.md): " << in.path << "\n";
     html << "</section>\n";
   }
   html << "</body></html>\n";
@@ -327,13 +334,13 @@ void print_claims(const std::string& database, std::ostream& out) {
 ReportSummary write_report(const std::vector<std::string>& databases, const std::string& dir) {
   if (databases.empty()) throw Error("report: no database given");
   // Everything is read first, so a bad database writes nothing.
-  std::vector<RunSet> sets;
-  std::vector<sql::Database> open;
+  std::vector<Input> inputs;
   Written w;
   for (const std::string& path : databases) {
     for (const auto& f : database_files(path)) w.inputs.push_back(f);
-    open.push_back(open_results(path));
-    sets.push_back(load_runs(open.back()));
+    Input& in = inputs.emplace_back(Input{path, open_results(path), {}, {}});
+    in.curves = load_step_curves(in.db);
+    in.runs = load_runs(in.db, in.curves);
   }
   std::error_code error;
   fs::create_directories(dir, error);
@@ -346,7 +353,7 @@ ReportSummary write_report(const std::vector<std::string>& databases, const std:
   fs::remove_all(stage, error);
   try {
     fs::create_directories(stage);
-    ReportSummary summary = write_staged(databases, sets, open, stage, dir, w);
+    ReportSummary summary = write_staged(inputs, stage, dir, w);
     summary.files = publish(summary.files, stage, dir, w.inputs);
     fs::remove_all(stage);
     return summary;

@@ -133,9 +133,10 @@ RunSet load_layout(sql::Database& db) {
   return s;
 }
 
-RunSet load_runs(sql::Database& db) {
+RunSet load_runs(sql::Database& db) { return load_runs(db, load_step_curves(db)); }
+
+RunSet load_runs(sql::Database& db, const std::map<long long, StepCurve>& curves) {
   RunSet s = load_layout(db);
-  const std::map<long long, StepCurve> curves = load_step_curves(db);
   std::map<long long, double> below;  // task -> sum of P_ideal - L over robots short of the ideal
   {
     sql::Statement q(db, "SELECT task_id, total(ideal_path_length - path_length) FROM robots "

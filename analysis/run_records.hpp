@@ -106,8 +106,11 @@ std::vector<FailedTask> load_failures(sql::Database& db);
 
 // The experiment's name, k, conditions and variants, without runs.
 RunSet load_layout(sql::Database& db);
-// The layout, every stored run and every recorded failure. Throws Error for an
-// experiment with no stored run ("<experiment>: has no stored runs", with its failures).
+// The layout, every stored run and every recorded failure, the runs' t50 from
+// `curves` (load_step_curves of the same database). Throws Error for an experiment
+// with no stored run ("<experiment>: has no stored runs", with its failures).
+RunSet load_runs(sql::Database& db, const std::map<long long, StepCurve>& curves);
+// The same, reading the curves itself.
 RunSet load_runs(sql::Database& db);
 
 }  // namespace swarmbench
