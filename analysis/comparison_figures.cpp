@@ -80,6 +80,15 @@ struct Setting {
 
 std::string value_text(double v) { return fmt::format("{:g}", v); }
 
+// The distinct values of parameter `name` over the settings (each has it), ascending.
+std::vector<double> values_of(const std::vector<Setting>& settings, const std::string& name) {
+  std::vector<double> v;
+  for (const Setting& st : settings) v.push_back(st.params.at(name));
+  std::sort(v.begin(), v.end());
+  v.erase(std::unique(v.begin(), v.end()), v.end());
+  return v;
+}
+
 // Mean and 95% bootstrap interval of `metric` over a variant's runs (every condition).
 stats::Interval variant_mean(const RunSet& s, std::size_t v, Metric metric) {
   std::vector<double> x;
@@ -94,15 +103,8 @@ std::vector<Figure> heat_maps(const RunSet& s, const FigureWriter& w, const std:
                               const std::vector<Setting>& settings, const std::vector<std::string>& swept,
                               Metric metric) {
   std::vector<Figure> out;
-  const auto values_of = [&](const std::string& name) {
-    std::vector<double> v;
-    for (const Setting& st : settings) v.push_back(st.params.at(name));
-    std::sort(v.begin(), v.end());
-    v.erase(std::unique(v.begin(), v.end()), v.end());
-    return v;
-  };
-  const std::vector<double> xs = values_of(swept[0]);
-  const std::vector<double> ys = swept.size() > 1 ? values_of(swept[1]) : std::vector<double>{0.0};
+  const std::vector<double> xs = values_of(settings, swept[0]);
+  const std::vector<double> ys = swept.size() > 1 ? values_of(settings, swept[1]) : std::vector<double>{0.0};
   // Facets: the distinct values of the other swept parameters.
   std::map<std::vector<double>, std::vector<const Setting*>> facets;
   for (const Setting& st : settings) {
@@ -222,28 +224,19 @@ std::vector<Figure> sweep_heat_maps(const RunSet& s, sql::Database& db, const Fi
   for (const auto& [algorithm, settings] : by_algorithm) {
     if (settings.size() < 3) continue;
     // Swept: parameters every setting has, with more than one value.
-    std::vector<std::string> swept;
+    // Swept: parameters every setting has, with more than one value; the two with the
+    // most values span the map.
+    std::vector<std::pair<std::size_t, std::string>> counted;
     for (const auto& [name, value] : settings.front().params) {
-      bool everywhere = true;
-      bool varies = false;
-      for (const Setting& st : settings) {
-        const auto it = st.params.find(name);
-        everywhere = everywhere && it != st.params.end();
-        varies = varies || (it != st.params.end() && it->second != value);
-      }
-      if (everywhere && varies) swept.push_back(name);
+      const bool everywhere = std::all_of(settings.begin(), settings.end(),
+                                          [&](const Setting& st) { return st.params.contains(name); });
+      const std::size_t values = everywhere ? values_of(settings, name).size() : 0;
+      if (values > 1) counted.emplace_back(values, name);
     }
-    if (swept.empty()) continue;
-    // The two with the most values span the map.
-    std::stable_sort(swept.begin(), swept.end(), [&](const std::string& a, const std::string& b) {
-      const auto count = [&](const std::string& n) {
-        std::vector<double> v;
-        for (const Setting& st : settings) v.push_back(st.params.at(n));
-        std::sort(v.begin(), v.end());
-        return std::unique(v.begin(), v.end()) - v.begin();
-      };
-      return count(a) > count(b);
-    });
+    if (counted.empty()) continue;
+    std::stable_sort(counted.begin(), counted.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    std::vector<std::string> swept;
+    for (const auto& [values, name] : counted) swept.push_back(name);
     for (const Metric m : {Metric::atpd, Metric::autd}) {
       for (Figure& f : heat_maps(s, w, algorithm, settings, swept, m)) out.push_back(std::move(f));
     }
