@@ -114,12 +114,16 @@ std::vector<BandPoint> mean_band(const std::vector<const std::vector<double>*>& 
       sum += x;
       squares += x * x;
     }
-    const double mean = sum / n;
-    const double sd = n > 1 ? std::sqrt(std::max(0.0, (squares - n * mean * mean) / (n - 1))) : 0.0;
-    const double half = 1.96 * sd / std::sqrt(n);
-    out[t] = {mean, mean - half, mean + half};
+    out[t] = mean_interval(sum, squares, n);
   }
   return out;
+}
+
+BandPoint mean_interval(double sum, double squares, double n) {
+  const double mean = sum / n;
+  const double sd = n > 1 ? std::sqrt(std::max(0.0, (squares - n * mean * mean) / (n - 1))) : 0.0;
+  const double half = 1.96 * sd / std::sqrt(n);
+  return {mean, mean - half, mean + half};
 }
 
 std::string file_safe(const std::string& label) {

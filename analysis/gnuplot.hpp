@@ -44,6 +44,8 @@ struct BandPoint {
   double lo = 0.0;
   double hi = 0.0;
 };
+// The mean of n > 0 values from their sum and sum of squares, with that band.
+BandPoint mean_interval(double sum, double squares, double n);
 enum class AfterEnd { zero, last };
 std::vector<BandPoint> mean_band(const std::vector<const std::vector<double>*>& curves, AfterEnd after_end);
 

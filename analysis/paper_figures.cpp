@@ -103,23 +103,20 @@ Figure atpd_against(const RunSet& s, const FigureWriter& w, WorldAxis x, const W
     const std::string name = series ? fmt::format("{} = {}", axis_symbol(*series), level_text(lines[l])) : s.variants[l];
     data << "# " << name << "\n";
     for (const double xv : xs) {
-      std::vector<double> tpd;
+      double sum = 0.0;
+      double squares = 0.0;
+      std::size_t runs = 0;
       for (const RunRecord& r : s.runs) {
         const ConditionInfo& c = s.conditions[r.condition];
         const bool in_line = series ? r.variant == variant && axis_value(c, *series) == lines[l] : r.variant == l;
-        if (in_line && axis_value(c, x) == xv) tpd.push_back(r.tpd);
+        if (!in_line || axis_value(c, x) != xv) continue;
+        sum += r.tpd;
+        squares += r.tpd * r.tpd;
+        ++runs;
       }
-      if (tpd.empty()) continue;
-      double sum = 0.0;
-      double squares = 0.0;
-      for (const double v : tpd) {
-        sum += v;
-        squares += v * v;
-      }
-      const auto n = static_cast<double>(tpd.size());
-      const double mean = sum / n;
-      const double half = n > 1 ? 1.96 * std::sqrt(std::max(0.0, (squares - n * mean * mean) / (n - 1)) / n) : 0.0;
-      data << fmt::format("{} {} {} {} {}\n", xv, mean, mean - half, mean + half, tpd.size());
+      if (runs == 0) continue;
+      const BandPoint b = mean_interval(sum, squares, static_cast<double>(runs));
+      data << fmt::format("{} {} {} {} {}\n", xv, b.mean, b.lo, b.hi, runs);
     }
     data << "\n\n";
     plots.push_back(fmt::format("'{}.dat' index {} using 1:2:3:4 with yerrorlines lw 2 pt 7 ps 0.6 title {}", stem, l,
