@@ -98,31 +98,43 @@ void print_table(sql::Database& db, bool pooled, std::ostream& out) {
   }
 }
 
-int run_spec(const ExperimentSpec& spec, const RunFlags& f) {
-  const InterruptScope signals;
-  const std::string db = f.db.empty() ? default_db(spec) : f.db;
-  Store store(db, spec);
-  fmt::print("swarmbench: experiment '{}' ({}), {} tasks = {} conditions x {} variants x {} runs\n", spec.name,
-             spec.hash, spec.task_count(), spec.condition_count(), spec.variant_count(), spec.runs);
-  fmt::print("  results in {}\n", store.path());
-  std::fflush(stdout);
+RunOptions run_options(const RunFlags& f) {
   RunOptions options;
   options.threads = f.threads;
   options.trajectories = f.trajectories;
   options.progress = !f.quiet;
-  const RunSummary s = run_experiment(spec, store, options, interrupted);
-  fmt::print("  {} runs stored before, {} now, {} of {} in all ({})\n", s.stored_before, s.completed,
-             s.stored_before + s.completed, s.total, format_duration(s.seconds));
+  return options;
+}
+
+void print_header(const ExperimentSpec& spec, const std::string& db, const std::string& how) {
+  fmt::print("swarmbench: experiment '{}' ({}), {} tasks = {} conditions x {} variants x {} runs{}\n", spec.name,
+             spec.hash, spec.task_count(), spec.condition_count(), spec.variant_count(), spec.runs, how);
+  fmt::print("  results in {}\n", db);
+  std::fflush(stdout);
+}
+
+// What a run did (`details`: lines after the count), then the table; the exit code.
+int print_outcome(const ExperimentSpec& spec, const std::string& db, const RunSummary& s, const std::string& details) {
+  fmt::print("  {} runs stored before, {} now, {} of {} in all ({})\n{}", s.stored_before, s.completed,
+             s.stored_before + s.completed, s.total, format_duration(s.seconds), details);
   std::fflush(stdout);
   if (s.interrupted) {
     fmt::print(stderr, "swarmbench: interrupted ({}): every finished run is stored; run the same command again to "
                        "finish the {} missing runs\n",
                interrupt_signal.load() == SIGTERM ? "SIGTERM" : "SIGINT", s.total - s.stored_before - s.completed);
   }
-  sql::Database read = open_results(store.path());
+  sql::Database read = open_results(db);
   fmt::print("\n");
   print_table(read, spec.pooled_table, std::cout);
   return s.interrupted ? 128 + (interrupt_signal.load() != 0 ? interrupt_signal.load() : SIGINT) : 0;
+}
+
+int run_spec(const ExperimentSpec& spec, const RunFlags& f) {
+  const InterruptScope signals;
+  Store store(f.db.empty() ? default_db(spec) : f.db, spec);
+  print_header(spec, store.path(), "");
+  const RunSummary s = run_experiment(spec, store, run_options(f), interrupted);
+  return print_outcome(spec, store.path(), s, "");
 }
 
 // `run ... --mpi` on every rank of an MPI job (experiments/mpi_runner.hpp). Only rank 0
@@ -130,11 +142,8 @@ int run_spec(const ExperimentSpec& spec, const RunFlags& f) {
 int run_spec_mpi(const std::function<ExperimentSpec()>& load, const RunFlags& f) {
   const InterruptScope signals;
   const MpiSession mpi;
+  mpi.require_workers();  // before anything is read or created
   const bool root = mpi.rank() == 0;
-  if (mpi.size() < 2) {  // before anything is read or created
-    throw Error("--mpi: this job has 1 rank; allowed 2 or more (rank 0 stores, the others run tasks): "
-                "mpirun -np 3 swarmbench run SPEC --mpi");
-  }
   std::optional<ExperimentSpec> spec;
   std::string error;
   try {
@@ -160,39 +169,23 @@ int run_spec_mpi(const std::function<ExperimentSpec()>& load, const RunFlags& f)
     if (!root) return 1;
     throw Error(error);
   }
-  RunOptions options;
-  options.threads = f.threads;
-  options.trajectories = f.trajectories;
-  options.progress = !f.quiet && root;
+  RunOptions options = run_options(f);
+  options.progress = options.progress && root;
   if (root) {
-    fmt::print("swarmbench: experiment '{}' ({}), {} tasks = {} conditions x {} variants x {} runs, on {} MPI ranks "
-               "(rank 0 stores, {} run tasks)\n",
-               spec->name, spec->hash, spec->task_count(), spec->condition_count(), spec->variant_count(), spec->runs,
-               mpi.size(), mpi.size() - 1);
-    fmt::print("  results in {}\n", store->path());
-    std::fflush(stdout);
+    print_header(*spec, store->path(),
+                 fmt::format(", on {} MPI ranks (rank 0 stores, {} run tasks)", mpi.size(), mpi.size() - 1));
   }
   const MpiRunSummary m = run_experiment_mpi(mpi, *spec, root ? &*store : nullptr, options, interrupted);
   if (!root) return 0;
-  const RunSummary& s = m.run;
-  fmt::print("  {} runs stored before, {} now, {} of {} in all ({})\n", s.stored_before, s.completed,
-             s.stored_before + s.completed, s.total, format_duration(s.seconds));
+  std::string details;
   for (const WorkerStats& w : m.workers) {
-    fmt::print("  rank {} ({}): {} tasks, {:.2f} s CPU in {:.2f} s\n", w.rank, w.host, w.tasks, w.cpu_seconds,
-               w.wall_seconds);
+    details += fmt::format("  rank {} ({}): {} tasks, {:.2f} s CPU in {:.2f} s\n", w.rank, w.host, w.tasks,
+                           w.cpu_seconds, w.wall_seconds);
   }
-  fmt::print("  rank 0 (storing): {:.2f} s CPU\n", m.coordinator_cpu_seconds);
-  std::fflush(stdout);
-  if (s.interrupted) {
-    fmt::print(stderr, "swarmbench: interrupted: every finished run is stored; run the same command again to finish the "
-                       "{} missing runs\n",
-               s.total - s.stored_before - s.completed);
-  }
-  store.reset();
-  sql::Database read = open_results(f.db.empty() ? default_db(*spec) : f.db);
-  fmt::print("\n");
-  print_table(read, spec->pooled_table, std::cout);
-  return s.interrupted ? 128 + (interrupt_signal.load() != 0 ? interrupt_signal.load() : SIGINT) : 0;
+  details += fmt::format("  rank 0 (storing): {:.2f} s CPU\n", m.coordinator_cpu_seconds);
+  const std::string db = store->path();
+  store.reset();  // done writing: the table reads it
+  return print_outcome(*spec, db, m.run, details);
 }
 
 }  // namespace

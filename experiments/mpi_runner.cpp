@@ -265,12 +265,16 @@ bool MpiSession::same_spec(const std::string& hash) const {
   return all != 0;
 }
 
-MpiRunSummary run_experiment_mpi(const MpiSession& mpi, const ExperimentSpec& spec, Store* store,
-                                 const RunOptions& options, const std::atomic<bool>& stop) {
-  if (mpi.size() < 2) {
+void MpiSession::require_workers() const {
+  if (size_ < 2) {
     throw Error("--mpi: this job has 1 rank; allowed 2 or more (rank 0 stores, the others run tasks): "
                 "mpirun -np 3 swarmbench run SPEC --mpi");
   }
+}
+
+MpiRunSummary run_experiment_mpi(const MpiSession& mpi, const ExperimentSpec& spec, Store* store,
+                                 const RunOptions& options, const std::atomic<bool>& stop) {
+  mpi.require_workers();
   if (mpi.rank() == 0) return coordinate(mpi, spec, *store, options, stop);
   work(mpi, spec, options);
   return {};

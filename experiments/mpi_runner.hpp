@@ -38,6 +38,8 @@ class MpiSession {
   MpiSession& operator=(const MpiSession&) = delete;
 
   int rank() const { return rank_; }
+  // Throws Error when the job has a single rank: rank 0 runs no task.
+  void require_workers() const;
   int size() const { return size_; }
   // Worker ranks on this rank's node (MPI_COMM_TYPE_SHARED), this one included if it
   // is a worker: rank 0 mostly sleeps, so it takes no core from them.

@@ -9,6 +9,7 @@ MpiSession::MpiSession() {
               "(scripts/install-deps) and rebuild");
 }
 MpiSession::~MpiSession() = default;
+void MpiSession::require_workers() const {}
 bool MpiSession::agree(bool ok) const { return ok; }
 bool MpiSession::same_spec(const std::string&) const { return true; }
 
