@@ -106,21 +106,25 @@ void AcoOptimizer::minimize(Evaluator& ev, const Eigen::MatrixXd& warm_start, Rn
   }
 }
 
+const ParamDeclaration<AcoSettings>& aco_params() {
+  using S = AcoSettings;
+  static const auto d =
+      ParamDeclaration<S>()
+          .integer("archive", &S::archive, Range::closed(2, 10000), "archive size k (<= the per-call budget)")
+          .integer("ants", &S::ants, Range::closed(1, 10000), "ants sampled (and evaluated as one batch) per iteration")
+          .real("q", &S::q, Range::open_closed(0, 10), "locality of the rank weights; small q favours the best")
+          .real("xi", &S::xi, Range::open_closed(0, 10), "spread: sd as a multiple of the mean distance to the guide")
+          .include(&S::tabu, tabu_params());
+  return d;
+}
+
+ParamValues AcoOptimizer::parameters() const { return aco_params().read(settings_); }
+
 AlgorithmInfo aco_info(bool tabu) {
-  AlgorithmInfo info;
-  info.name = "aco";
-  info.description = "ACO_R: Gaussian-kernel ant colony over a ranked solution archive (Socha & Dorigo 2008)";
-  info.params = {
-      {"archive", 10, 2, 10000, false, false, true, "archive size k (<= the per-call budget)"},
-      {"ants", 10, 1, 10000, false, false, true, "ants sampled (and evaluated as one batch) per iteration"},
-      {"q", 0.3, 0, 10, true, false, false, "locality of the rank weights; small q favours the best"},
-      {"xi", 0.85, 0, 10, true, false, false, "spread: sd as a multiple of the mean distance to the guide"},
-  };
-  info.make = [](const Params& p) -> OptimizerPtr {
-    return std::make_unique<AcoOptimizer>(
-        AcoSettings{p.algorithm(), p.integer("archive"), p.integer("ants"), p["q"], p["xi"], tabu_settings(p)});
-  };
-  return with_tabu_screen(std::move(info), tabu);
+  return with_tabu_screen(
+      searcher<AcoOptimizer>("aco", "ACO_R: Gaussian-kernel ant colony over a ranked solution archive (Socha & Dorigo 2008)",
+                             aco_params()),
+      tabu);
 }
 
 }  // namespace swarmbench

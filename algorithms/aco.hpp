@@ -31,11 +31,13 @@ class AcoOptimizer final : public Optimizer {
   std::string name() const override { return settings_.name; }
   void minimize(Evaluator& evaluator, const Eigen::MatrixXd& warm_start, Rng& rng) override;
   void check_budget(std::size_t budget) const override;
+  ParamValues parameters() const override;
 
  private:
   AcoSettings settings_;
 };
 
+const ParamDeclaration<AcoSettings>& aco_params();
 AlgorithmInfo aco_info(bool tabu);
 
 }  // namespace swarmbench

@@ -1,20 +1,40 @@
 #include "algorithms/baselines.hpp"
 
+#include <algorithm>
+
 #include "algorithms/sampling.hpp"
 #include "algorithms/tabu_screen.hpp"
 
 namespace swarmbench {
+namespace {
 
-void GreedyOptimizer::minimize(Evaluator& evaluator, const Eigen::MatrixXd& /*warm_start*/,
-                               Rng& /*rng*/) {
-  double f = 0.0;
-  evaluator.evaluate(Eigen::VectorXd::Zero(evaluator.dimension()), f);
+const ParamDeclaration<GreedySettings>& greedy_params() {
+  static const ParamDeclaration<GreedySettings> d;
+  return d;
+}
+
+const ParamDeclaration<RandomSettings>& random_params() {
+  static const auto d = ParamDeclaration<RandomSettings>().include(&RandomSettings::tabu, tabu_params());
+  return d;
+}
+
+}  // namespace
+
+std::vector<Vec2> GreedyPolicy::next_positions(const Knowledge& k, const WorldConfig& config) {
+  std::vector<Vec2> next = k.robots;
+  for (std::size_t i = 0; i < next.size(); ++i) {
+    if (k.active[i] == 0) continue;
+    const Vec2& p = k.robots[i];
+    const Vec2& g = k.goals_next[i];
+    next[i] = step_along(p, bearing(p, g), std::min(config.robot_speed, (p - g).norm()));
+  }
+  return next;
 }
 
 void RandomSearch::minimize(Evaluator& evaluator, const Eigen::MatrixXd& warm_start, Rng& rng) {
   Eigen::VectorXd f;
   evaluator.evaluate(warm_start, f);
-  TabuScreen screen(tabu_, evaluator, rng);
+  TabuScreen screen(settings_.tabu, evaluator, rng);
   constexpr Eigen::Index batch = 32;
   Eigen::MatrixXd X(evaluator.dimension(), batch);
   std::vector<Eigen::Index> kept;
@@ -26,21 +46,21 @@ void RandomSearch::minimize(Evaluator& evaluator, const Eigen::MatrixXd& warm_st
   }
 }
 
+ParamValues RandomSearch::parameters() const { return random_params().read(settings_); }
+
 AlgorithmInfo greedy_info() {
-  return {"greedy", "heads straight at the predicted goal (x = 0); no search", {},
-          [](const Params&) { return std::make_unique<GreedyOptimizer>(); }, false};
+  return policy<GreedyPolicy>("greedy", "heads straight at the predicted goal (the move x = 0); no search",
+                              greedy_params());
 }
 
 AlgorithmInfo random_info(bool tabu) {
-  return with_tabu_screen({"random", "uniform random search in the box at the full budget", {},
-                           [](const Params& p) { return std::make_unique<RandomSearch>(p.algorithm(), tabu_settings(p)); },
-                           false},
-                          tabu);
+  return with_tabu_screen(
+      searcher<RandomSearch>("random", "uniform random search in the box at the full budget", random_params()), tabu);
 }
 
 AlgorithmInfo oracle_info() {
-  return {"oracle", "ideal pursuer: straight at the true goal, obstacles and teammates ignored", {},
-          [](const Params&) { return std::make_unique<GreedyOptimizer>(); }, true};
+  return policy<GreedyPolicy>("oracle", "ideal pursuer: straight at the true goal, obstacles and teammates ignored",
+                              greedy_params(), GreedySettings{"oracle"}, AlgorithmKind::ideal_pursuer);
 }
 
 }  // namespace swarmbench

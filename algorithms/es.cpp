@@ -43,18 +43,20 @@ void EsOptimizer::minimize(Evaluator& ev, const Eigen::MatrixXd& warm_start, Rng
   }
 }
 
+const ParamDeclaration<EsSettings>& es_params() {
+  using S = EsSettings;
+  static const auto d =
+      ParamDeclaration<S>()
+          .real("sigma0", &S::sigma0, Range::open_closed(0, 1), "initial step size as a fraction of the box width")
+          .real("damping", &S::damping, Range::open_closed(0, 100), "step-size damping, a multiple of 1 + D/2")
+          .include(&S::tabu, tabu_params());
+  return d;
+}
+
+ParamValues EsOptimizer::parameters() const { return es_params().read(settings_); }
+
 AlgorithmInfo es_info(bool tabu) {
-  AlgorithmInfo info;
-  info.name = "es";
-  info.description = "(1+1)-ES with the 1/5th success rule";
-  info.params = {
-      {"sigma0", 0.1, 0, 1, true, false, false, "initial step size as a fraction of the box width"},
-      {"damping", 1.0, 0, 100, true, false, false, "step-size damping, a multiple of 1 + D/2"},
-  };
-  info.make = [](const Params& p) -> OptimizerPtr {
-    return std::make_unique<EsOptimizer>(EsSettings{p.algorithm(), p["sigma0"], p["damping"], tabu_settings(p)});
-  };
-  return with_tabu_screen(std::move(info), tabu);
+  return with_tabu_screen(searcher<EsOptimizer>("es", "(1+1)-ES with the 1/5th success rule", es_params()), tabu);
 }
 
 }  // namespace swarmbench

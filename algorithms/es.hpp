@@ -28,11 +28,13 @@ class EsOptimizer final : public Optimizer {
   explicit EsOptimizer(EsSettings settings) : settings_(std::move(settings)) {}
   std::string name() const override { return settings_.name; }
   void minimize(Evaluator& evaluator, const Eigen::MatrixXd& warm_start, Rng& rng) override;
+  ParamValues parameters() const override;
 
  private:
   EsSettings settings_;
 };
 
+const ParamDeclaration<EsSettings>& es_params();
 AlgorithmInfo es_info(bool tabu);
 
 }  // namespace swarmbench

@@ -196,36 +196,31 @@ class Colony {
   std::vector<int> order_;
 };
 
-std::vector<ParamSpec> hbmo_params() {
-  std::vector<ParamSpec> p{
-      {"alpha", 0.9, 0, 1, true, true, false, "queen's speed decay per transition, eq. (6)"},
-      {"gamma", 0.9, 0, 1, true, true, false, "queen's energy decay per transition, eq. (6)"},
-      {"speed_min", 0.5, 0, 100, true, false, false, "S(0) lower end, as a fraction of the drones' fitness spread"},
-      {"speed_max", 1.0, 0, 100, true, false, false, "S(0) upper end (>= speed_min)"},
-      {"energy_min", 0.5, 0, 1, true, false, false, "E(0) lower end"},
-      {"energy_max", 1.0, 0, 1, true, false, false, "E(0) upper end (>= energy_min)"},
-      {"energy_threshold", 0.05, 0, 1, true, true, false, "a flight ends when energy falls below this (< energy_min)"},
-      {"drones", 20, 2, 10000, false, false, true, "drones the queen can meet per flight"},
-      {"spermatheca", 10, 1, 10000, false, false, true, "spermatheca capacity M: broods per flight"},
-      {"random_drones", 4, 0, 10000, false, false, true, "fresh random drones per flight (<= drones)"},
-      {"mutation_rate", 0.2, 0, 1, false, false, false, "probability that a brood coordinate mutates"},
-      {"mutation_scale", 0.5, 0, 10, false, false, false, "mutation sd as a multiple of the sperm-queen gap"},
-      {"worker_share", 0.25, 0, 0.9, false, false, false, "share of each flight's evaluations spent by workers on the best brood"},
-      {"worker_step", 0.05, 0, 1, true, false, false, "workers' initial step, as a fraction of the box width"},
-  };
-  return p;
-}
+}  // namespace
 
-void require_order(const Params& p, const char* low, const char* high) {
-  if (p[high] < p[low]) {
-    throw Error(fmt::format("{}.{}: {} is out of range; allowed [{} = {}, ...]", p.algorithm(), high,
-                            p[high], low, p[low]));
+namespace {
+
+void require_order(const std::string& algorithm, const char* low, double lo, const char* high, double hi) {
+  if (hi < lo) {
+    throw Error(fmt::format("{}.{}: {} is out of range; allowed [{} = {}, ...]", algorithm, high, hi, low, lo));
   }
 }
 
 }  // namespace
 
-HbmoOptimizer::HbmoOptimizer(hbmo::Settings settings) : settings_(settings) {}
+HbmoOptimizer::HbmoOptimizer(hbmo::Settings settings) : settings_(std::move(settings)) {
+  const hbmo::Settings& s = settings_;
+  require_order(s.name, "speed_min", s.speed_min, "speed_max", s.speed_max);
+  require_order(s.name, "energy_min", s.energy_min, "energy_max", s.energy_max);
+  if (s.energy_threshold >= s.energy_min) {
+    throw Error(fmt::format("{}.energy_threshold: {} is out of range; allowed (0, energy_min = {})", s.name,
+                            s.energy_threshold, s.energy_min));
+  }
+  if (s.random_drones > s.drones) {
+    throw Error(fmt::format("{}.random_drones: {} is out of range; allowed [0, drones = {}]", s.name,
+                            s.random_drones, s.drones));
+  }
+}
 
 void HbmoOptimizer::check_budget(std::size_t budget) const {
   // One flight needs the initial drones and at least one brood per sperm.
@@ -245,41 +240,38 @@ void HbmoOptimizer::minimize(Evaluator& evaluator, const Eigen::MatrixXd& warm_s
   tabu_rejections_ = colony.dropped();
 }
 
+const ParamDeclaration<hbmo::Settings>& hbmo_params() {
+  using S = hbmo::Settings;
+  static const auto d =
+      ParamDeclaration<S>()
+          .real("alpha", &S::alpha, Range::open(0, 1), "queen's speed decay per transition, eq. (6)")
+          .real("gamma", &S::gamma, Range::open(0, 1), "queen's energy decay per transition, eq. (6)")
+          .real("speed_min", &S::speed_min, Range::open_closed(0, 100),
+                "S(0) lower end, as a fraction of the drones' fitness spread")
+          .real("speed_max", &S::speed_max, Range::open_closed(0, 100), "S(0) upper end (>= speed_min)")
+          .real("energy_min", &S::energy_min, Range::open_closed(0, 1), "E(0) lower end")
+          .real("energy_max", &S::energy_max, Range::open_closed(0, 1), "E(0) upper end (>= energy_min)")
+          .real("energy_threshold", &S::energy_threshold, Range::open(0, 1),
+                "a flight ends when energy falls below this (< energy_min)")
+          .integer("drones", &S::drones, Range::closed(2, 10000), "drones the queen can meet per flight")
+          .integer("spermatheca", &S::spermatheca, Range::closed(1, 10000), "spermatheca capacity M: broods per flight")
+          .integer("random_drones", &S::random_drones, Range::closed(0, 10000),
+                   "fresh random drones per flight (<= drones)")
+          .real("mutation_rate", &S::mutation_rate, Range::closed(0, 1), "probability that a brood coordinate mutates")
+          .real("mutation_scale", &S::mutation_scale, Range::closed(0, 10),
+                "mutation sd as a multiple of the sperm-queen gap")
+          .real("worker_share", &S::worker_share, Range::closed(0, 0.9),
+                "share of each flight's evaluations spent by workers on the best brood")
+          .real("worker_step", &S::worker_step, Range::open_closed(0, 1),
+                "workers' initial step, as a fraction of the box width")
+          .include(&S::tabu, tabu_params());
+  return d;
+}
+
+ParamValues HbmoOptimizer::parameters() const { return hbmo_params().read(settings_); }
+
 AlgorithmInfo hbmo_info(bool tabu) {
-  AlgorithmInfo info;
-  info.name = "hbmo";
-  info.params = hbmo_params();
-  info.make = [](const Params& p) -> OptimizerPtr {
-    require_order(p, "speed_min", "speed_max");
-    require_order(p, "energy_min", "energy_max");
-    if (p["energy_threshold"] >= p["energy_min"]) {
-      throw Error(fmt::format("{}.energy_threshold: {} is out of range; allowed (0, energy_min = {})",
-                              p.algorithm(), p["energy_threshold"], p["energy_min"]));
-    }
-    if (p["random_drones"] > p["drones"]) {
-      throw Error(fmt::format("{}.random_drones: {} is out of range; allowed [0, drones = {}]",
-                              p.algorithm(), p["random_drones"], p["drones"]));
-    }
-    hbmo::Settings s;
-    s.name = p.algorithm();
-    s.tabu = tabu_settings(p);
-    s.alpha = p["alpha"];
-    s.gamma = p["gamma"];
-    s.speed_min = p["speed_min"];
-    s.speed_max = p["speed_max"];
-    s.energy_min = p["energy_min"];
-    s.energy_max = p["energy_max"];
-    s.energy_threshold = p["energy_threshold"];
-    s.drones = p.integer("drones");
-    s.spermatheca = p.integer("spermatheca");
-    s.random_drones = p.integer("random_drones");
-    s.mutation_rate = p["mutation_rate"];
-    s.mutation_scale = p["mutation_scale"];
-    s.worker_share = p["worker_share"];
-    s.worker_step = p["worker_step"];
-    return std::make_unique<HbmoOptimizer>(s);
-  };
-  info = with_tabu_screen(std::move(info), tabu);
+  AlgorithmInfo info = with_tabu_screen(searcher<HbmoOptimizer>("hbmo", "", hbmo_params()), tabu);
   info.description = tabu ? "Honey Bee Mating Optimization with the paper's tabu lists (the hybrid)"
                           : "Honey Bee Mating Optimization without the tabu screen (ablation)";
   return info;

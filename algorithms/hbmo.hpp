@@ -91,10 +91,12 @@ struct Settings {
 
 class HbmoOptimizer final : public Optimizer {
  public:
+  // Throws Error when related parameters disagree (speed_max < speed_min, ...).
   explicit HbmoOptimizer(hbmo::Settings settings);
   std::string name() const override { return settings_.name; }
   void minimize(Evaluator& evaluator, const Eigen::MatrixXd& warm_start, Rng& rng) override;
   void check_budget(std::size_t budget) const override;
+  ParamValues parameters() const override;
 
   // After minimize(): the final queen, and how many candidates the tabu operator dropped.
   const hbmo::Member& queen() const { return queen_; }
@@ -106,6 +108,7 @@ class HbmoOptimizer final : public Optimizer {
   std::size_t tabu_rejections_ = 0;
 };
 
+const ParamDeclaration<hbmo::Settings>& hbmo_params();
 AlgorithmInfo hbmo_info(bool tabu);
 
 }  // namespace swarmbench

@@ -143,10 +143,6 @@ HalfPlane box_obstacle(const std::vector<Vec2>& p, const Vec2& vel, const Vec2& 
 
 }  // namespace
 
-void OrcaPlanner::minimize(Evaluator&, const Eigen::MatrixXd&, Rng&) {
-  throw std::logic_error("orca plans from Knowledge (local_policy); it is never asked to search F");
-}
-
 std::vector<Vec2> OrcaPlanner::next_positions(const Knowledge& k, const WorldConfig& config) {
   const std::size_t n = k.robots.size();
   const double v = config.robot_speed;
@@ -208,23 +204,29 @@ std::vector<Vec2> OrcaPlanner::next_positions(const Knowledge& k, const WorldCon
   return position;
 }
 
+const ParamDeclaration<OrcaSettings>& orca_params() {
+  using S = OrcaSettings;
+  static const auto d =
+      ParamDeclaration<S>()
+          .real("time_horizon", &S::time_horizon, Range::open_closed(0, 50),
+                "steps ahead a teammate's velocity obstacle reaches")
+          .real("time_horizon_boxes", &S::time_horizon_boxes, Range::open_closed(0, 50),
+                "steps ahead a box's velocity obstacle reaches")
+          .integer("sub_steps", &S::sub_steps, Range::closed(1, 64),
+                   "ORCA updates per world step (the world executes their sum as one straight move)")
+          .real("neighbour_distance", &S::neighbour_distance, Range::closed(0, 10000),
+                "teammates farther than this are ignored")
+          .real("margin", &S::margin, Range::closed(0, 50), "added to every combined radius");
+  return d;
+}
+
+ParamValues OrcaPlanner::parameters() const { return orca_params().read(s_); }
+
 AlgorithmInfo orca_info() {
-  AlgorithmInfo info;
-  info.name = "orca";
-  info.description = "ORCA (van den Berg et al. 2011): reciprocal avoidance of teammates, boxes as moving "
-                     "non-reactive obstacles; a local policy, no search of F";
-  info.params = {
-      {"time_horizon", 5, 0, 50, true, false, false, "steps ahead a teammate's velocity obstacle reaches"},
-      {"time_horizon_boxes", 4, 0, 50, true, false, false, "steps ahead a box's velocity obstacle reaches"},
-      {"sub_steps", 1, 1, 64, false, false, true, "ORCA updates per world step (the world executes their sum as one straight move)"},
-      {"neighbour_distance", 80, 0, 10000, false, false, false, "teammates farther than this are ignored"},
-      {"margin", 0.5, 0, 50, false, false, false, "added to every combined radius"},
-  };
-  info.make = [](const Params& p) -> OptimizerPtr {
-    return std::make_unique<OrcaPlanner>(OrcaSettings{p["time_horizon"], p["time_horizon_boxes"],
-                                                      p.integer("sub_steps"), p["neighbour_distance"], p["margin"]});
-  };
-  return info;
+  return policy<OrcaPlanner>("orca",
+                             "ORCA (van den Berg et al. 2011): reciprocal avoidance of teammates, boxes as moving "
+                             "non-reactive obstacles; a local policy, no search of F",
+                             orca_params());
 }
 
 }  // namespace swarmbench

@@ -24,7 +24,6 @@
 
 #include "algorithms/registry.hpp"
 #include "core/local_policy.hpp"
-#include "core/optimizer.hpp"
 
 namespace swarmbench {
 
@@ -36,13 +35,12 @@ struct OrcaSettings {
   double margin = 0.5;  // added to every combined radius
 };
 
-class OrcaPlanner final : public Optimizer, public LocalPolicy {
+class OrcaPlanner final : public LocalPolicy {
  public:
   explicit OrcaPlanner(OrcaSettings settings) : s_(settings) {}
   std::string name() const override { return "orca"; }
-  void minimize(Evaluator& evaluator, const Eigen::MatrixXd& warm_start, Rng& rng) override;
-  LocalPolicy* local_policy() override { return this; }
   std::vector<Vec2> next_positions(const Knowledge& knowledge, const WorldConfig& config) override;
+  ParamValues parameters() const override;
 
   // Robot-sub-steps whose constraints left no velocity (the 3-D program chose one).
   long long fallbacks() const { return fallbacks_; }
@@ -53,6 +51,7 @@ class OrcaPlanner final : public Optimizer, public LocalPolicy {
   long long fallbacks_ = 0;
 };
 
+const ParamDeclaration<OrcaSettings>& orca_params();
 AlgorithmInfo orca_info();
 
 }  // namespace swarmbench

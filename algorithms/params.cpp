@@ -10,41 +10,71 @@
 #include "core/error.hpp"
 
 namespace swarmbench {
+namespace {
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string s;
+  for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
+  return s;
+}
+
+bool parse_number(const std::string& text, double& v) {
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  return ec == std::errc() && end == text.data() + text.size();
+}
+
+}  // namespace
 
 std::string ParamSpec::range_text() const {
-  return fmt::format("{}{}, {}{}{}", lo_open ? "(" : "[", lo, hi, hi_open ? ")" : "]",
-                     integer ? ", integer" : "");
+  if (kind == ParamKind::choice) return "one of: " + joined(choices);
+  return fmt::format("{}{}, {}{}{}", range.lo_open ? "(" : "[", range.lo, range.hi, range.hi_open ? ")" : "]",
+                     kind == ParamKind::integer ? ", integer" : "");
 }
 
 bool ParamSpec::admits(double v) const {
   if (!std::isfinite(v)) return false;
-  if (integer && v != std::floor(v)) return false;
-  const bool above = lo_open ? v > lo : v >= lo;
-  const bool below = hi_open ? v < hi : v <= hi;
+  if (kind != ParamKind::real && v != std::floor(v)) return false;
+  const bool above = range.lo_open ? v > range.lo : v >= range.lo;
+  const bool below = range.hi_open ? v < range.hi : v <= range.hi;
   return above && below;
+}
+
+std::string ParamSpec::value_text(double v) const {
+  if (kind == ParamKind::choice && admits(v)) return choices[static_cast<std::size_t>(v)];
+  return fmt::format("{}", v);
+}
+
+double ParamSpec::parse(const std::string& algorithm, const std::string& text) const {
+  if (kind == ParamKind::choice) {
+    const auto it = std::find(choices.begin(), choices.end(), text);
+    if (it != choices.end()) return static_cast<double>(it - choices.begin());
+  }
+  double v = 0.0;
+  if (!parse_number(text, v)) {
+    throw Error(fmt::format("{}.{}: '{}' is not {}; allowed {}", algorithm, name, text,
+                            kind == ParamKind::choice ? "a choice" : "a number", range_text()));
+  }
+  return v;
+}
+
+const ParamSpec& find_param(const std::string& algorithm, const std::vector<ParamSpec>& specs,
+                            const std::string& name) {
+  const auto spec = std::find_if(specs.begin(), specs.end(), [&](const auto& s) { return s.name == name; });
+  if (spec != specs.end()) return *spec;
+  if (specs.empty()) throw Error(fmt::format("{}: unknown parameter '{}'; {} has no parameters", algorithm, name, algorithm));
+  std::vector<std::string> names;
+  for (const auto& s : specs) names.push_back(s.name);
+  throw Error(fmt::format("{}: unknown parameter '{}'; did you mean '{}'? parameters: {}", algorithm, name,
+                          closest_name(name, names), joined(names)));
 }
 
 Params::Params(std::string algorithm, const std::vector<ParamSpec>& specs, const ParamValues& given)
     : algorithm_(std::move(algorithm)) {
-  std::vector<std::string> names;
-  for (const auto& s : specs) {
-    names.push_back(s.name);
-    values_[s.name] = s.default_value;
-  }
-  for (const auto& entry : given) {
-    const std::string& name = entry.first;
-    const double value = entry.second;
-    const auto spec = std::find_if(specs.begin(), specs.end(), [&](const auto& s) { return s.name == name; });
-    if (spec == specs.end()) {
-      if (names.empty()) throw Error(fmt::format("{}: unknown parameter '{}'; {} has no parameters", algorithm_, name, algorithm_));
-      std::string known;
-      for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
-      throw Error(fmt::format("{}: unknown parameter '{}'; did you mean '{}'? parameters: {}", algorithm_, name,
-                              closest_name(name, names), known));
-    }
-    if (!spec->admits(value)) {
-      throw Error(fmt::format("{}.{}: {} is out of range; allowed {}", algorithm_, name, value,
-                              spec->range_text()));
+  for (const auto& s : specs) values_[s.name] = s.default_value;
+  for (const auto& [name, value] : given) {
+    const ParamSpec& spec = find_param(algorithm_, specs, name);
+    if (!spec.admits(value)) {
+      throw Error(fmt::format("{}.{}: {} is out of range; allowed {}", algorithm_, name, value, spec.range_text()));
     }
     values_[name] = value;
   }
@@ -56,19 +86,12 @@ double Params::operator[](std::string_view name) const {
   return it->second;
 }
 
-std::pair<std::string, double> parse_param_assignment(const std::string& text) {
+std::pair<std::string, std::string> split_param_assignment(const std::string& text) {
   const auto eq = text.find('=');
-  if (eq == std::string::npos || eq == 0) {
+  if (eq == std::string::npos || eq == 0 || eq + 1 == text.size()) {
     throw Error(fmt::format("--param: '{}' is not of the form name=value", text));
   }
-  const std::string name = text.substr(0, eq);
-  const std::string value = text.substr(eq + 1);
-  double v = 0.0;
-  const auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), v);
-  if (ec != std::errc() || end != value.data() + value.size()) {
-    throw Error(fmt::format("--param: '{}' in '{}' is not a number", value, text));
-  }
-  return {name, v};
+  return {text.substr(0, eq), text.substr(eq + 1)};
 }
 
 }  // namespace swarmbench

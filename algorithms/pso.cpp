@@ -104,26 +104,29 @@ void PsoOptimizer::minimize(Evaluator& ev, const Eigen::MatrixXd& warm_start, Rn
   }
 }
 
+const ParamDeclaration<PsoSettings>& pso_params() {
+  using S = PsoSettings;
+  static const auto d =
+      ParamDeclaration<S>()
+          .integer("particles", &S::particles, Range::closed(2, 10000), "swarm size (<= the per-call budget)")
+          .real("chi", &S::chi, Range::open_closed(0, 1), "constriction factor, multiplies the velocity")
+          .real("c1", &S::c1, Range::closed(0, 10), "cognitive coefficient (toward the particle's best)")
+          .real("c2", &S::c2, Range::closed(0, 10), "social coefficient (toward the neighbourhood's best)")
+          .integer("neighbours", &S::neighbours, Range::closed(0, 5000), "ring neighbours on each side; 0 = global best")
+          .real("vmax", &S::vmax, Range::open_closed(0, 10), "velocity clamp as a fraction of the box width")
+          .flag("synchronous", &S::synchronous,
+                "1: move the whole swarm, then evaluate it as one batch; 0: one particle at a time")
+          .include(&S::tabu, tabu_params());
+  return d;
+}
+
+ParamValues PsoOptimizer::parameters() const { return pso_params().read(settings_); }
+
 AlgorithmInfo pso_info(bool tabu) {
-  AlgorithmInfo info;
-  info.name = "pso";
-  info.description = "constriction PSO (Clerc-Kennedy), global best or ring topology, absorbing bounds";
-  info.params = {
-      {"particles", 60, 2, 10000, false, false, true, "swarm size (<= the per-call budget)"},
-      {"chi", 0.7298, 0, 1, true, false, false, "constriction factor, multiplies the velocity"},
-      {"c1", 1.49618, 0, 10, false, false, false, "cognitive coefficient (toward the particle's best)"},
-      {"c2", 1.49618, 0, 10, false, false, false, "social coefficient (toward the neighbourhood's best)"},
-      {"neighbours", 0, 0, 5000, false, false, true, "ring neighbours on each side; 0 = global best"},
-      {"vmax", 0.05, 0, 10, true, false, false, "velocity clamp as a fraction of the box width"},
-      {"synchronous", 1, 0, 1, false, false, true,
-       "1: move the whole swarm, then evaluate it as one batch; 0: one particle at a time"},
-  };
-  info.make = [](const Params& p) -> OptimizerPtr {
-    return std::make_unique<PsoOptimizer>(PsoSettings{p.algorithm(), p.integer("particles"), p["chi"], p["c1"],
-                                                      p["c2"], p.integer("neighbours"), p["vmax"],
-                                                      p.integer("synchronous") == 1, tabu_settings(p)});
-  };
-  return with_tabu_screen(std::move(info), tabu);
+  return with_tabu_screen(
+      searcher<PsoOptimizer>("pso", "constriction PSO (Clerc-Kennedy), global best or ring topology, absorbing bounds",
+                             pso_params()),
+      tabu);
 }
 
 }  // namespace swarmbench

@@ -40,11 +40,13 @@ class PsoOptimizer final : public Optimizer {
   std::string name() const override { return settings_.name; }
   void minimize(Evaluator& evaluator, const Eigen::MatrixXd& warm_start, Rng& rng) override;
   void check_budget(std::size_t budget) const override;
+  ParamValues parameters() const override;
 
  private:
   PsoSettings settings_;
 };
 
+const ParamDeclaration<PsoSettings>& pso_params();
 AlgorithmInfo pso_info(bool tabu);
 
 }  // namespace swarmbench

@@ -4,31 +4,24 @@
 
 namespace swarmbench {
 
-std::vector<ParamSpec> tabu_params(bool enabled) {
-  return {
-      {"tabu", enabled ? 1.0 : 0.0, 0, 1, false, false, true,
-       "1: screen every new candidate with the tabu lists before it is evaluated (charged screen_cost)"},
-      {"tabu_redraws", 10, 0, 1000, false, false, true,
-       "redraws of the coordinates the screen blames before the candidate is kept or dropped"},
-      {"tabu_revisits", 0, 0, 1, false, false, true,
-       "1: revisits (soft) are tabu too; 0: the screen consults the hard constraints, F scores revisits"},
-      {"tabu_keep", 1, 0, 1, false, false, true,
-       "1: a candidate still tabu after the redraws is evaluated; 0: it is dropped unevaluated"},
-  };
-}
-
-TabuSettings tabu_settings(const Params& p) {
-  TabuSettings s;
-  s.enabled = p.integer("tabu") == 1;
-  s.redraws = p.integer("tabu_redraws");
-  s.scope = p.integer("tabu_revisits") == 1 ? ScreenScope::hard_and_soft : ScreenScope::hard;
-  s.keep = p.integer("tabu_keep") == 1;
-  return s;
+const ParamDeclaration<TabuSettings>& tabu_params() {
+  static const auto d =
+      ParamDeclaration<TabuSettings>()
+          .flag("tabu", &TabuSettings::enabled,
+                "1: screen every new candidate with the tabu lists before it is evaluated (charged screen_cost)")
+          .integer("tabu_redraws", &TabuSettings::redraws, Range::closed(0, 1000),
+                   "redraws of the coordinates the screen blames before the candidate is kept or dropped")
+          .integer("tabu_revisits", &TabuSettings::scope, Range::closed(0, 1),
+                   "1: revisits (soft) are tabu too; 0: the screen consults the hard constraints, F scores revisits")
+          .flag("tabu_keep", &TabuSettings::keep,
+                "1: a candidate still tabu after the redraws is evaluated; 0: it is dropped unevaluated");
+  return d;
 }
 
 AlgorithmInfo with_tabu_screen(AlgorithmInfo info, bool tabu) {
-  const std::vector<ParamSpec> screen = tabu_params(tabu);
-  info.params.insert(info.params.end(), screen.begin(), screen.end());
+  for (ParamSpec& p : info.params) {
+    if (p.name == "tabu") p.default_value = tabu ? 1.0 : 0.0;
+  }
   if (tabu) {
     info.name += "-tabu";
     info.description += ", with the tabu screen";

@@ -33,12 +33,11 @@ struct TabuSettings {
   bool keep = true;
 };
 
-// The operator's named parameters, shared by every searching algorithm: tabu (0/1,
-// default `enabled`), tabu_redraws, tabu_revisits, tabu_keep.
-std::vector<ParamSpec> tabu_params(bool enabled);
-TabuSettings tabu_settings(const Params& params);
-// A searcher's registration with the operator's parameters appended; with `tabu`, named
-// "<name>-tabu", the screen on by default, and the description saying so.
+// The operator's parameters, which every searcher's declaration includes (over its
+// `tabu` member): tabu (0/1), tabu_redraws, tabu_revisits, tabu_keep.
+const ParamDeclaration<TabuSettings>& tabu_params();
+// A searcher's registration with the screen's default set: with `tabu`, named
+// "<name>-tabu", the screen on by default, and the description saying so; without, off.
 AlgorithmInfo with_tabu_screen(AlgorithmInfo info, bool tabu);
 
 class TabuScreen {

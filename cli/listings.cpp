@@ -11,10 +11,11 @@ void add_listings(CLI::App& app) {
   CLI::App* algos = app.add_subcommand("algorithms", "List the registered algorithms");
   algos->callback([] {
     for (const auto& a : algorithms()) {
-      fmt::print("{}\n  {}\n", a.name, a.description);
+      fmt::print("{}  ({}{})\n  {}\n", a.name, kind_name(a.kind), a.origin == "swarmbench" ? "" : ", " + a.origin,
+                 a.description);
       for (const auto& p : a.params) {
-        fmt::print("    {:<17} {:<9} {:<24} {}\n", p.name, fmt::format("{}", p.default_value),
-                   p.range_text(), p.description);
+        fmt::print("    {:<17} {:<9} {:<24} {}\n", p.name, p.value_text(p.default_value), p.range_text(),
+                   p.description);
       }
     }
   });

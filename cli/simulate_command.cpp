@@ -61,15 +61,15 @@ SimulateRequest make_request(const SimulateFlags& f) {
   rq.master_seed = parse_seed(f.seed);
   rq.algorithm = f.algorithm;
   for (const std::string& text : f.params) {
-    const auto [name, value] = parse_param_assignment(text);
-    if (!rq.algorithm_params.emplace(name, value).second) {
+    const auto [name, value] = split_param_assignment(text);
+    if (!rq.algorithm_params.emplace(name, param_value(rq.algorithm, name, value)).second) {
       throw Error(fmt::format("--param: {} is given twice", name));
     }
   }
   rq.episode.mode = f.mode == "decentralized" ? PlanningMode::decentralized : PlanningMode::centralized;
   if (f.budget_per_robot) rq.episode.problem.budget_per_robot = *f.budget_per_robot;
   if (f.screen_cost) rq.episode.problem.screen_cost = require_in_range("--screen-cost", *f.screen_cost, 0.0, 1.0);
-  request_optimizer(rq);  // fail on a bad algorithm or parameter before any work
+  request_planning(rq);  // fail on a bad algorithm or parameter before any work
   if (!f.scenario.empty()) {
     for (const auto& [set, flag] : {std::pair{f.robots.has_value(), "--robots"},
                                     {f.obstacles.has_value(), "--obstacles"},

@@ -18,14 +18,18 @@ Frame snapshot(const WorldState& state) {
   return f;
 }
 
-Recording run_episode(World world, Optimizer& optimizer, const EpisodeOptions& options, Rng& rng) {
+namespace {
+
+// The loop, whatever plans each step: `plan(planner, world)` returns the step's plan.
+template <class PlanStep>
+Recording run(World world, const EpisodeOptions& options, PlanStep plan_step) {
   Planner planner(world, options);
   Recording rec;
   rec.config = world.config();
   for (const MovingBox& b : world.state().boxes) rec.box_sides.push_back(b.side);
   rec.frames.push_back(snapshot(world.state()));
   while (!world.finished()) {
-    const StepPlan plan = planner.plan(world, optimizer, rng);
+    const StepPlan plan = plan_step(planner, world);
     rec.decisions.push_back({plan.next, plan.delta, plan.heading});
     rec.evaluations.push_back(plan.evaluations);
     rec.screens.push_back(plan.screens);
@@ -37,6 +41,17 @@ Recording run_episode(World world, Optimizer& optimizer, const EpisodeOptions& o
     rec.frames.push_back(snapshot(world.state()));
   }
   return rec;
+}
+
+}  // namespace
+
+Recording run_episode(World world, Optimizer& optimizer, const EpisodeOptions& options, Rng& rng) {
+  return run(std::move(world), options,
+             [&](Planner& planner, const World& w) { return planner.plan(w, optimizer, rng); });
+}
+
+Recording run_episode(World world, LocalPolicy& policy, const EpisodeOptions& options) {
+  return run(std::move(world), options, [&](Planner& planner, const World& w) { return planner.plan(w, policy); });
 }
 
 }  // namespace swarmbench

@@ -1,8 +1,9 @@
 #pragma once
 // One episode: a Planner and a World stepped together until every robot is captured
 // or the horizon is reached (see docs/architecture.md). The episode is a pure function
-// of the world, the optimizer, the options and the random engine's state, except for
-// the planning wall times it records.
+// of the world, the optimizer (or local policy), the options and the random engine's
+// state, except for the planning wall and CPU times it records.
+#include "core/local_policy.hpp"
 #include "core/optimizer.hpp"
 #include "core/planner.hpp"
 #include "core/random.hpp"
@@ -12,5 +13,6 @@
 namespace swarmbench {
 
 Recording run_episode(World world, Optimizer& optimizer, const EpisodeOptions& options, Rng& rng);
+Recording run_episode(World world, LocalPolicy& policy, const EpisodeOptions& options);
 
 }  // namespace swarmbench

@@ -9,10 +9,13 @@
 // asks no objective anything, so it costs no evaluations of F; its thread CPU time is
 // measured like an optimizer's. It may keep state between the steps of one episode
 // (say, the teammates' last positions, for their velocities); one instance per episode,
-// not thread-safe.
+// not thread-safe. parameters() is as Optimizer::parameters().
+#include <memory>
+#include <string>
 #include <vector>
 
 #include "core/geometry.hpp"
+#include "core/optimizer.hpp"  // ParamValues
 #include "core/perception.hpp"
 #include "core/world.hpp"
 
@@ -21,7 +24,11 @@ namespace swarmbench {
 class LocalPolicy {
  public:
   virtual ~LocalPolicy() = default;
+  virtual std::string name() const = 0;
   virtual std::vector<Vec2> next_positions(const Knowledge& knowledge, const WorldConfig& config) = 0;
+  virtual ParamValues parameters() const { return {}; }
 };
+
+using LocalPolicyPtr = std::unique_ptr<LocalPolicy>;
 
 }  // namespace swarmbench

@@ -10,19 +10,29 @@
 // previous step's choice. All randomness comes from `rng`, so a result is a pure
 // function of (objective, budget, warm start, rng state).
 //
+// parameters() reports the values of the algorithm's declared parameters that this
+// instance runs with (algorithms/params.hpp), so a test can hold every registered
+// algorithm to the defaults it lists.
+//
 // Thread-safety: an Optimizer instance may keep state between calls and must not be
 // shared between threads; distinct instances are independent.
+//
+// A planner that decides from what the team knows, without searching F, is not an
+// Optimizer but a LocalPolicy (core/local_policy.hpp).
 #include <cstddef>
+#include <map>
 #include <memory>
 #include <string>
 
 #include <Eigen/Core>
 
 #include "core/evaluator.hpp"
-#include "core/local_policy.hpp"
 #include "core/random.hpp"
 
 namespace swarmbench {
+
+// An algorithm's parameter values by name (a choice parameter holds its index).
+using ParamValues = std::map<std::string, double>;
 
 class Optimizer {
  public:
@@ -35,9 +45,7 @@ class Optimizer {
   // than the budget). Called before a run with the smallest budget it will be given.
   virtual void check_budget(std::size_t /*budget*/) const {}
 
-  // An algorithm that plans without searching (core/local_policy.hpp) returns itself
-  // here; the Planner then asks it for the moves and never calls minimize().
-  virtual LocalPolicy* local_policy() { return nullptr; }
+  virtual ParamValues parameters() const { return {}; }
 };
 
 using OptimizerPtr = std::unique_ptr<Optimizer>;

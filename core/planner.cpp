@@ -70,6 +70,15 @@ void Planner::record(const World& world) {
 
 namespace {
 
+// Every robot where it stands, nothing chosen yet.
+StepPlan empty_plan(const Knowledge& k) {
+  StepPlan plan;
+  plan.next = k.robots;
+  plan.delta.assign(k.robots.size(), std::numeric_limits<double>::quiet_NaN());
+  plan.heading = plan.delta;
+  return plan;
+}
+
 // A local policy's moves, checked: every active robot moves at most v, the rest stay.
 void plan_by_policy(const World& world, const Knowledge& k, LocalPolicy& policy, StepPlan& plan) {
   const double cpu_start = thread_cpu_seconds();
@@ -95,17 +104,21 @@ void plan_by_policy(const World& world, const Knowledge& k, LocalPolicy& policy,
 
 }  // namespace
 
+Knowledge Planner::observe(const World& world) {
+  return options_.oracle ? Perception::observe_oracle(world) : perception_.observe(world);
+}
+
+StepPlan Planner::plan(const World& world, LocalPolicy& policy) {
+  const Knowledge k = observe(world);
+  StepPlan plan = empty_plan(k);
+  plan_by_policy(world, k, policy, plan);
+  return plan;
+}
+
 StepPlan Planner::plan(const World& world, Optimizer& optimizer, Rng& rng) {
-  const Knowledge k = options_.oracle ? Perception::observe_oracle(world) : perception_.observe(world);
+  const Knowledge k = observe(world);
   const std::vector<LocalTabuList> local = build_local_tabu(k);
-  StepPlan plan;
-  plan.next = k.robots;
-  plan.delta.assign(k.robots.size(), std::numeric_limits<double>::quiet_NaN());
-  plan.heading = plan.delta;
-  if (LocalPolicy* policy = optimizer.local_policy()) {
-    plan_by_policy(world, k, *policy, plan);
-    return plan;
-  }
+  StepPlan plan = empty_plan(k);
   StepProblemInput base{&world.config(), &options_.problem, &k, &local, &global_, {}, k.robots};
   std::vector<int> active;
   for (int i = 0; i < world.robot_count(); ++i) {

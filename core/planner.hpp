@@ -7,13 +7,14 @@
 // local tabu lists and the step problem (one centralized problem, or one 1-D problem
 // per robot in index order), hands each to the optimizer through an Evaluator with
 // budget B = budget_per_robot x (robots in the decision), each screen call charged
-// screen_cost of an evaluation, and returns every robot's
-// next position. An algorithm with a local policy (Optimizer::local_policy(),
-// core/local_policy.hpp) is asked for the moves instead, each checked to be at most v. After the world advances, record() appends the positions reached to
-// the global tabu list. One Planner per episode; not thread-safe.
+// screen_cost of an evaluation, and returns every robot's next position. A local
+// policy (core/local_policy.hpp) is asked for the moves instead, each checked to be at
+// most v. After the world advances, record() appends the positions reached to the
+// global tabu list. One Planner per episode; not thread-safe.
 #include <cstddef>
 #include <vector>
 
+#include "core/local_policy.hpp"
 #include "core/optimizer.hpp"
 #include "core/perception.hpp"
 #include "core/step_problem.hpp"
@@ -47,9 +48,12 @@ class Planner {
  public:
   Planner(const World& world, EpisodeOptions options);
   StepPlan plan(const World& world, Optimizer& optimizer, Rng& rng);
+  StepPlan plan(const World& world, LocalPolicy& policy);
   void record(const World& world);
 
  private:
+  Knowledge observe(const World& world);
+
   EpisodeOptions options_;
   Perception perception_;
   GlobalTabuList global_;

@@ -11,16 +11,20 @@ World request_world(const SimulateRequest& rq) {
   return seeded_world(rq.scenario, rq.master_seed, rq.problem, rq.run);
 }
 
-OptimizerPtr request_optimizer(const SimulateRequest& rq) {
+Planning request_planning(const SimulateRequest& rq) {
   rq.episode.problem.validate();
-  OptimizerPtr optimizer = make_optimizer(rq.algorithm, rq.algorithm_params);
-  optimizer->check_budget(static_cast<std::size_t>(rq.episode.problem.budget_per_robot));
-  return optimizer;
+  Planning planning{&find_algorithm(rq.algorithm), nullptr, nullptr};
+  if (planning.algorithm->kind == AlgorithmKind::searcher) {
+    planning.searcher = make_optimizer(rq.algorithm, rq.algorithm_params);
+    planning.searcher->check_budget(static_cast<std::size_t>(rq.episode.problem.budget_per_robot));
+  } else {
+    planning.policy = make_policy(rq.algorithm, rq.algorithm_params);
+  }
+  return planning;
 }
 
 SimulateResult simulate(const SimulateRequest& rq) {
-  const AlgorithmInfo& algorithm = find_algorithm(rq.algorithm);
-  OptimizerPtr optimizer = request_optimizer(rq);
+  Planning planning = request_planning(rq);
   World world = request_world(rq);
   std::optional<ScenarioProvenance> provenance;
   if (!rq.scenario_file) {
@@ -29,11 +33,12 @@ SimulateResult simulate(const SimulateRequest& rq) {
                                                static_cast<std::uint64_t>(rq.run))};
   }
   const std::uint64_t seed = optimizer_seed(rq.master_seed, static_cast<std::uint64_t>(rq.problem),
-                                            static_cast<std::uint64_t>(rq.run), algorithm.name);
+                                            static_cast<std::uint64_t>(rq.run), planning.algorithm->name);
   EpisodeOptions options = rq.episode;
-  options.oracle = algorithm.oracle_episode;
+  options.oracle = planning.algorithm->kind == AlgorithmKind::ideal_pursuer;
   Rng rng(seed);
-  Recording recording = run_episode(world, *optimizer, options, rng);
+  Recording recording = planning.searcher ? run_episode(world, *planning.searcher, options, rng)
+                                          : run_episode(world, *planning.policy, options);
   const std::vector<double> ideal = ideal_path_lengths(world);
   EpisodeMetrics metrics = compute_metrics(recording, ideal);
   return {std::move(world), provenance, seed, std::move(recording), std::move(metrics)};

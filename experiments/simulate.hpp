@@ -7,7 +7,7 @@
 #include <optional>
 #include <string>
 
-#include "algorithms/params.hpp"
+#include "algorithms/registry.hpp"
 #include "core/episode.hpp"
 #include "core/metrics.hpp"
 #include "scenarios/generator.hpp"
@@ -36,9 +36,15 @@ struct SimulateResult {
 
 // The request's world (generated from its seeds, or loaded).
 World request_world(const SimulateRequest& request);
-// The request's optimizer, its parameters validated, checked against the smallest
-// per-decision budget it will get (budget_per_robot, one robot).
-OptimizerPtr request_optimizer(const SimulateRequest& request);
+// What plans the request's episode: its registration and either the searcher (checked
+// against the smallest per-decision budget it will get: budget_per_robot, one robot) or
+// the local policy, its parameters validated.
+struct Planning {
+  const AlgorithmInfo* algorithm;
+  OptimizerPtr searcher;
+  LocalPolicyPtr policy;
+};
+Planning request_planning(const SimulateRequest& request);
 SimulateResult simulate(const SimulateRequest& request);
 
 }  // namespace swarmbench

@@ -490,8 +490,14 @@ std::vector<VariantBlock> read_variants(const Reader& in, const toml::table& roo
     if (params != nullptr) {
       for (const auto& [key, node] : *params) {
         Axis a = in.axis(std::string(key.str()), node, prefix + "params." + std::string(key.str()));
-        for (const Value& v : a.values) {
-          if (v.is_text) in.fail(node, prefix + "params." + a.key, fmt::format("'{}' is not a number", v.text));
+        for (Value& v : a.values) {
+          if (!v.is_text) continue;
+          // A choice's name stands for its index; the label keeps the name.
+          try {
+            v.number = param_value(*name, a.key, v.text);
+          } catch (const Error& e) {
+            in.fail(node, prefix + "params." + a.key, e.what());
+          }
         }
         axes.push_back(std::move(a));
       }
@@ -507,7 +513,7 @@ std::vector<VariantBlock> read_variants(const Reader& in, const toml::table& roo
     for (std::size_t i = 0; i < block.grid.size(); ++i) {
       const Assignment a = block.grid.point(i);
       try {
-        make_optimizer(*name, make_variant(*name, a).params)->check_budget(static_cast<std::size_t>(min_budget));
+        check_algorithm(*name, make_variant(*name, a).params, static_cast<std::size_t>(min_budget));
       } catch (const Error& e) {
         toml::source_region where = t.source();
         const std::string msg = e.what();

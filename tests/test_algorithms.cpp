@@ -59,7 +59,7 @@ class Counting final : public Objective {
 std::vector<std::string> all_names() {
   std::vector<std::string> names;
   for (const auto& a : algorithms()) {
-    if (make_optimizer(a.name)->local_policy() == nullptr) names.push_back(a.name);
+    if (a.kind == AlgorithmKind::searcher) names.push_back(a.name);
   }
   return names;
 }
@@ -179,17 +179,18 @@ TEST(Algorithms, EvaluationsPlusChargedScreensNeverExceedTheBudgetOnEveryStep) {
       for (const PlanningMode mode : {PlanningMode::centralized, PlanningMode::decentralized}) {
         EpisodeOptions options;
         options.mode = mode;
-        options.oracle = a.oracle_episode;
+        options.oracle = a.kind == AlgorithmKind::ideal_pursuer;
         options.problem.screen_cost = cost;
-        auto optimizer = make_optimizer(a.name);
         Rng rng(9);
-        const Recording rec = run_episode(w, *optimizer, options, rng);
-        ASSERT_GT(rec.steps(), 0) << a.name;
-        ASSERT_EQ(rec.screens.size(), rec.evaluations.size());
-        if (optimizer->local_policy() != nullptr) {  // asks F nothing
+        if (a.kind != AlgorithmKind::searcher) {  // asks F nothing
+          const Recording rec = run_episode(w, *make_policy(a.name), options);
+          ASSERT_GT(rec.steps(), 0) << a.name;
           for (int t = 0; t < rec.steps(); ++t) EXPECT_EQ(rec.evaluations[t] + rec.screens[t], 0U) << a.name;
           continue;
         }
+        const Recording rec = run_episode(w, *make_optimizer(a.name), options, rng);
+        ASSERT_GT(rec.steps(), 0) << a.name;
+        ASSERT_EQ(rec.screens.size(), rec.evaluations.size());
         std::size_t screens = 0;
         for (int t = 0; t < rec.steps(); ++t) {
           unsigned active = 0;
@@ -216,15 +217,17 @@ std::vector<Collision> chosen_move_collisions(World world, const std::string& al
   EpisodeOptions options;
   options.mode = mode;
   Planner planner(world, options);
-  auto optimizer = make_optimizer(algorithm);
+  const bool searches = find_algorithm(algorithm).kind == AlgorithmKind::searcher;
+  OptimizerPtr optimizer = searches ? make_optimizer(algorithm) : nullptr;
+  LocalPolicyPtr policy = searches ? nullptr : make_policy(algorithm);
   Rng rng(5);
+  const auto plan = [&] { return searches ? planner.plan(world, *optimizer, rng) : planner.plan(world, *policy); };
   for (int t = 0; t < warmup; ++t) {
-    planner.plan(world, *optimizer, rng);
+    plan();
     world.advance(world.state().robots);
     planner.record(world);
   }
-  const StepPlan plan = planner.plan(world, *optimizer, rng);
-  return world.advance(plan.next);
+  return world.advance(plan().next);
 }
 
 TEST(Algorithms, FindTheGapInAWallOfBoxes) {

@@ -124,7 +124,9 @@ TEST_F(Cli, UnwritableOutputLeavesNoPartialFile) {
 TEST_F(Cli, ListsAlgorithmsWithTheirParameters) {
   const Result a = run("algorithms");
   EXPECT_EQ(a.code, 0);
-  for (const char* name : {"hbmo-tabu", "hbmo", "aco", "pso", "greedy", "random", "oracle"}) {
+  for (const char* name : {"hbmo-tabu  (searcher)", "hbmo  (searcher)", "aco  (searcher)", "pso  (searcher)",
+                           "greedy  (local policy)", "orca  (local policy)", "random  (searcher)",
+                           "oracle  (ideal pursuer)"}) {
     EXPECT_NE(a.out.find(std::string(name) + "\n"), std::string::npos) << name;
   }
   for (const char* line : {"alpha             0.9       (0, 1)", "spermatheca       10        [1, 10000], integer",

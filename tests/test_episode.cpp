@@ -26,24 +26,50 @@ bool same_frames(const Recording& a, const Recording& b) {
 
 TEST(Episode, GreedyReachesStaticGoalsInAnEmptyWorld) {
   const World w = make_world({{Vec2(100, 100), Vec2(148, 100)}, {Vec2(400, 400), Vec2(400, 300)}});
-  GreedyOptimizer greedy;
-  Rng rng(1);
-  const Recording rec = run_episode(w, greedy, {}, rng);
+  GreedyPolicy greedy({});
+  const Recording rec = run_episode(w, greedy, {});
   // Robot 0 needs 3 steps (48 / 16); robot 1 is 4 <= r short after 6 (100 - 96).
   EXPECT_EQ(rec.steps(), 6);
   EXPECT_EQ(rec.frames.back().captured, (std::vector<std::uint8_t>{1, 1}));
   EXPECT_EQ(rec.frames[3].captured[0], 1);
-  for (const auto e : rec.evaluations) EXPECT_EQ(e, 1U);
+  for (const auto e : rec.evaluations) EXPECT_EQ(e, 0U);
+}
+
+// Greedy, the policy, moves bit for bit as the searcher that evaluates x = 0 once did.
+class ZeroMove final : public Optimizer {
+ public:
+  std::string name() const override { return "zero"; }
+  void minimize(Evaluator& evaluator, const Eigen::MatrixXd&, Rng&) override {
+    double f = 0.0;
+    evaluator.evaluate(Eigen::VectorXd::Zero(evaluator.dimension()), f);
+  }
+};
+
+TEST(Episode, GreedyMovesAsTheSearcherOfXZero) {
+  ScenarioParams params = paper_problem(13);
+  params.world.horizon = 40;
+  for (int run = 1; run <= 3; ++run) {
+    const World w = seeded_world(params, 1, 13, run);
+    for (const PlanningMode mode : {PlanningMode::centralized, PlanningMode::decentralized}) {
+      EpisodeOptions options;
+      options.mode = mode;
+      GreedyPolicy greedy({});
+      ZeroMove zero;
+      Rng rng(1);
+      const Recording a = run_episode(w, greedy, options);
+      const Recording b = run_episode(w, zero, options, rng);
+      ASSERT_EQ(a.steps(), b.steps()) << run;
+      for (int t = 0; t <= a.steps(); ++t) EXPECT_EQ(a.frames[t].robots, b.frames[t].robots) << run << " t " << t;
+    }
+  }
 }
 
 // A local policy (core/local_policy.hpp) for the test: every robot straight at its
 // predicted goal at `fraction` of the speed.
-class StraightAt final : public Optimizer, public LocalPolicy {
+class StraightAt final : public LocalPolicy {
  public:
   explicit StraightAt(double fraction) : fraction_(fraction) {}
   std::string name() const override { return "straight"; }
-  void minimize(Evaluator&, const Eigen::MatrixXd&, Rng&) override { ADD_FAILURE() << "a policy is never asked to search"; }
-  LocalPolicy* local_policy() override { return this; }
   std::vector<Vec2> next_positions(const Knowledge& k, const WorldConfig& config) override {
     ++calls;
     std::vector<Vec2> next = k.robots;
@@ -63,8 +89,7 @@ class StraightAt final : public Optimizer, public LocalPolicy {
 TEST(Episode, ALocalPolicyPlansWithoutEvaluationsAndWithinTheSpeed) {
   const World w = make_world({{Vec2(100, 100), Vec2(148, 100)}, {Vec2(400, 400), Vec2(400, 300)}});
   StraightAt half(0.5);
-  Rng rng(1);
-  const Recording rec = run_episode(w, half, {}, rng);
+  const Recording rec = run_episode(w, half, {});
   EXPECT_EQ(half.calls, rec.steps());
   EXPECT_EQ(rec.steps(), 12);  // robot 1: 96 of 100 at 8 per step, then within r
   EXPECT_EQ(rec.frames.back().captured, (std::vector<std::uint8_t>{1, 1}));
@@ -77,7 +102,7 @@ TEST(Episode, ALocalPolicyPlansWithoutEvaluationsAndWithinTheSpeed) {
   }
   // Faster than v is refused.
   StraightAt too_fast(1.5);
-  EXPECT_THROW(run_episode(w, too_fast, {}, rng), std::logic_error);
+  EXPECT_THROW(run_episode(w, too_fast, {}), std::logic_error);
 }
 
 TEST(Episode, RandomSearchSpendsExactlyTheBudget) {
@@ -114,10 +139,10 @@ TEST(Episode, SameSeedSameEpisode) {
 TEST(Episode, SearchAvoidsABoxThatGreedyHits) {
   // A wide static box stands between robot and goal; greedy is blocked, search is not.
   const World w = make_world({{Vec2(100, 250), Vec2(400, 250)}}, {box_at(Vec2(200, 250), 60)});
-  GreedyOptimizer greedy;
+  GreedyPolicy greedy({});
   RandomSearch random;
   Rng rng(2);
-  const EpisodeMetrics g = compute_metrics(run_episode(w, greedy, {}, rng), ideal_path_lengths(w));
+  const EpisodeMetrics g = compute_metrics(run_episode(w, greedy, {}), ideal_path_lengths(w));
   const EpisodeMetrics r = compute_metrics(run_episode(w, random, {}, rng), ideal_path_lengths(w));
   EXPECT_GT(g.collisions.boxes(), 0);
   EXPECT_FALSE(g.success);

@@ -29,8 +29,7 @@ bool all_captured(const Recording& rec) {
 
 Recording run_orca(const World& w, OrcaSettings settings = {}) {
   OrcaPlanner orca(settings);
-  Rng rng(1);
-  return run_episode(w, orca, {}, rng);
+  return run_episode(w, orca, {});
 }
 
 TEST(Orca, TwoRobotsSwappingHeadOnPassWithoutCollision) {

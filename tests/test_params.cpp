@@ -13,7 +13,7 @@ namespace {
 
 std::string error_of(const std::string& algorithm, const ParamValues& p) {
   try {
-    make_optimizer(algorithm, p);
+    check_algorithm(algorithm, p, 80);
   } catch (const Error& e) {
     return e.what();
   }
@@ -21,7 +21,8 @@ std::string error_of(const std::string& algorithm, const ParamValues& p) {
 }
 
 TEST(Params, DefaultsAndOverrides) {
-  const std::vector<ParamSpec> specs{{"a", 0.5, 0, 1, true, true, false, "a"}, {"n", 3, 1, 10, false, false, true, "n"}};
+  const std::vector<ParamSpec> specs{{"a", ParamKind::real, 0.5, Range::open(0, 1), {}, "a"},
+                                     {"n", ParamKind::integer, 3, Range::closed(1, 10), {}, "n"}};
   const Params p("algo", specs, {{"n", 7}});
   EXPECT_EQ(p["a"], 0.5);
   EXPECT_EQ(p.integer("n"), 7);
@@ -53,11 +54,14 @@ TEST(Params, RelatedParametersAreChecked) {
 }
 
 TEST(Params, AssignmentParsing) {
-  EXPECT_EQ(parse_param_assignment("alpha=0.25"), (std::pair<std::string, double>{"alpha", 0.25}));
-  EXPECT_THROW(parse_param_assignment("alpha"), Error);
-  EXPECT_THROW(parse_param_assignment("=1"), Error);
-  EXPECT_THROW(parse_param_assignment("alpha=fast"), Error);
-  EXPECT_THROW(parse_param_assignment("alpha=1x"), Error);
+  EXPECT_EQ(split_param_assignment("alpha=0.25"), (std::pair<std::string, std::string>{"alpha", "0.25"}));
+  EXPECT_THROW(split_param_assignment("alpha"), Error);
+  EXPECT_THROW(split_param_assignment("=1"), Error);
+  EXPECT_THROW(split_param_assignment("alpha="), Error);
+  EXPECT_EQ(param_value("hbmo-tabu", "alpha", "0.25"), 0.25);
+  EXPECT_THROW(param_value("hbmo-tabu", "alpha", "fast"), Error);
+  EXPECT_THROW(param_value("hbmo-tabu", "alpha", "1x"), Error);
+  EXPECT_THROW(param_value("hbmo-tabu", "alpah", "1"), Error);
 }
 
 TEST(Params, EveryAlgorithmDocumentsItsParameters) {

@@ -7,15 +7,25 @@
 namespace swarmbench {
 namespace {
 
-TEST(Registry, ListsTheBaselines) {
+TEST(Registry, ListsTheBaselinesWithTheirKinds) {
+  EXPECT_EQ(find_algorithm("random").kind, AlgorithmKind::searcher);
+  EXPECT_EQ(find_algorithm("greedy").kind, AlgorithmKind::local_policy);
+  EXPECT_EQ(find_algorithm("orca").kind, AlgorithmKind::local_policy);
+  EXPECT_EQ(find_algorithm("oracle").kind, AlgorithmKind::ideal_pursuer);
   for (const char* name : {"greedy", "random", "oracle"}) {
     const AlgorithmInfo& a = find_algorithm(name);
     EXPECT_EQ(a.name, name);
     EXPECT_FALSE(a.description.empty());
-    ASSERT_NE(make_optimizer(name), nullptr);
+    EXPECT_EQ(a.origin, "swarmbench");
   }
-  EXPECT_TRUE(find_algorithm("oracle").oracle_episode);
-  EXPECT_FALSE(find_algorithm("random").oracle_episode);
+  ASSERT_NE(make_optimizer("random"), nullptr);
+  ASSERT_NE(make_policy("greedy"), nullptr);
+  EXPECT_EQ(make_policy("oracle")->name(), "oracle");
+}
+
+TEST(Registry, AKindIsBuiltOnlyByItsOwnFactory) {
+  EXPECT_THROW(make_optimizer("orca"), Error);
+  EXPECT_THROW(make_policy("pso"), Error);
 }
 
 TEST(Registry, UnknownNameSuggestsTheClosest) {

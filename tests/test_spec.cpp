@@ -257,5 +257,31 @@ TEST(Spec, UnknownShippedSpecSuggestsTheClosest) {
   }
 }
 
+// Every shipped experiment keeps its hash, so its databases stay valid: a change of a
+// default, a range or a parameter's name that reaches the canonical form shows here
+// (update the pin only on purpose, and say so in the protocol's changes).
+TEST(Spec, ShippedSpecsKeepTheirHashes) {
+  const std::map<std::string, std::string> pinned{
+      {"ablation", "8bc47baf74dc89bb"},
+      {"aco-sweep", "276a9b10adac680a"},
+      {"baselines", "e48fd7b86925a55e"},
+      {"fairness", "e4cb5b69d1ac4a2c"},
+      {"fig10", "94c67cca12a1d506"},
+      {"fig11", "3a1ee9e222d05ee6"},
+      {"fig6", "3dca478c0c0a0cab"},
+      {"fig7", "5baf073bf9161819"},
+      {"fig8", "f0fddbe0bff7d5e6"},
+      {"fig9", "f0fddbe0bff7d5e6"},
+      {"hbmo-sweep", "42108cb924fb320a"},
+      {"orca-sweep", "4b2d49861fe0625a"},
+      {"pso-sweep", "26b90579dedca8cf"},
+      {"scaling", "75683e6016dfb84e"},
+      {"table1", "4c184b15f4f6d7ac"},
+      {"velocity-sweep", "4c27fa053901c509"},
+  };
+  EXPECT_EQ(shipped_spec_names().size(), pinned.size());
+  for (const auto& [name, hash] : pinned) EXPECT_EQ(shipped_spec(name).hash, hash) << name;
+}
+
 }  // namespace
 }  // namespace swarmbench

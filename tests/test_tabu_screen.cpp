@@ -206,17 +206,19 @@ TEST(TabuScreen, TabuCandidatesAreNeverEvaluated) {
 }
 
 TEST(TabuScreen, SettingsComeFromTheNamedParameters) {
-  const TabuSettings d = tabu_settings(Params("x", tabu_params(true), {}));
+  const auto& declared = tabu_params();
+  const TabuSettings d = declared.build(Params("x", declared.specs(TabuSettings{true}), {}));
   EXPECT_TRUE(d.enabled);
   EXPECT_EQ(d.redraws, 10);
   EXPECT_EQ(d.scope, ScreenScope::hard);
   EXPECT_TRUE(d.keep);
-  const TabuSettings s =
-      tabu_settings(Params("x", tabu_params(false), {{"tabu_redraws", 3}, {"tabu_revisits", 1}, {"tabu_keep", 0}}));
+  const TabuSettings s = declared.build(
+      Params("x", declared.specs(), {{"tabu_redraws", 3}, {"tabu_revisits", 1}, {"tabu_keep", 0}}));
   EXPECT_FALSE(s.enabled);
   EXPECT_EQ(s.redraws, 3);
   EXPECT_EQ(s.scope, ScreenScope::hard_and_soft);
   EXPECT_FALSE(s.keep);
+  EXPECT_EQ(declared.read(s), (ParamValues{{"tabu", 0}, {"tabu_redraws", 3}, {"tabu_revisits", 1}, {"tabu_keep", 0}}));
 }
 
 }  // namespace
