@@ -11,6 +11,7 @@
 #include "algorithms/es.hpp"
 #include "algorithms/hbmo.hpp"
 #include "algorithms/orca.hpp"
+#include "algorithms/pagmo_roster.hpp"
 #include "algorithms/pso.hpp"
 #include "core/error.hpp"
 
@@ -30,6 +31,7 @@ std::deque<AlgorithmInfo>& registry() {
         oracle_info(),
         orca_info(),
     };
+    for (AlgorithmInfo& info : pagmo_roster()) shipped.push_back(std::move(info));  // pagmo-*: pagmo2's algorithms
     return shipped;
   }();
   return all;
