@@ -24,6 +24,7 @@ add_executable(swarmbench_tests
   test_orca.cpp
   test_orca_lp.cpp
   test_outputs.cpp
+  test_pagmo_roster.cpp
   test_perception.cpp
   test_random.cpp
   test_registry.cpp
