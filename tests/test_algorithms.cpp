@@ -64,8 +64,14 @@ std::vector<std::string> all_names() {
   return names;
 }
 
+// Ours, then pagmo2's (pagmo-*: pagmo's code, without the tabu operator).
 std::vector<std::string> searching_names() {
-  return {"hbmo-tabu", "hbmo", "aco", "aco-tabu", "pso", "pso-tabu", "es", "es-tabu", "random", "random-tabu"};
+  std::vector<std::string> names{"hbmo-tabu", "hbmo", "aco", "aco-tabu", "pso", "pso-tabu", "es", "es-tabu",
+                                 "random", "random-tabu"};
+  for (const auto& a : algorithms()) {
+    if (a.name.starts_with("pagmo-")) names.push_back(a.name);
+  }
+  return names;
 }
 
 TEST(Algorithms, TheBudgetIsNeverExceeded) {
@@ -97,6 +103,7 @@ TEST(Algorithms, SearchingAlgorithmsSpendTheirBudget) {
 TEST(Algorithms, SearchingAlgorithmsSpendTheirBudgetWhenEverythingIsTabu) {
   for (const double cost : {0.0, 0.25, 1.0}) {
     for (const auto& name : searching_names()) {
+      if (name.starts_with("pagmo-")) continue;  // no tabu operator: nothing to keep or drop
       for (const double keep : {0.0, 1.0}) {
         Counting fn(4, Counting::Screen::everything);
         Evaluator ev(fn, 500, cost);
