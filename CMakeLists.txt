@@ -58,6 +58,13 @@ if(SWARMBENCH_SANITIZE)
     -fsanitize=address,${swarmbench_ubsan} -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_link_options(swarmbench_options INTERFACE -fsanitize=address,${swarmbench_ubsan})
 endif()
+# Under ASan, Eigen switches from malloc to its own aligned allocator, while libpagmo's
+# Eigen (cmaes and xnes hold Eigen members, built and freed on both sides) uses malloc:
+# each side would free the other's memory wrongly. ASan's malloc is 16-byte aligned,
+# all Eigen needs without AVX, so both sides use malloc.
+if(SWARMBENCH_SANITIZE OR SWARMBENCH_FUZZ)
+  target_compile_definitions(swarmbench_options INTERFACE EIGEN_MALLOC_ALREADY_ALIGNED=1)
+endif()
 
 # Provenance stamped into every run record: version, commit, compiler, build type.
 execute_process(COMMAND git describe --always --dirty --tags

@@ -14,6 +14,10 @@
 namespace swarmbench {
 namespace {
 
+// Thrown by EvaluatorProblem::fitness when the budget is spent; not a std::exception, so
+// no catch in pagmo can take it for an error of its own.
+struct BudgetSpent {};
+
 pagmo::vector_double to_pagmo(const Eigen::Ref<const Eigen::VectorXd>& x) { return {x.begin(), x.end()}; }
 
 unsigned next_seed(Rng& rng) { return static_cast<unsigned>(rng.next_u64() >> 32U); }

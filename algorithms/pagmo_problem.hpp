@@ -3,8 +3,9 @@
 //
 // EvaluatorProblem is a pagmo UDP whose fitness() is one Evaluator::evaluate, with the
 // Evaluator's bounds; pagmo copies its problem, so it holds a pointer. When the budget is
-// spent it throws BudgetSpent instead of evaluating, which search_with_pagmo catches: no
-// candidate beyond the budget is ever evaluated, and the Evaluator keeps the best.
+// spent it throws a private exception instead of evaluating, which search_with_pagmo
+// catches: no candidate beyond the budget is ever evaluated, and the Evaluator keeps the
+// best.
 // It declares itself not thread-safe, so pagmo would refuse to evaluate it in parallel.
 #include <cstddef>
 #include <functional>
@@ -20,10 +21,6 @@
 #include "core/random.hpp"
 
 namespace swarmbench {
-
-// Thrown by EvaluatorProblem::fitness when the budget is spent; not a std::exception, so
-// no catch in pagmo can take it for an error of its own.
-struct BudgetSpent {};
 
 class EvaluatorProblem {
  public:
