@@ -44,7 +44,7 @@ struct PsoSettings {
         .integer("variant", &S::variant, Range::closed(1, 6),
                  "1-4 inertia weight (their random factors differ), 5 constriction, 6 FIPS")
         .choice("neighb_type", &S::neighb_type, {"gbest", "lbest", "von-neumann", "adaptive-random"},
-                "swarm topology")
+                "swarm topology, by name (pagmo numbers them 1-4 in this order)")
         .integer("neighb_param", &S::neighb_param, Range::closed(1, 10000),
                  "lbest: neighbours in the ring (2 to 2 population + 1); adaptive-random: most informed")
         .flag("memory", &S::memory, "keep velocities and memories between the evolves of one call");
