@@ -18,6 +18,13 @@ option(SWARMBENCH_BUILD_TESTS "Build the test suite" ON)
 option(SWARMBENCH_BUILD_BENCH "Build the measurements in bench/ (the sanitizer preset leaves them out)" ON)
 option(SWARMBENCH_MPI "Build the distributed runner (--mpi) when MPI is found" ON)
 option(SWARMBENCH_FUZZ "Build the libFuzzer targets (clang) instead of the programs" OFF)
+# Shared libraries, so that the CLI and the plugins it loads share one registry and one
+# copy of the core (docs/extending.md); the fuzzer links statically.
+option(SWARMBENCH_SHARED "Build the libraries as shared libraries" ON)
+if(SWARMBENCH_SHARED AND NOT SWARMBENCH_FUZZ)
+  set(BUILD_SHARED_LIBS ON)
+endif()
+include(GNUInstallDirs)
 
 include(cmake/embed.cmake)
 
@@ -41,7 +48,9 @@ find_package(SQLite3 REQUIRED)
 
 add_library(swarmbench_options INTERFACE)
 target_compile_options(swarmbench_options INTERFACE
-  -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Woverloaded-virtual -Wcast-align)
+  -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Woverloaded-virtual -Wcast-align
+  # Calls within a shared library bind directly (and inline), as in a static build.
+  -fno-semantic-interposition)
 if(SWARMBENCH_WERROR)
   target_compile_options(swarmbench_options INTERFACE -Werror)
 endif()
@@ -92,3 +101,5 @@ endif()
 if(SWARMBENCH_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
+
+include(cmake/install.cmake)

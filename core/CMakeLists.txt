@@ -13,5 +13,7 @@ add_library(swarmbench_core
   step_problem.cpp
   tabu.cpp
   world.cpp)
-target_include_directories(swarmbench_core PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
+target_include_directories(swarmbench_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                           $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>
+                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/swarmbench>)
 target_link_libraries(swarmbench_core PUBLIC Eigen3::Eigen fmt::fmt PRIVATE swarmbench_options)
