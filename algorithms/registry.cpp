@@ -39,20 +39,20 @@ void check_registration(const AlgorithmInfo& info) {
   const auto ok = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.'; };
   if (info.name.empty() || info.name.size() > 60 || !std::all_of(info.name.begin(), info.name.end(), ok)) {
     throw Error(fmt::format("{}: algorithm name '{}' is not allowed; allowed 1 to 60 letters, digits, '-', '_' or '.'",
-                            info.origin, info.name));
+                            info.origin(), info.name));
   }
   const bool searches = info.kind == AlgorithmKind::searcher;
   if (searches ? !info.make_searcher : !info.make_policy) {
-    throw Error(fmt::format("{}: algorithm '{}' is a {} but has no {} factory", info.origin, info.name,
+    throw Error(fmt::format("{}: algorithm '{}' is a {} but has no {} factory", info.origin(), info.name,
                             kind_name(info.kind), searches ? "make_searcher" : "make_policy"));
   }
   std::set<std::string> names;
   for (const ParamSpec& p : info.params) {
     if (!names.insert(p.name).second) {
-      throw Error(fmt::format("{}: algorithm '{}' declares parameter '{}' twice", info.origin, info.name, p.name));
+      throw Error(fmt::format("{}: algorithm '{}' declares parameter '{}' twice", info.origin(), info.name, p.name));
     }
     if (!p.admits(p.default_value)) {
-      throw Error(fmt::format("{}: {}.{}: default {} is out of range; allowed {}", info.origin, info.name, p.name,
+      throw Error(fmt::format("{}: {}.{}: default {} is out of range; allowed {}", info.origin(), info.name, p.name,
                               p.default_value, p.range_text()));
     }
   }
@@ -69,13 +69,17 @@ const char* kind_name(AlgorithmKind kind) {
   return "?";
 }
 
+std::string AlgorithmInfo::origin() const {
+  return plugin.empty() ? "swarmbench" : fmt::format("plugin {} {}", plugin.name, plugin.version);
+}
+
 const std::deque<AlgorithmInfo>& algorithms() { return registry(); }
 
 void register_algorithm(AlgorithmInfo info) {
   check_registration(info);
   for (const AlgorithmInfo& a : registry()) {
     if (a.name == info.name) {
-      throw Error(fmt::format("{}: algorithm '{}' is already registered (by {})", info.origin, info.name, a.origin));
+      throw Error(fmt::format("{}: algorithm '{}' is already registered (by {})", info.origin(), info.name, a.origin()));
     }
   }
   registry().push_back(std::move(info));

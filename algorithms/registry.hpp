@@ -32,6 +32,14 @@ namespace swarmbench {
 enum class AlgorithmKind { searcher, local_policy, ideal_pursuer };
 const char* kind_name(AlgorithmKind kind);  // "searcher", "local policy", "ideal pursuer"
 
+// A plugin's identity: what a run's provenance records of it.
+struct PluginId {
+  std::string name;
+  std::string version;
+  std::string sha256;  // of the shared library's file
+  bool empty() const { return name.empty(); }
+};
+
 struct AlgorithmInfo {
   std::string name;
   std::string description;
@@ -39,9 +47,9 @@ struct AlgorithmInfo {
   std::vector<ParamSpec> params;
   std::function<OptimizerPtr(const Params&)> make_searcher;   // kind searcher
   std::function<LocalPolicyPtr(const Params&)> make_policy;   // the other kinds
-  // Where it comes from: "swarmbench", or the plugin that registered it (its name,
-  // version and file hash), stored with every run.
-  std::string origin = "swarmbench";
+  // The plugin that registered it (empty for the shipped ones), stored with every run.
+  PluginId plugin;
+  std::string origin() const;  // "swarmbench", or "plugin NAME VERSION"
 };
 
 // A searcher whose class Opt is constructed from its settings struct S; S's `name`, if
@@ -49,7 +57,7 @@ struct AlgorithmInfo {
 template <class Opt, class S>
 AlgorithmInfo searcher(std::string name, std::string description, const ParamDeclaration<S>& params,
                        S defaults = S{}) {
-  AlgorithmInfo info{std::move(name), std::move(description), AlgorithmKind::searcher, params.specs(defaults), {}, {}};
+  AlgorithmInfo info{std::move(name), std::move(description), AlgorithmKind::searcher, params.specs(defaults), {}, {}, {}};
   info.make_searcher = [params, defaults](const Params& p) -> OptimizerPtr {
     S s = params.build(p, defaults);
     if constexpr (requires { s.name = p.algorithm(); }) s.name = p.algorithm();
@@ -62,7 +70,7 @@ AlgorithmInfo searcher(std::string name, std::string description, const ParamDec
 template <class P, class S>
 AlgorithmInfo policy(std::string name, std::string description, const ParamDeclaration<S>& params,
                      S defaults = S{}, AlgorithmKind kind = AlgorithmKind::local_policy) {
-  AlgorithmInfo info{std::move(name), std::move(description), kind, params.specs(defaults), {}, {}};
+  AlgorithmInfo info{std::move(name), std::move(description), kind, params.specs(defaults), {}, {}, {}};
   info.make_policy = [params, defaults](const Params& p) -> LocalPolicyPtr {
     S s = params.build(p, defaults);
     if constexpr (requires { s.name = p.algorithm(); }) s.name = p.algorithm();

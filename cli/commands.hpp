@@ -12,5 +12,9 @@ void add_listings(CLI::App& app);  // `algorithms`, `problems`, `specs`
 void add_experiments(CLI::App& app, int& exit_code);
 // `replay DB TASK` / `replay DB --all`: fails (Error) when a value differs.
 void add_replay(CLI::App& app, int& exit_code);
+// `--plugin PATH` (repeatable) on a command that runs or names algorithms.
+void add_plugin_option(CLI::App* sub);
+// `check ALGORITHM`: the Optimizer contract as a command.
+void add_check(CLI::App& app, int& exit_code);
 
 }  // namespace swarmbench::cli

@@ -76,6 +76,7 @@ struct RunFlags {
 };
 
 void add_run_flags(CLI::App* sub, RunFlags& f) {
+  add_plugin_option(sub);
   sub->add_option("--db", f.db, "Results database (default: results/<spec name>.db)");
   sub->add_option("--threads", f.threads, "Worker threads (default: every core)")->check(CLI::Range(1, 4096));
   sub->add_flag("--trajectories", f.trajectories, "Also store every frame of every run (large)");
@@ -230,6 +231,7 @@ void add_experiments(CLI::App& app, int& exit_code) {
   CLI::App* report = app.add_subcommand(
       "report", "Write the tables, comparisons and claims of results databases (Markdown, CSV, LaTeX) into a folder");
   report->add_option("db", rf->dbs, "Results databases")->required();
+  add_plugin_option(report);
   report->add_option("-o,--output", rf->dir, "Folder to write into (made if missing)")->required();
   report->callback([rf] {
     const ReportSummary written = write_report(rf->dbs, rf->dir);

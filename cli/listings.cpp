@@ -9,9 +9,10 @@ namespace swarmbench::cli {
 
 void add_listings(CLI::App& app) {
   CLI::App* algos = app.add_subcommand("algorithms", "List the registered algorithms");
+  add_plugin_option(algos);
   algos->callback([] {
     for (const auto& a : algorithms()) {
-      fmt::print("{}  ({}{})\n  {}\n", a.name, kind_name(a.kind), a.origin == "swarmbench" ? "" : ", " + a.origin,
+      fmt::print("{}  ({}{})\n  {}\n", a.name, kind_name(a.kind), a.plugin.empty() ? "" : ", " + a.origin(),
                  a.description);
       for (const auto& p : a.params) {
         fmt::print("    {:<17} {:<9} {:<24} {}\n", p.name, p.value_text(p.default_value), p.range_text(),

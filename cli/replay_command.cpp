@@ -84,6 +84,7 @@ void add_replay(CLI::App& app, int& exit_code) {
   auto f = std::make_shared<ReplayFlags>();
   CLI::App* sub = app.add_subcommand(
       "replay", "Re-run stored tasks from the database's spec and compare every stored value bit for bit");
+  add_plugin_option(sub);
   sub->add_option("db", f->db, "Results database")->required();
   auto* task = sub->add_option("task", f->task, "Task id (export's task_id)");
   auto* all = sub->add_flag("--all", f->all, "Replay every stored task");

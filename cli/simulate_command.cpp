@@ -176,6 +176,7 @@ void run_simulate(const SimulateFlags& f) {
 void add_simulate(CLI::App& app) {
   auto flags = std::make_shared<SimulateFlags>();
   CLI::App* sub = app.add_subcommand("simulate", "Run one episode and print its metrics");
+  add_plugin_option(sub);
   sub->add_option("--problem", flags->problem, "The paper's problem, 1..25 (sets n and m; see `swarmbench problems`)")
       ->capture_default_str();
   sub->add_option("--run", flags->run, "Run index j >= 1; with --problem and --seed it fixes the world")

@@ -33,7 +33,8 @@ install(FILES ${PROJECT_BINARY_DIR}/generated/swarmbench/version.hpp
 set(swarmbench_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/swarmbench)
 install(EXPORT swarmbenchTargets NAMESPACE swarmbench:: DESTINATION ${swarmbench_cmake_dir})
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/swarmbenchConfig.cmake.in
-                              ${PROJECT_BINARY_DIR}/swarmbenchConfig.cmake INSTALL_DESTINATION ${swarmbench_cmake_dir})
+                              ${PROJECT_BINARY_DIR}/swarmbenchConfig.cmake INSTALL_DESTINATION ${swarmbench_cmake_dir}
+                              PATH_VARS CMAKE_INSTALL_BINDIR)
 # A plugin must be built against the same minor version (the ABI check refuses others).
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/swarmbenchConfigVersion.cmake
                                  COMPATIBILITY SameMinorVersion)

@@ -16,7 +16,7 @@ TEST(Registry, ListsTheBaselinesWithTheirKinds) {
     const AlgorithmInfo& a = find_algorithm(name);
     EXPECT_EQ(a.name, name);
     EXPECT_FALSE(a.description.empty());
-    EXPECT_EQ(a.origin, "swarmbench");
+    EXPECT_EQ(a.origin(), "swarmbench");
   }
   ASSERT_NE(make_optimizer("random"), nullptr);
   ASSERT_NE(make_policy("greedy"), nullptr);

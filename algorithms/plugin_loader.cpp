@@ -1,0 +1,105 @@
+#include "algorithms/plugin_loader.hpp"
+
+#include <dlfcn.h>
+#include <openssl/evp.h>
+
+#include <cerrno>
+#include <cstring>
+#include <deque>
+#include <fstream>
+#include <iterator>
+
+#include <fmt/format.h>
+
+#include "algorithms/plugin.hpp"
+#include "core/error.hpp"
+
+namespace swarmbench {
+namespace {
+
+std::deque<LoadedPlugin>& plugins() {
+  static std::deque<LoadedPlugin> all;
+  return all;
+}
+
+PluginEntry entry_of(const std::string& path) {
+  // RTLD_LOCAL: a plugin's own symbols stay its own; ours it finds in the libraries
+  // already loaded. Never closed (see the header).
+  void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (handle == nullptr) throw Error(fmt::format("--plugin: cannot load {}: {}", path, dlerror()));
+  void* entry = dlsym(handle, plugin_entry_name);
+  if (entry == nullptr) {
+    throw Error(fmt::format("--plugin: {} is not a swarmbench plugin (no {}; see SWARMBENCH_PLUGIN in "
+                            "algorithms/plugin.hpp)",
+                            path, plugin_entry_name));
+  }
+  return reinterpret_cast<PluginEntry>(entry);
+}
+
+}  // namespace
+
+std::string file_sha256(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(fmt::format("--plugin: cannot read {}: {}", path, std::strerror(errno)));
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  unsigned char digest[EVP_MAX_MD_SIZE];
+  unsigned int length = 0;
+  if (EVP_Digest(bytes.data(), bytes.size(), digest, &length, EVP_sha256(), nullptr) != 1) {
+    throw Error(fmt::format("--plugin: cannot hash {}", path));
+  }
+  std::string hex;
+  for (unsigned int i = 0; i < length; ++i) hex += fmt::format("{:02x}", digest[i]);
+  return hex;
+}
+
+const LoadedPlugin& load_plugin(const std::string& path) {
+  const std::string sha = file_sha256(path);
+  for (const LoadedPlugin& p : plugins()) {
+    if (p.id.sha256 == sha) return p;
+  }
+  const PluginEntry entry = entry_of(path);
+  PluginRegistrar registrar;
+  const char* name = "";
+  const char* version = "";
+  const char* abi = "";
+  const char* error = "";
+  const int code = entry(SWARMBENCH_PLUGIN_ABI, &registrar, &name, &version, &abi, &error);
+  if (code == 1) {
+    throw Error(fmt::format("--plugin: {} (plugin {} {}) was built for another swarmbench or C++ ABI: \"{}\"; this is "
+                            "\"{}\"; rebuild it against this swarmbench",
+                            path, name, version, abi, SWARMBENCH_PLUGIN_ABI));
+  }
+  if (code != 0) throw Error(fmt::format("--plugin: {} (plugin {} {}) failed to register: {}", path, name, version, error));
+  for (const LoadedPlugin& p : plugins()) {
+    if (p.id.name == name) {
+      throw Error(fmt::format("--plugin: {}: plugin '{}' is already loaded from {} (another build: sha256 {})", path,
+                              name, p.path, p.id.sha256));
+    }
+  }
+  LoadedPlugin loaded{path, PluginId{name, version, sha}, {}};
+  // All or none: every name is checked before the first is registered.
+  for (AlgorithmInfo& info : registrar.added()) {
+    info.plugin = loaded.id;
+    for (const AlgorithmInfo& other : registrar.added()) {
+      if (&other != &info && other.name == info.name) {
+        throw Error(fmt::format("--plugin: {}: registers algorithm '{}' twice", path, info.name));
+      }
+    }
+    for (const AlgorithmInfo& a : algorithms()) {
+      if (a.name == info.name) {
+        throw Error(fmt::format("--plugin: {}: algorithm '{}' is already registered (by {})", path, info.name,
+                                a.origin()));
+      }
+    }
+  }
+  for (AlgorithmInfo& info : registrar.added()) {
+    loaded.algorithms.push_back(info.name);
+    register_algorithm(std::move(info));
+  }
+  plugins().push_back(std::move(loaded));
+  return plugins().back();
+}
+
+const std::deque<LoadedPlugin>& loaded_plugins() { return plugins(); }
+
+}  // namespace swarmbench
