@@ -132,7 +132,8 @@ Figure capture_curves(const RunSet& s, sql::Database& db, const FigureWriter& w)
 // The paper's Figure 5, one episode's picture: hbmo-tabu's (or the first algorithm's)
 // run of median TPD, replayed from the database's own spec (a task is a pure function
 // of spec and id, and the replay is checked bit for bit against what was stored).
-std::vector<FigureFile> episode_figure(const RunSet& s, sql::Database& db, const FigureWriter& w) {
+std::vector<FigureFile> episode_figure(const RunSet& s, sql::Database& db, const FigureWriter& w,
+                                       std::vector<std::string>& warnings) {
   std::size_t shown = s.variant("hbmo-tabu");
   if (shown == s.variants.size()) shown = 0;
   std::vector<const RunRecord*> runs;
@@ -147,10 +148,15 @@ std::vector<FigureFile> episode_figure(const RunSet& s, sql::Database& db, const
   ReplayReport rep;
   try {
     rep = replay_task(db, static_cast<std::size_t>(median.task));
-  } catch (const Error&) {
-    return {};  // another build's spec: its runs are not this build's to redraw
+  } catch (const Error& e) {
+    warnings.push_back(fmt::format("{}: Figure 5 left out: {}", s.experiment, e.what()));
+    return {};
   }
-  if (rep.differing() > 0 || !rep.result.recording) return {};
+  if (rep.differing() > 0 || !rep.result.recording) {
+    warnings.push_back(fmt::format("{}: Figure 5 left out: task {} does not replay bit for bit here ({} values differ)",
+                                   s.experiment, rep.task_id, rep.differing()));
+    return {};
+  }
   std::ostringstream svg;
   write_episode_svg(*rep.result.recording, rep.result.metrics,
                     fmt::format("Figure 5 of the paper: task {} ({})", rep.task_id, rep.label), svg);
@@ -165,13 +171,13 @@ std::vector<FigureFile> episode_figure(const RunSet& s, sql::Database& db, const
 
 std::vector<FigureFile> draw_figures(const RunSet& s, const std::map<long long, StepCurve>& curves,
                                      sql::Database& db, const fs::path& dir, const std::vector<fs::path>& inputs,
-                                     std::vector<std::string>& files) {
+                                     std::vector<std::string>& files, std::vector<std::string>& warnings) {
   const FigureWriter w{dir, inputs, files};
   std::vector<Figure> figures{tpd_box(s, w), tpd_collisions(s, w), utd_curves(s, curves, w), capture_curves(s, db, w)};
   for (Figure& f : paper_figures(s, curves, w)) figures.push_back(std::move(f));
   for (Figure& f : critical_difference_diagrams(s, w)) figures.push_back(std::move(f));
   for (Figure& f : sweep_heat_maps(s, db, w)) figures.push_back(std::move(f));
-  std::vector<FigureFile> out = episode_figure(s, db, w);
+  std::vector<FigureFile> out = episode_figure(s, db, w, warnings);
   for (const Figure& f : figures) {
     w.draw(f);
     out.push_back(f.file);

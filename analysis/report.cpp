@@ -16,6 +16,7 @@
 #include "analysis/text_table.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "experiments/replay.hpp"
 #include "experiments/store.hpp"
 
 namespace swarmbench {
@@ -247,7 +248,8 @@ ReportSummary write_staged(std::vector<Input>& inputs, const fs::path& stage, co
                                                                  {"ranks", ranks_table(s)},
                                                                  {"failures", failures_table(s)},
                                                                  {"provenance", provenance_table(s, in.db)}};
-    const std::vector<FigureFile> figures = draw_figures(s, in.curves, in.db, folder, w.inputs, w.files);
+    const std::vector<FigureFile> figures = draw_figures(s, in.curves, in.db, folder, w.inputs, w.files,
+                                                               summary.warnings);
     std::ostringstream page;
     const std::size_t missing = s.tasks - s.runs.size() - s.failures.size();
     std::string from = fmt::format("From {}: {} of {} tasks stored, {} failed, {} not run yet; {} conditions, {} algorithms.",
@@ -339,6 +341,7 @@ ReportSummary write_report(const std::vector<std::string>& databases, const std:
   for (const std::string& path : databases) {
     for (const auto& f : database_files(path)) w.inputs.push_back(f);
     Input& in = inputs.emplace_back(Input{path, open_results(path), {}, {}});
+    require_algorithms(in.db, "report");  // Figure 5 replays a run: never left out for want of a plugin
     in.curves = load_step_curves(in.db);
     in.runs = load_runs(in.db, in.curves);
   }

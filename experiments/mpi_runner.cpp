@@ -15,6 +15,7 @@
 #include <tbb/concurrent_queue.h>
 #include <tbb/task_arena.h>
 
+#include "algorithms/registry.hpp"
 #include "core/error.hpp"
 #include "experiments/progress.hpp"
 #include "experiments/task_codec.hpp"
@@ -116,7 +117,9 @@ MpiRunSummary coordinate(const MpiSession& mpi, const ExperimentSpec& spec, Stor
         break;
       }
       case result: {
-        store.save(decode_task_result(bytes));
+        TaskResult r = decode_task_result(bytes);
+        r.plugin = find_algorithm(spec.variant_algorithm(r.task.variant)).plugin;  // loaded here as on the workers
+        store.save(r);
         ++out.run.completed;
         progress.tick();
         break;

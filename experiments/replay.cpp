@@ -5,9 +5,11 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 
 #include <fmt/format.h>
 
+#include "algorithms/registry.hpp"
 #include "core/error.hpp"
 #include "experiments/runner.hpp"
 #include "experiments/spec.hpp"
@@ -24,7 +26,26 @@ bool same_bits(double a, double b) {
 
 double column_value(const sql::Statement& q, int c) { return q.is_null(c) ? null_value : q.real(c); }
 
+bool has_table(sql::Database& db, const char* name) {
+  sql::Statement q(db, "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = ?");
+  q.bind(1, std::string(name));
+  q.step();
+  return q.integer(0) > 0;
+}
+
+// The plugin that made runs of `algorithm`, as the database recorded it, if any did.
+std::optional<PluginId> recorded_plugin(sql::Database& db, const std::string& algorithm) {
+  if (!has_table(db, "plugin_runs")) return std::nullopt;
+  sql::Statement q(db,
+                   "SELECT p.plugin, p.version, p.sha256 FROM plugin_runs p JOIN tasks t ON t.task_id = p.task_id "
+                   "JOIN variants v ON v.variant = t.variant WHERE v.algorithm = ? ORDER BY p.task_id LIMIT 1");
+  q.bind(1, algorithm);
+  if (!q.step()) return std::nullopt;
+  return PluginId{q.text(0), q.text(1), q.text(2)};
+}
+
 ExperimentSpec stored_spec(sql::Database& db) {
+  require_algorithms(db, "replay");
   sql::Statement q(db, "SELECT spec_text, spec_hash, name FROM experiment WHERE id = 1");
   if (!q.step()) throw Error(fmt::format("replay: {} holds no experiment", db.path()));
   const ExperimentSpec spec = parse_spec(q.text(0), fmt::format("{} (its stored spec)", db.path()));
@@ -37,6 +58,32 @@ ExperimentSpec stored_spec(sql::Database& db) {
 }
 
 }  // namespace
+
+void require_algorithms(sql::Database& db, const std::string& command) {
+  sql::Statement q(db, "SELECT DISTINCT algorithm FROM variants ORDER BY variant");
+  while (q.step()) {
+    const std::string algorithm = q.text(0);
+    const std::optional<PluginId> made_by = recorded_plugin(db, algorithm);
+    const AlgorithmInfo* here = nullptr;
+    for (const AlgorithmInfo& a : algorithms()) {
+      if (a.name == algorithm) here = &a;
+    }
+    if (here == nullptr && made_by) {
+      throw Error(fmt::format("{}: {} needs plugin '{}' {} (sha256 {}) for algorithm '{}'; load it with --plugin PATH",
+                              command, db.path(), made_by->name, made_by->version, made_by->sha256, algorithm));
+    }
+    if (here == nullptr) {
+      throw Error(fmt::format("{}: {} holds runs of algorithm '{}', which is not registered here (a plugin's?); load "
+                              "its plugin with --plugin PATH",
+                              command, db.path(), algorithm));
+    }
+    if (made_by && made_by->sha256 != here->plugin.sha256) {
+      fmt::print(stderr, "{}: note: '{}' here is plugin {} {} (sha256 {}); {}'s runs were made by {} {} (sha256 {})\n",
+                 command, algorithm, here->plugin.name, here->plugin.version, here->plugin.sha256, db.path(),
+                 made_by->name, made_by->version, made_by->sha256);
+    }
+  }
+}
 
 std::size_t ReplayReport::differing() const {
   std::size_t n = 0;

@@ -11,6 +11,7 @@
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 
+#include "algorithms/registry.hpp"
 #include "core/error.hpp"
 #include "experiments/progress.hpp"
 #include "experiments/simulate.hpp"
@@ -41,6 +42,7 @@ TaskResult run_task(const ExperimentSpec& spec, std::size_t id, bool trajectorie
   if (trajectories) out.recording = std::move(r.recording);
   out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   out.host = host_name();
+  out.plugin = find_algorithm(v.algorithm).plugin;
   return out;
 }
 

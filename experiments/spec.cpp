@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
+#include "algorithms/plugin_loader.hpp"
 #include "algorithms/registry.hpp"
 #include "core/error.hpp"
 #include "core/random.hpp"
@@ -462,7 +463,7 @@ AlgorithmVariant make_variant(const std::string& algorithm, const Assignment& a)
 }
 
 std::vector<VariantBlock> read_variants(const Reader& in, const toml::table& root, int min_budget,
-                                        std::size_t conditions) {
+                                        std::size_t conditions, const std::vector<std::string>& plugins) {
   const toml::node* an = root.get("algorithms");
   const toml::array* list = an != nullptr ? an->as_array() : nullptr;
   if (list == nullptr || list->empty() || !list->is_array_of_tables()) {
@@ -481,7 +482,8 @@ std::vector<VariantBlock> read_variants(const Reader& in, const toml::table& roo
     try {
       info = &find_algorithm(*name);
     } catch (const Error& e) {
-      in.fail(*t.get("name"), prefix + "name", e.what());
+      const std::string hint = plugins.empty() ? "" : "; the spec's plugins are not loaded here: give them with --plugin PATH";
+      in.fail(*t.get("name"), prefix + "name", e.what() + hint);
     }
     std::vector<Axis> axes;
     const toml::node* pn = t.get("params");
@@ -604,6 +606,31 @@ Task ExperimentSpec::task(std::size_t id) const {
   return t;
 }
 
+// `plugins = ["path.so", ...]`: the paths as written; with a base folder, each is loaded
+// (relative to it) before the algorithms are read.
+std::vector<std::string> read_plugins(const Reader& in, const toml::table& root, const std::filesystem::path* base) {
+  std::vector<std::string> out;
+  const toml::node* n = root.get("plugins");
+  if (n == nullptr) return out;
+  const toml::array* list = n->as_array();
+  if (list == nullptr) in.fail(*n, "plugins", "expected an array of plugin paths (shared libraries)");
+  for (std::size_t i = 0; i < list->size(); ++i) {
+    const toml::node& item = *list->get(i);
+    const auto path = item.value<std::string>();
+    const std::string field = fmt::format("plugins[{}]", i);
+    if (!path || path->empty()) in.fail(item, field, "expected a plugin's path (a shared library)");
+    out.push_back(*path);
+    if (base == nullptr) continue;
+    const std::filesystem::path p(*path);
+    try {
+      load_plugin((p.is_absolute() || base->empty() ? p : *base / p).string());
+    } catch (const Error& e) {
+      in.fail(item, field, e.what());
+    }
+  }
+  return out;
+}
+
 // A spec's name is also its default database's file name, results/<name>.db.
 void check_name(const Reader& in, const toml::table& root, const std::string& name) {
   const auto ok_char = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-'; };
@@ -616,13 +643,16 @@ void check_name(const Reader& in, const toml::table& root, const std::string& na
   }
 }
 
-ExperimentSpec parse_spec(const std::string& text, const std::string& source, std::size_t max_tasks) {
+ExperimentSpec parse_spec(const std::string& text, const std::string& source, std::size_t max_tasks,
+                          const std::filesystem::path* plugin_base) {
   const toml::table root = parse_toml(text, "spec", source);
   const Reader in(source, max_tasks);
-  in.only_keys(root, {"name", "description", "runs", "master_seed", "table", "world", "planner", "algorithms"}, "");
+  in.only_keys(root, {"name", "description", "plugins", "runs", "master_seed", "table", "world", "planner", "algorithms"},
+               "");
   ExperimentSpec spec;
   spec.source = source;
   spec.text = text;
+  spec.plugins = read_plugins(in, root, plugin_base);
   const auto name = root["name"].value<std::string>();
   if (!name || name->empty()) in.fail(root.source(), "name", "missing; every spec has a name");
   check_name(in, root, *name);
@@ -647,7 +677,7 @@ ExperimentSpec parse_spec(const std::string& text, const std::string& source, st
   }
   auto e = std::make_shared<SpecExpansion>();
   read_conditions(in, root, *e);
-  e->blocks = read_variants(in, root, e->min_budget, e->conditions.size());
+  e->blocks = read_variants(in, root, e->min_budget, e->conditions.size(), spec.plugins);
   e->variants = e->blocks.back().first + e->blocks.back().grid.size();
   spec.expansion = e;
   if (spec.task_count() > max_tasks) {
@@ -660,7 +690,8 @@ ExperimentSpec parse_spec(const std::string& text, const std::string& source, st
 }
 
 ExperimentSpec load_spec(const std::string& path) {
-  return parse_spec(read_text_file(path, "spec"), path);
+  const std::filesystem::path base = std::filesystem::path(path).parent_path();
+  return parse_spec(read_text_file(path, "spec"), path, default_max_tasks, &base);
 }
 
 std::vector<std::string> shipped_spec_names() {

@@ -16,6 +16,7 @@
 // by code whose defaults changed, is refused.
 #include <cstddef>
 #include <cstdint>
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -57,6 +58,10 @@ struct ExperimentSpec {
   std::string description;
   std::string source;  // file name, for messages
   std::string text;    // the spec as written
+  // `plugins = [...]`, as written: the shared libraries whose algorithms the spec names.
+  // Not in the canonical form: a plugin is identified by its algorithms' names and
+  // parameters, and each run records the plugin's name, version and file hash.
+  std::vector<std::string> plugins;
   int runs = 5;
   std::uint64_t master_seed = 1;
   bool pooled_table = false;  // `table = "pooled"`: print means over problems (presentation only)
@@ -81,8 +86,13 @@ struct ExperimentSpec {
 // tasks before it expands anything (the fuzzer lowers it, so that its timeout finds
 // hangs rather than large valid sweeps).
 inline constexpr std::size_t default_max_tasks = 10'000'000;
+// With `plugin_base`, the spec's plugins are loaded (relative paths from that folder)
+// before its algorithms are read; without, they must be loaded already (replay of a
+// stored spec, the fuzzer).
 ExperimentSpec parse_spec(const std::string& text, const std::string& source,
-                          std::size_t max_tasks = default_max_tasks);
+                          std::size_t max_tasks = default_max_tasks,
+                          const std::filesystem::path* plugin_base = nullptr);
+// A spec file; its plugins are loaded relative to its folder.
 ExperimentSpec load_spec(const std::string& path);
 
 // The specs shipped in experiments/specs/, compiled into the binary.

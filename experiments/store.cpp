@@ -66,6 +66,15 @@ CREATE TABLE trajectories (
   x REAL NOT NULL, y REAL NOT NULL, captured INTEGER NOT NULL, PRIMARY KEY (task_id, t, kind, id));
 )sql";
 
+// The plugin behind each run of a plugin's algorithm (a run of a shipped one has no
+// row), created on every open for writing like `failures`: replay and report name the
+// plugin a database needs, and a run's provenance says which build made it.
+constexpr const char* plugin_runs_schema = R"sql(
+CREATE TABLE IF NOT EXISTS plugin_runs (
+  task_id INTEGER PRIMARY KEY REFERENCES runs, plugin TEXT NOT NULL, version TEXT NOT NULL,
+  sha256 TEXT NOT NULL);
+)sql";
+
 // Tasks that threw, one row each until a rerun stores their run. Created on every open
 // for writing, so the schema version is unchanged: older databases simply gain it.
 constexpr const char* failures_schema = R"sql(
@@ -297,6 +306,7 @@ Store::Store(const std::string& path, const ExperimentSpec& spec)
   }
   check_runs_have_tasks(db_);  // before anything is written
   db_.exec(failures_schema);   // databases written before failures were recorded lack it
+  db_.exec(plugin_runs_schema);
   db_.exec("PRAGMA journal_mode = WAL");
   db_.exec("PRAGMA synchronous = NORMAL");
 }
@@ -340,6 +350,10 @@ void Store::save(const TaskResult& r) {
   run.bind(25, std::string(build_info::git_describe)).bind(26, std::string(build_info::compiler));
   run.bind(27, std::string(build_info::build_type));
   run.run();
+  if (!r.plugin.empty()) {
+    sql::Statement plugin(db_, "INSERT INTO plugin_runs VALUES (?, ?, ?, ?)");
+    plugin.bind(1, id).bind(2, r.plugin.name).bind(3, r.plugin.version).bind(4, r.plugin.sha256).run();
+  }
   sql::Statement robot(db_, "INSERT INTO robots VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)");
   for (int i = 0; i < m.robots; ++i) {
     robot.bind(1, id).bind(2, std::int64_t{i}).bind(3, m.path_length[i]).bind(4, m.ideal_path_length[i]);

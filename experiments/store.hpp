@@ -18,6 +18,7 @@
 #include <utility>
 #include <vector>
 
+#include "algorithms/registry.hpp"
 #include "core/metrics.hpp"
 #include "core/recording.hpp"
 #include "experiments/spec.hpp"
@@ -42,6 +43,7 @@ struct TaskResult {
   StepCosts step_costs;
   double wall_seconds = 0.0;
   std::string host;                    // where it ran (the store's host when empty)
+  PluginId plugin;                     // the plugin of its algorithm (empty: shipped)
   std::optional<Recording> recording;  // stored only when trajectories are asked for
 };
 
