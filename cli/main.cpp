@@ -45,6 +45,7 @@ int main(int argc, char** argv) {
   int exit_code = 0;
   swarmbench::cli::add_experiments(app, exit_code);
   swarmbench::cli::add_replay(app, exit_code);
+  swarmbench::cli::add_check(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -80,6 +80,15 @@ add_test(NAME browser_report
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/browser_report.py $<TARGET_FILE:swarmbench>
                  ${CMAKE_CURRENT_BINARY_DIR}/browser)
 set_tests_properties(browser_report PROPERTIES LABELS long)
+# An optimizer of one's own: the staged install, examples/custom-optimizer built against
+# it and run, replayed and checked; plugins that break a rule caught. Label "long".
+add_subdirectory(plugins)
+add_test(NAME installed_plugin
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/installed_plugin.py ${PROJECT_BINARY_DIR}
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/installed $<TARGET_FILE_DIR:test_plugin_other_abi>)
+set_tests_properties(installed_plugin PROPERTIES LABELS long)
+# The contract, over every registered algorithm (no list of names kept here).
+add_test(NAME check_all_algorithms COMMAND swarmbench check --all)
 # Distributed sweeps under mpirun -np 3: the local run's values, kill -9 of any rank then
 # a rerun. Label "long". A build without MPI checks instead that --mpi says so.
 if(SWARMBENCH_HAVE_MPI)
