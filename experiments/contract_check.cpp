@@ -246,12 +246,51 @@ ContractCheck check_budget_check(const AlgorithmInfo& a) {
                  fmt::format("every accepted setting runs, {} refusals name their parameter ({} cases)", refused, o.cases));
 }
 
+ParamValues built_parameters(const AlgorithmInfo& a, const ParamValues& given) {
+  return a.kind == AlgorithmKind::searcher ? make_optimizer(a.name, given)->parameters()
+                                           : make_policy(a.name, given)->parameters();
+}
+
+// An admissible value other than the default: half of it, else one less (integers),
+// else the middle of the range.
+double other_value(const ParamSpec& p) {
+  const double d = p.default_value;
+  if (p.kind != ParamKind::real) return p.admits(d - 1) ? d - 1 : d + 1;
+  if (d != 0.0 && p.admits(0.5 * d)) return 0.5 * d;
+  return 0.5 * (p.range.lo + p.range.hi);
+}
+
+ContractCheck parameters_check(const AlgorithmInfo& a) {
+  Outcome o;
+  ParamValues defaults;
+  for (const ParamSpec& p : a.params) defaults[p.name] = p.default_value;
+  guarded(o, "defaults", [&] {
+    if (built_parameters(a, {}) != defaults) {
+      o.fail("built with its listed defaults, parameters() reports other values (return your declaration's "
+             "read(settings))");
+    }
+  });
+  for (const ParamSpec& p : a.params) {
+    const double v = other_value(p);
+    guarded(o, fmt::format("{} = {}", p.name, v), [&] {
+      ParamValues expected = defaults;
+      expected[p.name] = v;
+      if (!p.admits(v) || built_parameters(a, {{p.name, v}}) != expected) {
+        o.fail(fmt::format("{} = {} does not reach the built {}", p.name, p.value_text(v), kind_name(a.kind)));
+      }
+    });
+  }
+  return verdict("parameters", o, fmt::format("runs with the {} parameters it lists, each one settable", a.params.size()));
+}
+
 }  // namespace
+
+ContractCheck check_parameters(const std::string& algorithm) { return parameters_check(find_algorithm(algorithm)); }
 
 std::vector<ContractCheck> check_contract(const std::string& algorithm) {
   const AlgorithmInfo& a = find_algorithm(algorithm);
-  if (a.kind != AlgorithmKind::searcher) return {determinism_check(a)};
-  return {budget_check(a), determinism_check(a), warm_start_check(a), check_budget_check(a)};
+  if (a.kind != AlgorithmKind::searcher) return {parameters_check(a), determinism_check(a)};
+  return {parameters_check(a), budget_check(a), determinism_check(a), warm_start_check(a), check_budget_check(a)};
 }
 
 }  // namespace swarmbench

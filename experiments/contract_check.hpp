@@ -1,6 +1,9 @@
 #pragma once
 // The Optimizer contract as checks a user runs on their own algorithm
-// (`swarmbench check ALGORITHM`; docs/extending.md). For a searcher:
+// (`swarmbench check ALGORITHM`; docs/extending.md). For every algorithm:
+// - parameters: built with its listed defaults it reports exactly them (parameters()),
+//   and a change of any one parameter reaches it.
+// For a searcher, also:
 // - budget: on real step problems (paper worlds, both planning modes) and on standard
 //   functions with and without a tabu screen, at screen_cost 0 and 1, evaluations plus
 //   screen_cost x screen calls never exceed the budget, counted by the objective itself;
@@ -11,8 +14,8 @@
 // - check_budget: every budget it accepts (from 1 to 80, and with each integer
 //   parameter at the top of its range) runs and evaluates something; a refusal is an
 //   Error that names the parameter ("<name>.<parameter>: ...").
-// A local policy gets the same determinism check, and its moves are checked against
-// the speed by the Planner. A failing algorithm is an outcome, not an exception: each
+// A local policy gets the determinism check too, and its moves are checked against the
+// speed by the Planner. A failing algorithm is an outcome, not an exception: each
 // check says what it saw.
 #include <string>
 #include <vector>
@@ -26,5 +29,7 @@ struct ContractCheck {
 };
 
 std::vector<ContractCheck> check_contract(const std::string& algorithm);
+// The first of them alone.
+ContractCheck check_parameters(const std::string& algorithm);
 
 }  // namespace swarmbench

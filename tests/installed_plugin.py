@@ -54,7 +54,7 @@ def main():
     r = run([exe, "algorithms", "--plugin", plugin])
     expect(r.returncode == 0 and "de  (searcher, plugin custom-de 1.0)" in r.stdout, "algorithms lists the plugin's de", r)
     r = run([exe, "check", "de", "--plugin", plugin])
-    expect(r.returncode == 0 and "check: 4 of 4 checks passed" in r.stdout, "the plugin's de passes check", r)
+    expect(r.returncode == 0 and "check: 5 of 5 checks passed" in r.stdout, "the plugin's de passes check", r)
 
     db = os.path.join(work, "de.db")
     r = run([exe, "run", os.path.join(example, "table1-de.toml"), "--db", db])

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "core/error.hpp"
+#include "experiments/contract_check.hpp"
 
 namespace swarmbench {
 namespace {
@@ -39,38 +40,16 @@ TEST(Registry, UnknownNameSuggestsTheClosest) {
   }
 }
 
-ParamValues built_parameters(const AlgorithmInfo& a, const ParamValues& given) {
-  return a.kind == AlgorithmKind::searcher ? make_optimizer(a.name, given)->parameters()
-                                           : make_policy(a.name, given)->parameters();
-}
-
-// An admissible value other than the default: half of it, else one less (integers),
-// else the middle of the range.
-double other_value(const ParamSpec& p) {
-  const double d = p.default_value;
-  if (p.kind != ParamKind::real) return p.admits(d - 1) ? d - 1 : d + 1;
-  if (d != 0.0 && p.admits(0.5 * d)) return 0.5 * d;
-  return 0.5 * (p.range.lo + p.range.hi);
-}
-
 // The one declaration holds: every registered algorithm, built with its listed
 // defaults, runs with exactly them, and a change of any one parameter reaches it.
 TEST(Registry, EveryAlgorithmRunsWithTheParametersItLists) {
-  std::size_t checked = 0;
+  std::size_t parameters = 0;
   for (const AlgorithmInfo& a : algorithms()) {
-    ParamValues defaults;
-    for (const ParamSpec& p : a.params) defaults[p.name] = p.default_value;
-    EXPECT_EQ(built_parameters(a, {}), defaults) << a.name;
-    for (const ParamSpec& p : a.params) {
-      const double v = other_value(p);
-      ASSERT_TRUE(p.admits(v)) << a.name << "." << p.name;
-      ParamValues expected = defaults;
-      expected[p.name] = v;
-      EXPECT_EQ(built_parameters(a, {{p.name, v}}), expected) << a.name << "." << p.name << " = " << v;
-      ++checked;
-    }
+    const ContractCheck c = check_parameters(a.name);
+    EXPECT_TRUE(c.passed) << a.name << ": " << c.detail;
+    parameters += a.params.size();
   }
-  EXPECT_GT(checked, 50U);
+  EXPECT_GT(parameters, 50U);
 }
 
 }  // namespace
