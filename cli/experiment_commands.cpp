@@ -106,10 +106,11 @@ RunOptions run_options(const RunFlags& f) {
   return options;
 }
 
-void print_header(const ExperimentSpec& spec, const std::string& db, const std::string& how) {
+void print_header(const ExperimentSpec& spec, const Store& store, const std::string& how) {
   fmt::print("swarmbench: experiment '{}' ({}), {} tasks = {} conditions x {} variants x {} runs{}\n", spec.name,
              spec.hash, spec.task_count(), spec.condition_count(), spec.variant_count(), spec.runs, how);
-  fmt::print("  results in {}\n", db);
+  fmt::print("  results in {}\n", store.path());
+  if (store.added_tasks()) fmt::print("extending experiment {}: {} new tasks\n", spec.name, *store.added_tasks());
   std::fflush(stdout);
 }
 
@@ -132,7 +133,7 @@ int print_outcome(const ExperimentSpec& spec, const std::string& db, const RunSu
 int run_spec(const ExperimentSpec& spec, const RunFlags& f) {
   const InterruptScope signals;
   Store store(f.db.empty() ? default_db(spec) : f.db, spec);
-  print_header(spec, store.path(), "");
+  print_header(spec, store, "");
   const RunSummary s = run_experiment(spec, store, run_options(f), interrupted);
   return print_outcome(spec, store.path(), s, "");
 }
@@ -172,7 +173,7 @@ int run_spec_mpi(const std::function<ExperimentSpec()>& load, const RunFlags& f)
   RunOptions options = run_options(f);
   options.progress = options.progress && root;
   if (root) {
-    print_header(*spec, store->path(),
+    print_header(*spec, *store,
                  fmt::format(", on {} MPI ranks (rank 0 stores, {} run tasks)", mpi.size(), mpi.size() - 1));
   }
   const MpiRunSummary m = run_experiment_mpi(mpi, *spec, root ? &*store : nullptr, options, interrupted);

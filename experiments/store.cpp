@@ -2,8 +2,6 @@
 
 #include <unistd.h>
 
-#include <chrono>
-#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -11,13 +9,15 @@
 #include <fmt/format.h>
 #include <sqlite3.h>
 
-#include "algorithms/registry.hpp"
 #include "core/error.hpp"
-#include "core/random.hpp"
+#include "experiments/store_extend.hpp"
+#include "experiments/store_rows.hpp"
 #include "swarmbench/version.hpp"
 
 namespace swarmbench {
 namespace {
+
+using store_rows::utc_now;
 
 constexpr const char* schema = R"sql(
 CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
@@ -74,14 +74,6 @@ CREATE TABLE IF NOT EXISTS failures (
   host TEXT NOT NULL, swarmbench_version TEXT NOT NULL, git_describe TEXT NOT NULL);
 )sql";
 
-std::string utc_now() {
-  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
-  std::tm tm{};
-  gmtime_r(&now, &tm);
-  return fmt::format("{:04}-{:02}-{:02}T{:02}:{:02}:{:02}Z", tm.tm_year + 1900, tm.tm_mon + 1, tm.tm_mday,
-                     tm.tm_hour, tm.tm_min, tm.tm_sec);
-}
-
 // Sum of L_i and of P_ideal_i over robots, in robot order.
 std::pair<double, double> path_totals(const EpisodeMetrics& m) {
   double path = 0.0;
@@ -91,14 +83,6 @@ std::pair<double, double> path_totals(const EpisodeMetrics& m) {
     ideal += m.ideal_path_length[i];
   }
   return {path, ideal};
-}
-
-std::string hex(std::uint64_t v) { return fmt::format("{:016x}", v); }
-
-std::string params_json(const ParamValues& params) {
-  std::string s = "{";
-  for (const auto& [name, value] : params) s += fmt::format("{}\"{}\": {}", s.size() > 1 ? ", " : "", name, value);
-  return s + "}";
 }
 
 // Whether the file holds any table. Throws Error when it is not an SQLite database, and
@@ -201,52 +185,9 @@ void create(sql::Database& db, const ExperimentSpec& spec) {
   db.exec(schema);
   sql::Statement meta(db, "INSERT INTO meta (key, value) VALUES ('schema_version', ?)");
   meta.bind(1, std::to_string(results_schema_version)).run();
-  sql::Statement e(db,
-                   "INSERT INTO experiment VALUES (1, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
-  e.bind(1, spec.name).bind(2, spec.description).bind(3, spec.hash).bind(4, spec.text).bind(5, spec.canonical);
-  e.bind(6, std::int64_t{spec.runs}).bind(7, std::to_string(spec.master_seed)).bind(8, utc_now());
-  e.bind(9, std::string(build_info::version)).bind(10, std::string(build_info::git_describe));
-  e.bind(11, std::string(build_info::compiler)).bind(12, std::string(build_info::build_type)).bind(13, host_name());
-  e.run();
-  sql::Statement c(db, "INSERT INTO conditions VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
-  sql::Statement t(db, "INSERT INTO tasks VALUES (?, ?, ?, ?, ?, ?)");
-  const std::size_t variants = spec.variant_count();
-  const auto runs = static_cast<std::size_t>(spec.runs);
-  std::size_t id = 0;
-  // One condition at a time, in task-id order (condition, run, variant), so creating
-  // the database holds one condition in memory however large the sweep.
-  for (std::size_t i = 0; i < spec.condition_count(); ++i) {
-    const Condition k = spec.condition(i);
-    c.bind(1, static_cast<std::int64_t>(i)).bind(2, k.label).bind(3, std::int64_t{k.problem});
-    c.bind(4, std::int64_t{k.scenario.robots}).bind(5, std::int64_t{k.scenario.obstacles});
-    c.bind(6, k.scenario.world.robot_speed).bind(7, std::int64_t{k.scenario.world.horizon});
-    c.bind(8, k.scenario.world.width);
-    c.bind(9, std::string(k.episode.mode == PlanningMode::centralized ? "centralized" : "decentralized"));
-    c.bind(10, std::int64_t{k.episode.problem.budget_per_robot});
-    c.bind(11, k.episode.problem.screen_cost).bind(12, k.canonical);
-    c.run();
-    const auto problem = static_cast<std::uint64_t>(k.problem);
-    for (std::size_t run = 1; run <= runs; ++run) {
-      const std::uint64_t world = world_seed(spec.master_seed, problem, run);
-      for (std::size_t v = 0; v < variants; ++v, ++id) {
-        t.bind(1, static_cast<std::int64_t>(id)).bind(2, static_cast<std::int64_t>(i));
-        t.bind(3, static_cast<std::int64_t>(v)).bind(4, static_cast<std::int64_t>(run)).bind(5, hex(world));
-        t.bind(6, hex(optimizer_seed(spec.master_seed, problem, run, spec.variant_algorithm(v))));
-        t.run();
-      }
-    }
-  }
-  sql::Statement v(db, "INSERT INTO variants VALUES (?, ?, ?, ?)");
-  sql::Statement vp(db, "INSERT INTO variant_params VALUES (?, ?, ?)");
-  for (std::size_t i = 0; i < variants; ++i) {
-    const AlgorithmVariant var = spec.variant(i);
-    v.bind(1, static_cast<std::int64_t>(i)).bind(2, var.algorithm).bind(3, var.label);
-    const ParamValues resolved = resolved_params(var.algorithm, var.params);
-    v.bind(4, params_json(resolved)).run();
-    for (const auto& [name, value] : resolved) {
-      vp.bind(1, static_cast<std::int64_t>(i)).bind(2, name).bind(3, value).run();
-    }
-  }
+  store_rows::insert_experiment(db, spec, utc_now());
+  store_rows::insert_conditions_and_tasks(db, spec);
+  store_rows::insert_variants(db, spec);
   tx.commit();
 }
 
@@ -286,16 +227,28 @@ Store::Store(const std::string& path, const ExperimentSpec& spec)
   if (has_tables(db_)) {
     check_integrity(db_);
     check_swarmbench(db_);
-    sql::Statement q(db_, "SELECT spec_hash, name FROM experiment WHERE id = 1");
-    if (!q.step()) throw Error(fmt::format("--db: {} holds no experiment; refusing to touch it", path));
-    if (q.text(0) != spec.hash) {
-      throw Error(fmt::format("--db: {} holds experiment '{}' of another spec (hash {}, this spec {}); use another --db",
-                              path, q.text(1), q.text(0), spec.hash));
+    check_runs_have_tasks(db_);  // before anything is written
+    std::string hash;
+    std::string name;
+    {
+      sql::Statement q(db_, "SELECT spec_hash, name FROM experiment WHERE id = 1");
+      if (!q.step()) throw Error(fmt::format("--db: {} holds no experiment; refusing to touch it", path));
+      hash = q.text(0);
+      name = q.text(1);
+    }
+    if (hash != spec.hash) {
+      const ExtensionPlan plan = plan_extension(db_, spec);
+      if (!plan.refusal.empty()) {
+        throw Error(fmt::format("--db: {} holds experiment '{}' of another spec (hash {}, this spec {}): {}; use "
+                                "another --db",
+                                path, name, hash, spec.hash, plan.refusal));
+      }
+      extend(db_, spec, plan);
+      added_tasks_ = spec.task_count() - plan.stored_tasks;
     }
   } else {
     create(db_, spec);
   }
-  check_runs_have_tasks(db_);  // before anything is written
   db_.exec(failures_schema);   // databases written before failures were recorded lack it
   db_.exec("PRAGMA journal_mode = WAL");
   db_.exec("PRAGMA synchronous = NORMAL");

@@ -69,6 +69,8 @@ class Store {
   // and a rerun retries it.
   void save_failure(std::size_t id, const std::string& message, const std::string& host = "");
   const std::string& path() const { return db_.path(); }
+  // The tasks opening added when `spec` extended the stored experiment; none otherwise.
+  std::optional<std::size_t> added_tasks() const { return added_tasks_; }
 
  private:
   // Declared first, so destroyed last: closing its descriptor would drop the POSIX locks
@@ -76,6 +78,7 @@ class Store {
   WriterLock lock_;
   sql::Database db_;
   std::mutex mutex_;
+  std::optional<std::size_t> added_tasks_;
 };
 
 // Opens an existing results database read-only (for tables and export); refuses files

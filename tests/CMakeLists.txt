@@ -32,6 +32,7 @@ add_executable(swarmbench_tests
   test_spec.cpp
   test_statistics.cpp
   test_store.cpp
+  test_store_extend.cpp
   test_step_problem.cpp
   test_step_problem_culling.cpp
   test_tabu.cpp

@@ -92,6 +92,22 @@ class CliExperiments : public Cli {
   // The same, with the moment chosen by `when(rows stored)`.
   int run_and_signal_when(const std::string& spec, const std::string& db, const std::function<bool(int)>& when, int sig,
                           int& status) const {
+    const pid_t pid = start_run(spec, db);
+    bool sent = false;
+    while (waitpid(pid, &status, WNOHANG) == 0) {
+      if (!sent && when(stored(db))) {
+        kill(pid, sig);
+        sent = true;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    signalled_stderr = slurp(path("signalled.stderr"));
+    fs::remove(path("signalled.stderr"));
+    return stored(db);
+  }
+
+  // Starts `swarmbench run spec --db db --threads 2 --quiet`, its stderr into a file.
+  pid_t start_run(const std::string& spec, const std::string& db) const {
     const std::string bin = SWARMBENCH_BIN;
     std::vector<std::string> args{bin, "run", spec, "--db", db, "--threads", "2", "--quiet"};
     std::vector<char*> argv;
@@ -105,17 +121,7 @@ class CliExperiments : public Cli {
     pid_t pid = 0;
     EXPECT_EQ(posix_spawn(&pid, bin.c_str(), &actions, nullptr, argv.data(), environ), 0);
     posix_spawn_file_actions_destroy(&actions);
-    bool sent = false;
-    while (waitpid(pid, &status, WNOHANG) == 0) {
-      if (!sent && when(stored(db))) {
-        kill(pid, sig);
-        sent = true;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(2));
-    }
-    signalled_stderr = slurp(path("signalled.stderr"));
-    fs::remove(path("signalled.stderr"));
-    return stored(db);
+    return pid;
   }
 
   mutable std::string signalled_stderr;  // what the last signalled run printed on stderr

@@ -277,6 +277,91 @@ name = "random"
   expect_refused_keeping("replay " + path("none.db").string() + " 0", "no results database");
 }
 
+// spec.toml with one more run and one more obstacle count: 3 x 2 x 6 tasks.
+std::string larger_spec() {
+  std::string t = spec_text;
+  t.replace(t.find("runs = 5"), 8, "runs = 6");
+  t.replace(t.find("obstacles = [4, 8]"), 18, "obstacles = [4, 6, 8]");
+  return t;
+}
+constexpr int larger_tasks = 3 * 2 * 6;
+
+TEST_F(CliExperiments, AGrownSpecRunsOnlyItsNewTasksAndSaysSoOnce) {
+  const std::string db = path("r.db").string();
+  ASSERT_EQ(run("run " + path("spec.toml").string() + " --db " + db + " --quiet").code, 0);
+  std::ofstream(path("larger.toml")) << larger_spec();
+  const Result grown = run("run " + path("larger.toml").string() + " --db " + db + " --threads 2");
+  ASSERT_EQ(grown.code, 0) << grown.err;
+  const std::string line = fmt::format("\nextending experiment killable: {} new tasks\n", larger_tasks - tasks);
+  EXPECT_NE(grown.out.find(line), std::string::npos) << grown.out;
+  std::size_t lines = 0;
+  for (auto at = grown.out.find("extending"); at != std::string::npos; at = grown.out.find("extending", at + 1)) ++lines;
+  EXPECT_EQ(lines, 1U) << grown.out;
+  EXPECT_LT(grown.out.find(line), grown.out.find("runs stored before"));
+  EXPECT_NE(grown.out.find(fmt::format("{} runs stored before, {} now", tasks, larger_tasks - tasks)),
+            std::string::npos)
+      << grown.out;
+  EXPECT_EQ(grown.err.find("extending"), std::string::npos);
+  ASSERT_EQ(run("run " + path("larger.toml").string() + " --db " + path("fresh.db").string() + " --quiet").code, 0);
+  EXPECT_EQ(results(db), results(path("fresh.db").string()));
+  // Grown, it is the larger spec's own: a rerun extends nothing, and every run replays.
+  const Result again = run("run " + path("larger.toml").string() + " --db " + db + " --quiet");
+  EXPECT_EQ(again.out.find("extending"), std::string::npos) << again.out;
+  EXPECT_NE(again.out.find(fmt::format("{} runs stored before, 0 now", larger_tasks)), std::string::npos);
+  const Result replayed = run("replay " + db + " --all");
+  EXPECT_EQ(replayed.code, 0) << replayed.out << replayed.err;
+}
+
+TEST_F(CliExperiments, AKillWhileGrowingLeavesTheOldDatabase) {
+  // Trajectories make the database larger than SQLite's page cache, so growing it
+  // writes into the file before it commits: the kill below leaves a hot journal.
+  std::string small = spec_text;
+  small.replace(small.find("runs = 5"), 8, "runs = 40");
+  std::string large = small;
+  large.replace(large.find("runs = 40"), 9, "runs = 41");
+  std::ofstream(path("small.toml")) << small;
+  std::ofstream(path("large.toml")) << large;
+  const std::string db = path("r.db").string();
+  ASSERT_EQ(run("run " + path("small.toml").string() + " --db " + db + " --quiet --trajectories").code, 0);
+  {
+    // Stalls the growing transaction at its end, the stored runs renumbered, until the kill.
+    Database d(db, Database::Mode::read_write_create);
+    d.exec("CREATE TRIGGER stall BEFORE INSERT ON conditions BEGIN SELECT count(*) FROM steps a, steps b, steps c; "
+           "END");
+  }
+  const std::string before = slurp(db);
+  const auto written = fs::last_write_time(db);
+  const std::string journal = db + "-journal";
+  const pid_t pid = start_run(path("large.toml").string(), db);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  int status = 0;
+  for (bool sent = false; waitpid(pid, &status, WNOHANG) == 0;) {
+    if (!sent && ((fs::exists(journal) && fs::last_write_time(db) != written) ||
+                  std::chrono::steady_clock::now() > deadline)) {
+      sent = kill(pid, SIGKILL) == 0;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << slurp(path("signalled.stderr"));
+  ASSERT_NE(slurp(db), before) << "killed before it wrote into the database";
+  ASSERT_TRUE(fs::exists(journal));
+  {
+    // The next connection rolls the journal back.
+    Database d(db, Database::Mode::read_write_create);
+    Statement(d, "SELECT count(*) FROM runs").step();
+  }
+  EXPECT_FALSE(fs::exists(journal));
+  EXPECT_EQ(slurp(db), before);
+  {
+    Database d(db, Database::Mode::read_write_create);
+    d.exec("DROP TRIGGER stall");
+  }
+  const Result grown = run("run " + path("large.toml").string() + " --db " + db + " --quiet");
+  EXPECT_NE(grown.out.find(fmt::format("{0} runs stored before, {1} now, {2} of {2}", 2 * 2 * 40, 2 * 2, 2 * 2 * 41)),
+            std::string::npos)
+      << grown.out << grown.err;
+}
+
 TEST_F(CliExperiments, BadSpecsAreRefusedWithTheirLine) {
   auto spec_with = [&](const std::string& from, const std::string& to) {
     std::string t = spec_text;
@@ -297,13 +382,14 @@ TEST_F(CliExperiments, BadSpecsAreRefusedWithTheirLine) {
 TEST_F(CliExperiments, BadDatabasesAreRefusedUntouched) {
   const std::string spec = path("spec.toml").string();
   expect_refused_keeping("run " + spec + " --db /nonexistent-dir/r.db", "--db: cannot create /nonexistent-dir/r.db");
-  // A database made by another spec.
+  // A database made by another spec, which this one does not extend.
   std::string other = spec_text;
-  other.replace(other.find("runs = 5"), 8, "runs = 1");
+  other.replace(other.find("master_seed = 11"), 16, "master_seed = 12");
   std::ofstream(path("other.toml")) << other;
   ASSERT_EQ(run("run " + path("other.toml").string() + " --db " + path("other.db").string() + " --quiet").code, 0);
   const std::string before = slurp(path("other.db"));
-  expect_refused_keeping("run " + spec + " --db " + path("other.db").string(), "of another spec");
+  expect_refused_keeping("run " + spec + " --db " + path("other.db").string(),
+                         "the master seed differs (12, this spec 11)");
   EXPECT_EQ(slurp(path("other.db")), before);
   // A corrupt file.
   std::ofstream(path("junk.db")) << "not a database at all, only some text that is long enough";

@@ -177,11 +177,12 @@ TEST_F(StoreTest, ADatabaseOfAnotherSpecIsRefusedUntouched) {
   const ExperimentSpec spec = parse_spec(tiny_spec, "tiny.toml");
   { Store s(path("r.db"), spec); }
   std::string other = tiny_spec;
-  other.replace(other.find("runs = 3"), 8, "runs = 4");
+  other.replace(other.find("runs = 3"), 8, "runs = 2");  // fewer runs: no extension (test_store_extend.cpp)
   const ExperimentSpec spec2 = parse_spec(other, "other.toml");
   const std::string before = bytes(path("r.db"));
   const std::string e = error_of([&] { Store s(path("r.db"), spec2); });
   EXPECT_NE(e.find("holds experiment 'tiny' of another spec"), std::string::npos) << e;
+  EXPECT_NE(e.find("it has 3 runs and this spec 2"), std::string::npos) << e;
   EXPECT_EQ(bytes(path("r.db")), before);
 }
 
