@@ -243,6 +243,7 @@ Store::Store(const std::string& path, const ExperimentSpec& spec)
                                 "another --db",
                                 path, name, hash, spec.hash, plan.refusal));
       }
+      db_.exec("PRAGMA journal_mode = WAL");  // readers go on reading while it grows
       extend(db_, spec, plan);
       added_tasks_ = spec.task_count() - plan.stored_tasks;
     }

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "cli_experiments_fixture.hpp"
+#include "database_rows.hpp"
 
 namespace {
 
@@ -314,7 +315,7 @@ TEST_F(CliExperiments, AGrownSpecRunsOnlyItsNewTasksAndSaysSoOnce) {
 
 TEST_F(CliExperiments, AKillWhileGrowingLeavesTheOldDatabase) {
   // Trajectories make the database larger than SQLite's page cache, so growing it
-  // writes into the file before it commits: the kill below leaves a hot journal.
+  // writes pages into the write-ahead log before it commits.
   std::string small = spec_text;
   small.replace(small.find("runs = 5"), 8, "runs = 40");
   std::string large = small;
@@ -329,29 +330,31 @@ TEST_F(CliExperiments, AKillWhileGrowingLeavesTheOldDatabase) {
     d.exec("CREATE TRIGGER stall BEFORE INSERT ON conditions BEGIN SELECT count(*) FROM steps a, steps b, steps c; "
            "END");
   }
-  const std::string before = slurp(db);
-  const auto written = fs::last_write_time(db);
-  const std::string journal = db + "-journal";
+  const std::string before = swarmbench::testing_rows::database_rows(db);  // every value, times too
+  const std::string wal = db + "-wal";
   const pid_t pid = start_run(path("large.toml").string(), db);
+  // Killed once its log has stopped growing: in the trigger, with everything but the
+  // spec's rows written.
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  auto changed = std::chrono::steady_clock::now();
+  std::uintmax_t logged = 0;
   int status = 0;
   for (bool sent = false; waitpid(pid, &status, WNOHANG) == 0;) {
-    if (!sent && ((fs::exists(journal) && fs::last_write_time(db) != written) ||
-                  std::chrono::steady_clock::now() > deadline)) {
+    std::error_code ec;
+    const std::uintmax_t size = fs::file_size(wal, ec);
+    const auto now = std::chrono::steady_clock::now();
+    if (!ec && size != logged) {
+      logged = size;
+      changed = now;
+    }
+    if (!sent && ((logged > 0 && now - changed > std::chrono::milliseconds(300)) || now > deadline)) {
       sent = kill(pid, SIGKILL) == 0;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
   ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << slurp(path("signalled.stderr"));
-  ASSERT_NE(slurp(db), before) << "killed before it wrote into the database";
-  ASSERT_TRUE(fs::exists(journal));
-  {
-    // The next connection rolls the journal back.
-    Database d(db, Database::Mode::read_write_create);
-    Statement(d, "SELECT count(*) FROM runs").step();
-  }
-  EXPECT_FALSE(fs::exists(journal));
-  EXPECT_EQ(slurp(db), before);
+  ASSERT_GT(fs::file_size(wal), 0U) << "killed before it wrote";
+  EXPECT_EQ(swarmbench::testing_rows::first_difference(swarmbench::testing_rows::database_rows(db), before), "");
   {
     Database d(db, Database::Mode::read_write_create);
     d.exec("DROP TRIGGER stall");

@@ -8,12 +8,12 @@
 #include <fstream>
 #include <map>
 #include <optional>
-#include <set>
 #include <sstream>
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "database_rows.hpp"
 #include "scratch_dir.hpp"
 
 #include "core/error.hpp"
@@ -44,50 +44,13 @@ std::string edited(std::string text, const std::string& from, const std::string&
   return at == std::string::npos ? text : text.replace(at, from.size(), to);
 }
 
-// Columns that are measurements or provenance of one machine, not results.
-const std::set<std::string> measured{
-    "experiment.created_utc", "experiment.host",     "runs.planning_cpu_seconds", "runs.planning_seconds",
-    "runs.wall_seconds",      "runs.finished_utc",   "runs.host",                 "steps.planning_cpu_seconds",
-    "steps.planning_seconds", "failures.failed_utc", "failures.host"};
+using testing_rows::database_rows;
+using testing_rows::first_difference;
+using testing_rows::measured_columns;
+using testing_rows::value_text;
 
-std::string value_text(const sql::Statement& q, int c) {
-  switch (q.kind(c)) {
-    case sql::Statement::Kind::integer: return std::to_string(q.integer(c));
-    case sql::Statement::Kind::real: return fmt::format("{}", q.real(c));  // round-trips the double
-    case sql::Statement::Kind::null: return "NULL";
-    default: return "'" + q.text(c) + "'";
-  }
-}
-
-// Every row of `table` (without the columns in `skip`), sorted.
-std::vector<std::string> rows_of(sql::Database& db, const std::string& table, const std::set<std::string>& skip) {
-  std::vector<std::string> rows;
-  for (sql::Statement q(db, "SELECT * FROM " + table); q.step();) {
-    std::string row;
-    for (int c = 0; c < q.columns(); ++c) {
-      if (skip.count(table + "." + q.column_name(c)) == 0) row += q.column_name(c) + "=" + value_text(q, c) + " ";
-    }
-    rows.push_back(row);
-  }
-  std::sort(rows.begin(), rows.end());
-  return rows;
-}
-
-const std::vector<std::string> tables{"meta",  "experiment", "conditions", "variants",     "variant_params", "tasks",
-                                      "runs", "robots",     "steps",      "trajectories", "failures"};
-
-// The whole database, table by table and row by row, measurements aside.
-std::string database(const std::string& path) {
-  sql::Database db = open_results(path);
-  std::string out;
-  for (const std::string& row : rows_of(db, "sqlite_master", {"sqlite_master.rootpage"})) out += row + "\n";
-  for (const std::string& t : tables) {
-    const std::vector<std::string> rows = rows_of(db, t, measured);
-    out += fmt::format("== {}: {} rows\n", t, rows.size());
-    for (const std::string& row : rows) out += row + "\n";
-  }
-  return out;
-}
+// The whole database, measurements aside.
+std::string database(const std::string& path) { return database_rows(path, measured_columns); }
 
 // Each stored run with its robots and steps, every column (measurements too) but the
 // task id, keyed by what the task is: a run that was kept, not rerun, keeps its times.
@@ -161,7 +124,7 @@ class StoreExtend : public ::testing::Test {
 
     const std::string fresh = database(path("fresh.db"));
     EXPECT_NE(fresh.find(fmt::format("== runs: {} rows", large_tasks)), std::string::npos);
-    EXPECT_EQ(database(path("grown.db")), fresh);
+    EXPECT_EQ(first_difference(database(path("grown.db")), fresh), "");
     const auto after = runs_by_task(path("grown.db"));
     EXPECT_EQ(after.size(), large_tasks);
     for (const auto& [task, values] : before) {
@@ -237,7 +200,7 @@ TEST_F(StoreExtend, AllAtOnceWithTrajectoriesAndAFailureStillToRetry) {
   run_into(large_text, path("fresh.db"), true);
   const std::string fresh = database(path("fresh.db"));
   EXPECT_EQ(fresh.find("== trajectories: 0 rows"), std::string::npos);
-  EXPECT_EQ(database(path("grown.db")), fresh);
+  EXPECT_EQ(first_difference(database(path("grown.db")), fresh), "");
 }
 
 TEST_F(StoreExtend, ChangesThatAreNoExtensionAreRefusedUntouched) {
@@ -284,7 +247,7 @@ TEST_F(StoreExtend, AnExtensionThatFailsMidwayLeavesTheDatabaseAsItWas) {
     sql::Database db(path("grown.db"), sql::Database::Mode::read_write_create);
     db.exec("CREATE TRIGGER fail_midway BEFORE INSERT ON conditions BEGIN SELECT RAISE(ABORT, 'failed midway'); END");
   }
-  const std::string before = bytes(path("grown.db"));
+  const std::string before = database_rows(path("grown.db"));  // every value, times too
   const std::vector<std::string> listing = files();
   std::string error;
   try {
@@ -293,15 +256,18 @@ TEST_F(StoreExtend, AnExtensionThatFailsMidwayLeavesTheDatabaseAsItWas) {
     error = e.what();
   }
   EXPECT_NE(error.find("failed midway"), std::string::npos) << error;
-  EXPECT_EQ(bytes(path("grown.db")), before);
+  EXPECT_EQ(first_difference(database_rows(path("grown.db")), before), "");
   EXPECT_EQ(files(), listing);
+  std::optional<std::size_t> added;
+  EXPECT_EQ(run_into(base_spec, path("grown.db"), false, &added).completed, 0U);  // still the small spec's
+  EXPECT_FALSE(added);
   {
     sql::Database db(path("grown.db"), sql::Database::Mode::read_write_create);
     db.exec("DROP TRIGGER fail_midway");
   }
   run_into(large, path("grown.db"));
   run_into(large, path("fresh.db"));
-  EXPECT_EQ(database(path("grown.db")), database(path("fresh.db")));
+  EXPECT_EQ(first_difference(database(path("grown.db")), database(path("fresh.db"))), "");
 }
 
 }  // namespace
