@@ -8,6 +8,9 @@
    stored and readable, and rerunning the same command completes the sweep with
    nothing lost or duplicated and the values of an uninterrupted local run.
 3. `--mpi` on a single rank is refused with a one-line reason.
+4. A spec that adds an algorithm and runs grows the MPI-made database: one line says
+   so, only the new tasks run, and the values are those of the larger spec run locally
+   from scratch.
 
     mpi_sweep.py SWARMBENCH_BINARY WORK_DIR
 """
@@ -30,6 +33,10 @@ horizon = 40
 name = "hbmo-tabu"
 [[algorithms]]
 name = "pso"
+"""
+# SMALL with one more algorithm and one more run.
+LARGER = SMALL.replace("runs = 3", "runs = 4") + """[[algorithms]]
+name = "random"
 """
 # About 6 s of tasks on two workers, so that a kill lands mid-sweep.
 KILLABLE = """name = "mpi-killable"
@@ -152,7 +159,7 @@ def main():
     shutil.rmtree(work, ignore_errors=True)
     os.makedirs(work)
     specs = {}
-    for name, text in (("small", SMALL), ("killable", KILLABLE)):
+    for name, text in (("small", SMALL), ("larger", LARGER), ("killable", KILLABLE)):
         specs[name] = os.path.join(work, name + ".toml")
         with open(specs[name], "w") as f:
             f.write(text)
@@ -190,6 +197,24 @@ def main():
     if os.path.exists(os.path.join(work, "single.db")):
         fail("a refused single-rank job left a database behind")
     print("mpi_sweep: a single rank is refused")
+
+    # 4. the database of step 1 grows to the larger spec
+    stored_before = values(distributed)[1]
+    grown = run(MPIRUN + [binary, "run", specs["larger"], "--db", distributed, "--mpi", "--quiet"])
+    if grown.returncode != 0:
+        fail(f"growing under mpirun: {grown.stderr.strip()}")
+    local = os.path.join(work, "larger-local.db")
+    done = run([binary, "run", specs["larger"], "--db", local, "--threads", "2", "--quiet"])
+    if done.returncode != 0:
+        fail(done.stderr.strip())
+    added = values(local)[1] - stored_before
+    line = f"extending experiment mpi-small: {added} new tasks"
+    if grown.stdout.count("extending experiment") != 1 or line not in grown.stdout.splitlines():
+        fail(f"growing under mpirun does not say '{line}' once: {grown.stdout[:500]}")
+    if f"{stored_before} runs stored before, {added} now" not in grown.stdout:
+        fail(f"growing under mpirun ran more than the {added} new tasks: {grown.stdout[:500]}")
+    same_as(distributed, local, "grown under mpirun")
+    print(f"mpi_sweep: grown by {added} tasks on 3 ranks, bit for bit the larger spec's local run")
     return 0
 
 
