@@ -3,12 +3,17 @@
 //
 // Opening a path for a spec creates the database when it is new (schema, experiment,
 // conditions, variants and every task, in one transaction) and otherwise checks that it
-// was made by the same spec (same canonical hash); a database of another spec, a file
-// that is not a swarmbench database, or a corrupt one is refused before anything is
-// written. After that the store only ever adds rows: each finished run is committed in
-// a transaction of its own (the run, its robots, its per-step curve and, on request,
-// its trajectory), so a crash or kill -9 loses at most the runs in flight, and resuming
-// relies on nothing but which task ids have a row in `runs`. save() is thread-safe.
+// was made by the same spec (same canonical hash). A spec that extends the stored one
+// (the same master seed and defaults, every stored condition and variant still in it,
+// no fewer runs: store_extend.hpp) grows the database, in one transaction, into the one
+// that spec would have created: stored runs keep every value under their new task ids,
+// and added_tasks() says how many tasks it added. A database of any other spec, a file
+// that is not a swarmbench database, or a corrupt one (quick_check) is refused, saying
+// why, before anything is written, and is left byte for byte as it was. After that the
+// store only ever adds rows: each finished run is committed in a transaction of its own
+// (the run, its robots, its per-step curve and, on request, its trajectory), so a crash
+// or kill -9 loses at most the runs in flight, and resuming relies on nothing but which
+// task ids have a row in `runs`. save() is thread-safe.
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -53,8 +58,8 @@ std::vector<std::pair<std::string, double>> reproducible_run_values(const TaskRe
 
 class Store {
  public:
-  // Claims the database for writing (WriterLock), then creates or checks it; an existing
-  // database must pass SQLite's quick_check.
+  // Claims the database for writing (WriterLock), then creates, checks or grows it; an
+  // existing database must pass SQLite's quick_check first.
   Store(const std::string& path, const ExperimentSpec& spec);
   ~Store();
   Store(const Store&) = delete;
