@@ -204,9 +204,9 @@ void extend(sql::Database& db, const ExperimentSpec& spec, const ExtensionPlan& 
                                 "not have; the database was edited or damaged, refusing to add to it",
                                 db.path(), q.integer(0), c, v, run));
       }
-      const std::size_t id = (plan.condition[static_cast<std::size_t>(c)] * runs + static_cast<std::size_t>(run - 1)) *
-                                 variants +
-                             plan.variant[static_cast<std::size_t>(v)];
+      const std::size_t condition = plan.condition[static_cast<std::size_t>(c)];
+      const std::size_t variant = plan.variant[static_cast<std::size_t>(v)];
+      const std::size_t id = (condition * runs + static_cast<std::size_t>(run - 1)) * variants + variant;  // spec.task(id)
       put.bind(1, q.integer(0)).bind(2, static_cast<std::int64_t>(id)).run();
     }
   }

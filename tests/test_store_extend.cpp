@@ -53,18 +53,21 @@ using testing_rows::value_text;
 std::string database(const std::string& path) { return database_rows(path, measured_columns); }
 
 // Each stored run with its robots and steps, every column (measurements too) but the
-// task id, keyed by what the task is: a run that was kept, not rerun, keeps its times.
+// task id, keyed by what the task is (and, among equal tasks, by its rank): a run that
+// was kept, not rerun, keeps its times.
 std::map<std::string, std::string> runs_by_task(const std::string& path) {
   sql::Database db = open_results(path);
   std::map<std::string, std::string> out;
   for (const char* table : {"runs", "robots", "steps"}) {
-    sql::Statement q(db, fmt::format("SELECT c.canonical, v.algorithm, v.params_json, t.run, x.* FROM {} x JOIN tasks t "
-                                     "USING (task_id) JOIN conditions c USING (condition) JOIN variants v USING "
-                                     "(variant) ORDER BY x.rowid",
+    sql::Statement q(db, fmt::format("WITH keyed AS (SELECT t.task_id, c.canonical || ' | ' || v.algorithm || ' ' || "
+                                     "v.params_json || ' | run ' || t.run || ' #' || row_number() OVER (PARTITION BY "
+                                     "c.canonical, v.algorithm, v.params_json, t.run ORDER BY t.task_id) AS task FROM "
+                                     "tasks t JOIN conditions c USING (condition) JOIN variants v USING (variant)) "
+                                     "SELECT keyed.task, x.* FROM {} x JOIN keyed USING (task_id) ORDER BY x.rowid",
                                      table));
     while (q.step()) {
-      std::string& row = out[fmt::format("{} | {} {} | run {}", q.text(0), q.text(1), q.text(2), q.integer(3))];
-      for (int c = 4; c < q.columns(); ++c) {
+      std::string& row = out[q.text(0)];
+      for (int c = 1; c < q.columns(); ++c) {
         if (q.column_name(c) != "task_id") row += value_text(q, c) + " ";
       }
       row += "\n";
@@ -108,19 +111,19 @@ class StoreExtend : public ::testing::Test {
 
   // Runs `small`, grows it to `large`, and checks the result against `large` run from
   // scratch: every table equal, the stored runs kept, only the new tasks run.
-  void expect_grows(const std::string& small, const std::string& large, bool trajectories = false) {
+  void expect_grows(const std::string& small, const std::string& large) {
     const std::size_t small_tasks = parse_spec(small, "small.toml").task_count();
     const std::size_t large_tasks = parse_spec(large, "large.toml").task_count();
     ASSERT_LT(small_tasks, large_tasks);
-    ASSERT_EQ(run_into(small, path("grown.db"), trajectories).completed, small_tasks);
+    ASSERT_EQ(run_into(small, path("grown.db")).completed, small_tasks);
     const auto before = runs_by_task(path("grown.db"));
     EXPECT_EQ(before.size(), small_tasks);
     std::optional<std::size_t> added;
-    const RunSummary grown = run_into(large, path("grown.db"), trajectories, &added);
+    const RunSummary grown = run_into(large, path("grown.db"), false, &added);
     EXPECT_EQ(added, large_tasks - small_tasks);
     EXPECT_EQ(grown.stored_before, small_tasks);
     EXPECT_EQ(grown.completed, large_tasks - small_tasks);  // only the new tasks ran
-    ASSERT_EQ(run_into(large, path("fresh.db"), trajectories).completed, large_tasks);
+    ASSERT_EQ(run_into(large, path("fresh.db")).completed, large_tasks);
 
     const std::string fresh = database(path("fresh.db"));
     EXPECT_NE(fresh.find(fmt::format("== runs: {} rows", large_tasks)), std::string::npos);
@@ -149,6 +152,11 @@ TEST_F(StoreExtend, AddedRunsGrowIntoTheLargerSpecsDatabase) {
 
 TEST_F(StoreExtend, AnAddedValueOfASweptSettingGrowsIntoTheLargerSpecsDatabase) {
   expect_grows(base_spec, edited(base_spec, "obstacles = [2, 4]", "obstacles = [2, 3, 4]"));
+}
+
+TEST_F(StoreExtend, RepeatedValuesPairInOrder) {
+  const std::string small = edited(base_spec, "obstacles = [2, 4]", "obstacles = [2, 2]");
+  expect_grows(small, edited(small, "obstacles = [2, 2]", "obstacles = [2, 4, 2]"));
 }
 
 TEST_F(StoreExtend, ASettingThatBecomesASweepGrowsAndItsLabelsChange) {
