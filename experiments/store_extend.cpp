@@ -109,10 +109,16 @@ std::string gone_variant(const ExperimentSpec& spec, const std::string& algorith
   return fmt::format("its variant '{}' is gone: no {} variant of this spec has {}", label, algorithm, spaced(missing));
 }
 
-bool has_table(sql::Database& db, const std::string& name) {
-  sql::Statement q(db, "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = ?");
-  q.bind(1, name).step();
-  return q.integer(0) > 0;
+// Every table but `tasks` with a task_id column (runs, robots, steps, trajectories,
+// failures, ...): found, not listed, so a table added to the schema is renumbered too.
+std::vector<std::string> tables_with_task_ids(sql::Database& db) {
+  std::vector<std::string> out;
+  for (sql::Statement q(db, "SELECT m.name FROM sqlite_master m JOIN pragma_table_info(m.name) c WHERE m.type = "
+                            "'table' AND c.name = 'task_id' AND m.name != 'tasks' ORDER BY m.name");
+       q.step();) {
+    out.push_back(q.text(0));
+  }
+  return out;
 }
 
 }  // namespace
@@ -210,9 +216,7 @@ void extend(sql::Database& db, const ExperimentSpec& spec, const ExtensionPlan& 
       put.bind(1, q.integer(0)).bind(2, static_cast<std::int64_t>(id)).run();
     }
   }
-  std::vector<std::string> tables{"runs", "robots", "steps", "trajectories"};
-  if (has_table(db, "failures")) tables.emplace_back("failures");
-  for (const std::string& t : tables) {
+  for (const std::string& t : tables_with_task_ids(db)) {
     // Through negative ids, so that no row takes an id another row still holds.
     db.exec(fmt::format("UPDATE {0} SET task_id = -1 - (SELECT new FROM temp.task_map WHERE old = {0}.task_id)", t));
     db.exec(fmt::format("UPDATE {} SET task_id = -1 - task_id", t));

@@ -25,9 +25,10 @@ struct ExtensionPlan {
 // one of the spec's, and no fewer runs. Equal conditions or variants pair in order.
 ExtensionPlan plan_extension(sql::Database& db, const ExperimentSpec& spec);
 
-// In one transaction: renumbers every stored task id (tasks, runs, robots, steps,
-// trajectories, failures) to its id in `spec`, and rewrites the experiment row (keeping
-// created_utc), the conditions, variants and tasks as `spec` creates them.
+// In one transaction: renumbers every stored task id to its id in `spec`, in every table
+// with a task_id column (runs, robots, steps, trajectories, failures, ...), and rewrites
+// the experiment row (keeping created_utc), the conditions, variants and tasks as `spec`
+// creates them.
 void extend(sql::Database& db, const ExperimentSpec& spec, const ExtensionPlan& plan);
 
 }  // namespace swarmbench

@@ -211,6 +211,25 @@ TEST_F(StoreExtend, AllAtOnceWithTrajectoriesAndAFailureStillToRetry) {
   EXPECT_EQ(first_difference(database(path("grown.db")), fresh), "");
 }
 
+TEST_F(StoreExtend, EveryTableWithATaskIdIsRenumbered) {
+  // A table the schema may gain (as plugin_runs), holding what each run's task is.
+  const std::string what = "SELECT c.canonical || ' ' || v.params_json || ' ' || t.run FROM tasks t JOIN conditions c "
+                           "USING (condition) JOIN variants v USING (variant) WHERE t.task_id = ";
+  run_into(base_spec, path("grown.db"));
+  {
+    sql::Database db(path("grown.db"), sql::Database::Mode::read_write_create);
+    db.exec("CREATE TABLE notes (task_id INTEGER PRIMARY KEY REFERENCES runs, note TEXT NOT NULL); INSERT INTO notes "
+            "SELECT task_id, (" + what + "runs.task_id) FROM runs");
+  }
+  run_into(edited(edited(base_spec, "obstacles = [2, 4]", "obstacles = [4, 3, 2]"), "runs = 2", "runs = 3"),
+           path("grown.db"));
+  sql::Database db = open_results(path("grown.db"));
+  sql::Statement q(db, "SELECT count(*), sum(note = (" + what + "notes.task_id)) FROM notes");
+  ASSERT_TRUE(q.step());
+  EXPECT_EQ(q.integer(0), static_cast<std::int64_t>(parse_spec(base_spec, "small.toml").task_count()));
+  EXPECT_EQ(q.integer(1), q.integer(0));
+}
+
 TEST_F(StoreExtend, ChangesThatAreNoExtensionAreRefusedUntouched) {
   const std::string stored = edited(edited(base_spec, "name = \"random\"\n",
                                            "name = \"random\"\n[[algorithms]]\nname = \"pso\"\n"
