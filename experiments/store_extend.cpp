@@ -1,5 +1,6 @@
 #include "experiments/store_extend.hpp"
 
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -38,19 +39,28 @@ std::vector<std::string> settings_of(const std::string& canonical) {
 
 // Pairs each stored item with the spec's item of the same identity, the k-th stored of
 // an identity with the spec's k-th: equal identities run identical tasks, so any pairing
-// would do, and this one keeps their order. Unpaired stored items keep `unpaired`.
-std::vector<std::size_t> pair_by_identity(const std::vector<std::string>& stored, std::size_t count,
+// would do, and this one keeps their order. Stored items are held by the hashes of their
+// identities (a sweep may store millions of conditions), each match confirmed against
+// `stored(i)`. Unpaired stored items keep `unpaired`.
+std::vector<std::size_t> pair_by_identity(const std::vector<std::size_t>& stored_hashes,
+                                          const std::function<std::string(std::size_t)>& stored, std::size_t count,
                                           const std::function<std::string(std::size_t)>& identity) {
-  std::unordered_map<std::string, std::vector<std::size_t>> waiting;
-  for (std::size_t i = stored.size(); i-- > 0;) waiting[stored[i]].push_back(i);
-  std::vector<std::size_t> to(stored.size(), unpaired);
-  std::size_t left = stored.size();
+  std::unordered_map<std::size_t, std::vector<std::size_t>> waiting;  // the first to pair last
+  for (std::size_t i = stored_hashes.size(); i-- > 0;) waiting[stored_hashes[i]].push_back(i);
+  std::vector<std::size_t> to(stored_hashes.size(), unpaired);
+  std::size_t left = stored_hashes.size();
   for (std::size_t i = 0; i < count && left > 0; ++i) {
-    const auto it = waiting.find(identity(i));
-    if (it == waiting.end() || it->second.empty()) continue;
-    to[it->second.back()] = i;
-    it->second.pop_back();
-    --left;
+    const std::string text = identity(i);
+    const auto it = waiting.find(std::hash<std::string>{}(text));
+    if (it == waiting.end()) continue;
+    std::vector<std::size_t>& candidates = it->second;
+    for (std::size_t k = candidates.size(); k-- > 0;) {
+      if (stored(candidates[k]) != text) continue;
+      to[candidates[k]] = i;
+      candidates.erase(candidates.begin() + static_cast<std::ptrdiff_t>(k));
+      --left;
+      break;
+    }
   }
   return to;
 }
@@ -145,17 +155,23 @@ ExtensionPlan plan_extension(sql::Database& db, const ExperimentSpec& spec) {
   }
   if (!plan.refusal.empty()) return plan;
 
-  std::vector<std::string> labels;
-  std::vector<std::string> canonicals;
-  for (sql::Statement c(db, "SELECT label, canonical FROM conditions ORDER BY condition"); c.step();) {
-    labels.push_back(c.text(0));
-    canonicals.push_back(c.text(1));
+  std::vector<std::size_t> condition_hashes;
+  for (sql::Statement c(db, "SELECT canonical FROM conditions ORDER BY condition"); c.step();) {
+    condition_hashes.push_back(std::hash<std::string>{}(c.text(0)));
   }
-  plan.condition = pair_by_identity(canonicals, spec.condition_count(),
-                                    [&](std::size_t i) { return spec.condition(i).canonical; });
-  for (std::size_t i = 0; i < canonicals.size(); ++i) {
+  sql::Statement stored_condition(db, "SELECT canonical, label FROM conditions WHERE condition = ?");
+  const auto stored_text = [&](std::size_t i, int column) {
+    stored_condition.bind(1, static_cast<std::int64_t>(i));
+    const std::string text = stored_condition.step() ? stored_condition.text(column) : std::string();
+    stored_condition.reset();
+    return text;
+  };
+  plan.condition = pair_by_identity(
+      condition_hashes, [&](std::size_t i) { return stored_text(i, 0); }, spec.condition_count(),
+      [&](std::size_t i) { return spec.condition(i).canonical; });
+  for (std::size_t i = 0; i < condition_hashes.size(); ++i) {
     if (plan.condition[i] == unpaired) {
-      plan.refusal = gone_condition(spec, labels[i], canonicals[i]);
+      plan.refusal = gone_condition(spec, stored_text(i, 1), stored_text(i, 0));
       return plan;
     }
   }
@@ -173,11 +189,16 @@ ExtensionPlan plan_extension(sql::Database& db, const ExperimentSpec& spec) {
     if (v < params.size()) params[v][p.text(1)] = p.real(2);
   }
   std::vector<std::string> identities;
-  for (std::size_t v = 0; v < algorithms.size(); ++v) identities.push_back(variant_identity(algorithms[v], params[v]));
-  plan.variant = pair_by_identity(identities, spec.variant_count(), [&](std::size_t v) {
-    const std::string& algorithm = spec.variant_algorithm(v);
-    return variant_identity(algorithm, resolved_params(algorithm, spec.variant(v).params));
-  });
+  std::vector<std::size_t> variant_hashes;
+  for (std::size_t v = 0; v < algorithms.size(); ++v) {
+    identities.push_back(variant_identity(algorithms[v], params[v]));
+    variant_hashes.push_back(std::hash<std::string>{}(identities.back()));
+  }
+  plan.variant = pair_by_identity(
+      variant_hashes, [&](std::size_t v) { return identities[v]; }, spec.variant_count(), [&](std::size_t v) {
+        const std::string& algorithm = spec.variant_algorithm(v);
+        return variant_identity(algorithm, resolved_params(algorithm, spec.variant(v).params));
+      });
   for (std::size_t v = 0; v < identities.size(); ++v) {
     if (plan.variant[v] == unpaired) {
       plan.refusal = gone_variant(spec, algorithms[v], variant_labels[v], params[v]);
