@@ -76,6 +76,7 @@ struct RunFlags {
 };
 
 void add_run_flags(CLI::App* sub, RunFlags& f) {
+  add_plugin_option(sub);
   sub->add_option("--db", f.db, "Results database (default: results/<spec name>.db)");
   sub->add_option("--threads", f.threads, "Worker threads (default: every core)")->check(CLI::Range(1, 4096));
   sub->add_flag("--trajectories", f.trajectories, "Also store every frame of every run (large)");
@@ -106,10 +107,11 @@ RunOptions run_options(const RunFlags& f) {
   return options;
 }
 
-void print_header(const ExperimentSpec& spec, const std::string& db, const std::string& how) {
+void print_header(const ExperimentSpec& spec, const Store& store, const std::string& how) {
   fmt::print("swarmbench: experiment '{}' ({}), {} tasks = {} conditions x {} variants x {} runs{}\n", spec.name,
              spec.hash, spec.task_count(), spec.condition_count(), spec.variant_count(), spec.runs, how);
-  fmt::print("  results in {}\n", db);
+  fmt::print("  results in {}\n", store.path());
+  if (store.added_tasks()) fmt::print("extending experiment {}: {} new tasks\n", spec.name, *store.added_tasks());
   std::fflush(stdout);
 }
 
@@ -132,7 +134,7 @@ int print_outcome(const ExperimentSpec& spec, const std::string& db, const RunSu
 int run_spec(const ExperimentSpec& spec, const RunFlags& f) {
   const InterruptScope signals;
   Store store(f.db.empty() ? default_db(spec) : f.db, spec);
-  print_header(spec, store.path(), "");
+  print_header(spec, store, "");
   const RunSummary s = run_experiment(spec, store, run_options(f), interrupted);
   return print_outcome(spec, store.path(), s, "");
 }
@@ -172,7 +174,7 @@ int run_spec_mpi(const std::function<ExperimentSpec()>& load, const RunFlags& f)
   RunOptions options = run_options(f);
   options.progress = options.progress && root;
   if (root) {
-    print_header(*spec, store->path(),
+    print_header(*spec, *store,
                  fmt::format(", on {} MPI ranks (rank 0 stores, {} run tasks)", mpi.size(), mpi.size() - 1));
   }
   const MpiRunSummary m = run_experiment_mpi(mpi, *spec, root ? &*store : nullptr, options, interrupted);
@@ -230,6 +232,7 @@ void add_experiments(CLI::App& app, int& exit_code) {
   CLI::App* report = app.add_subcommand(
       "report", "Write the tables, comparisons and claims of results databases (Markdown, CSV, LaTeX) into a folder");
   report->add_option("db", rf->dbs, "Results databases")->required();
+  add_plugin_option(report);
   report->add_option("-o,--output", rf->dir, "Folder to write into (made if missing)")->required();
   report->callback([rf] {
     const ReportSummary written = write_report(rf->dbs, rf->dir);

@@ -3,12 +3,17 @@
 //
 // Opening a path for a spec creates the database when it is new (schema, experiment,
 // conditions, variants and every task, in one transaction) and otherwise checks that it
-// was made by the same spec (same canonical hash); a database of another spec, a file
-// that is not a swarmbench database, or a corrupt one is refused before anything is
-// written. After that the store only ever adds rows: each finished run is committed in
-// a transaction of its own (the run, its robots, its per-step curve and, on request,
-// its trajectory), so a crash or kill -9 loses at most the runs in flight, and resuming
-// relies on nothing but which task ids have a row in `runs`. save() is thread-safe.
+// was made by the same spec (same canonical hash). A spec that extends the stored one
+// (the same master seed and defaults, every stored condition and variant still in it,
+// no fewer runs: store_extend.hpp) grows the database, in one transaction, into the one
+// that spec would have created: stored runs keep every value under their new task ids,
+// and added_tasks() says how many tasks it added. A database of any other spec, a file
+// that is not a swarmbench database, or a corrupt one (quick_check) is refused, saying
+// why, before anything is written, and is left byte for byte as it was. After that the
+// store only ever adds rows: each finished run is committed in a transaction of its own
+// (the run, its robots, its per-step curve and, on request, its trajectory), so a crash
+// or kill -9 loses at most the runs in flight, and resuming relies on nothing but which
+// task ids have a row in `runs`. save() is thread-safe.
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -18,6 +23,7 @@
 #include <utility>
 #include <vector>
 
+#include "algorithms/registry.hpp"
 #include "core/metrics.hpp"
 #include "core/recording.hpp"
 #include "experiments/spec.hpp"
@@ -42,6 +48,7 @@ struct TaskResult {
   StepCosts step_costs;
   double wall_seconds = 0.0;
   std::string host;                    // where it ran (the store's host when empty)
+  PluginId plugin;                     // the plugin of its algorithm (empty: shipped)
   std::optional<Recording> recording;  // stored only when trajectories are asked for
 };
 
@@ -53,8 +60,8 @@ std::vector<std::pair<std::string, double>> reproducible_run_values(const TaskRe
 
 class Store {
  public:
-  // Claims the database for writing (WriterLock), then creates or checks it; an existing
-  // database must pass SQLite's quick_check.
+  // Claims the database for writing (WriterLock), then creates, checks or grows it; an
+  // existing database must pass SQLite's quick_check first.
   Store(const std::string& path, const ExperimentSpec& spec);
   ~Store();
   Store(const Store&) = delete;
@@ -69,6 +76,8 @@ class Store {
   // and a rerun retries it.
   void save_failure(std::size_t id, const std::string& message, const std::string& host = "");
   const std::string& path() const { return db_.path(); }
+  // The tasks opening added when `spec` extended the stored experiment; none otherwise.
+  std::optional<std::size_t> added_tasks() const { return added_tasks_; }
 
  private:
   // Declared first, so destroyed last: closing its descriptor would drop the POSIX locks
@@ -76,6 +85,7 @@ class Store {
   WriterLock lock_;
   sql::Database db_;
   std::mutex mutex_;
+  std::optional<std::size_t> added_tasks_;
 };
 
 // Opens an existing results database read-only (for tables and export); refuses files
