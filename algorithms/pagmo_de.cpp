@@ -18,8 +18,8 @@ constexpr const char* de_memory_meaning = "keep the adapted F and CR between the
 struct DeSettings {
   static constexpr int min_population = 5;
   std::string name = "pagmo-de";
-  int population = 20;
-  double F = 0.8;
+  int population = 10;  // tuned (pagmo-sweep; BENCHMARKS.md): 20 before
+  double F = 0.5;  // tuned: pagmo's default 0.8
   double CR = 0.9;
   int variant = 2;
   double ftol = 1e-6;
@@ -43,7 +43,7 @@ struct DeSettings {
 struct SadeSettings {
   static constexpr int min_population = 7;
   std::string name = "pagmo-sade";
-  int population = 20;
+  int population = 10;  // tuned (pagmo-sweep; BENCHMARKS.md): 20 before
   int variant = 2;
   int variant_adptv = 1;
   double ftol = 1e-6;
@@ -70,7 +70,7 @@ struct SadeSettings {
 struct De1220Settings {
   static constexpr int min_population = 7;
   std::string name = "pagmo-de1220";
-  int population = 20;
+  int population = 10;  // tuned (pagmo-sweep; BENCHMARKS.md): 20 before
   int variant_adptv = 1;
   double ftol = 1e-6;
   double xtol = 1e-6;

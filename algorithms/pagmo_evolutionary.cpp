@@ -57,9 +57,9 @@ struct CmaesSettings {
 struct XnesSettings {
   static constexpr int min_population = 5;
   std::string name = "pagmo-xnes";
-  int population = 20;
+  int population = 40;  // tuned (pagmo-sweep; BENCHMARKS.md): 20 before
   double eta_mu = 1.0;
-  double sigma0 = 0.5;
+  double sigma0 = 0.1;  // tuned: 0.5 before
   double ftol = 1e-6;
   double xtol = 1e-6;
   bool memory = false;
@@ -87,10 +87,10 @@ struct SgaSettings {
   static constexpr std::array<const char*, 3> mutations{"polynomial", "gaussian", "uniform"};
   static constexpr std::array<const char*, 2> selections{"tournament", "truncated"};
   std::string name = "pagmo-sga";
-  int population = 20;
+  int population = 10;  // tuned (pagmo-sweep; BENCHMARKS.md): 20 before
   double cr = 0.9;
   double eta_c = 1.0;
-  double m = 0.02;
+  double m = 0.2;  // tuned: pagmo's default 0.02
   double eta_m = 1.0;
   double width_m = 1.0;
   int param_s = 2;
@@ -127,7 +127,7 @@ struct SgaSettings {
 struct SeaSettings {
   static constexpr int min_population = 1;
   std::string name = "pagmo-sea";
-  int population = 20;
+  int population = 40;  // tuned (pagmo-sweep; BENCHMARKS.md): 20 before
 
   static const ParamDeclaration<SeaSettings>& params() {
     static const auto d = pagmo_params<SeaSettings>();
@@ -141,7 +141,7 @@ struct SeaSettings {
 struct IhsSettings {
   static constexpr int min_population = 1;
   std::string name = "pagmo-ihs";
-  int population = 20;
+  int population = 10;  // tuned (pagmo-sweep; BENCHMARKS.md): 20 before
   double phmcr = 0.85;
   double ppar_min = 0.35;
   double ppar_max = 0.99;

@@ -20,7 +20,7 @@ namespace {
 struct AnnealingSettings {
   static constexpr int min_population = 1;
   std::string name = "pagmo-simulated_annealing";
-  int population = 20;
+  int population = 60;  // tuned (pagmo-sweep; BENCHMARKS.md): 20 before
   double Ts = 10.0;
   double Tf = 0.1;
   int n_range_adj = 1;
@@ -49,8 +49,8 @@ struct AnnealingSettings {
 struct CompassSettings {
   static constexpr int min_population = 1;
   std::string name = "pagmo-compass_search";
-  int population = 20;
-  double start_range = 0.1;
+  int population = 60;  // tuned (pagmo-sweep; BENCHMARKS.md): 20 before
+  double start_range = 0.5;  // tuned: pagmo's default 0.1
   double stop_range = 0.01;
   double reduction_coeff = 0.5;
 

@@ -28,7 +28,7 @@ struct PsoSettings {
   double omega = 0.7298;
   double eta1 = 2.05;
   double eta2 = 2.05;
-  double max_vel = 0.5;
+  double max_vel = 0.1;  // tuned (pagmo-sweep; BENCHMARKS.md): pagmo's default 0.5
   int variant = 5;
   Topology neighb_type = Topology::lbest;
   int neighb_param = 4;
@@ -102,8 +102,8 @@ struct GacoSettings {
 struct BeeColonySettings {
   static constexpr int min_population = 2;
   std::string name = "pagmo-bee_colony";
-  int population = 20;
-  int limit = 20;
+  int population = 10;  // tuned (pagmo-sweep; BENCHMARKS.md): 20 before
+  int limit = 50;  // tuned: pagmo's default 20
 
   static const ParamDeclaration<BeeColonySettings>& params() {
     static const auto d = pagmo_params<BeeColonySettings>().integer(
@@ -119,7 +119,7 @@ struct BeeColonySettings {
 struct GwoSettings {
   static constexpr int min_population = 3;
   std::string name = "pagmo-gwo";
-  int population = 20;
+  int population = 3;  // tuned (pagmo-sweep; BENCHMARKS.md): 20 before
 
   static const ParamDeclaration<GwoSettings>& params() {
     static const auto d = pagmo_params<GwoSettings>();

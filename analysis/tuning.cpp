@@ -1,6 +1,7 @@
 #include "analysis/tuning.hpp"
 
 #include <algorithm>
+#include <map>
 #include <numeric>
 
 #include <fmt/format.h>
@@ -30,8 +31,16 @@ std::vector<double> ranks(const std::vector<double>& values) {
 
 }  // namespace
 
-std::vector<TunedVariant> rank_variants(sql::Database& db) {
+std::vector<std::string> swept_algorithms(sql::Database& db) {
+  std::vector<std::string> out;
+  sql::Statement q(db, "SELECT algorithm FROM variants GROUP BY algorithm ORDER BY min(variant)");
+  while (q.step()) out.push_back(q.text(0));
+  return out;
+}
+
+std::vector<TunedVariant> rank_variants(sql::Database& db, const std::string& algorithm) {
   std::vector<TunedVariant> v;
+  std::vector<long long> ids;  // database variant ids of v's entries
   {
     sql::Statement q(db, "SELECT label, algorithm, params_json, variant FROM variants ORDER BY variant");
     while (q.step()) {
@@ -39,9 +48,14 @@ std::vector<TunedVariant> rank_variants(sql::Database& db) {
       t.label = q.text(0);
       t.algorithm = q.text(1);
       t.params_json = q.text(2);
+      if (!algorithm.empty() && t.algorithm != algorithm) continue;
       v.push_back(t);
+      ids.push_back(q.integer(3));
     }
   }
+  if (v.empty()) throw Error(fmt::format("tune: {} holds no variant of '{}'", db.path(), algorithm));
+  std::map<long long, std::size_t> index;
+  for (std::size_t j = 0; j < ids.size(); ++j) index[ids[j]] = j;
   std::size_t conditions = 0;
   {
     sql::Statement q(db, "SELECT count(*) FROM conditions");
@@ -57,7 +71,9 @@ std::vector<TunedVariant> rank_variants(sql::Database& db) {
                    "JOIN tasks USING (task_id) GROUP BY tasks.condition, tasks.variant");
   while (q.step()) {
     const auto c = static_cast<std::size_t>(q.integer(0));
-    const auto j = static_cast<std::size_t>(q.integer(1));
+    const auto found = index.find(q.integer(1));
+    if (found == index.end()) continue;  // another algorithm's
+    const std::size_t j = found->second;
     runs.at(c).at(j) = static_cast<int>(q.integer(2));
     atpd[c][j] = q.real(3);
     autd[c][j] = q.real(4);

@@ -24,8 +24,12 @@ struct TunedVariant {
   int runs = 0;
 };
 
-// Best first. Throws Error when some variant has no stored run.
-std::vector<TunedVariant> rank_variants(sql::Database& db);
+// The algorithms a database's variants belong to, in the order the spec names them.
+std::vector<std::string> swept_algorithms(sql::Database& db);
+// Best first, among the variants of `algorithm` (every variant when empty), so a sweep of
+// several algorithms ranks each among its own. Throws Error when one of them has no
+// stored run.
+std::vector<TunedVariant> rank_variants(sql::Database& db, const std::string& algorithm = "");
 void print_ranking(const std::vector<TunedVariant>& ranking, std::size_t top, std::ostream& out);
 
 }  // namespace swarmbench

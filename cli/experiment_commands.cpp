@@ -251,14 +251,18 @@ void add_experiments(CLI::App& app, int& exit_code) {
   };
   auto tu = std::make_shared<TuneFlags>();
   CLI::App* tune = app.add_subcommand("tune", "Rank the settings of a tuning sweep (mean rank over conditions and "
-                                               "{ATPD, AUTD})");
+                                               "{ATPD, AUTD}), each algorithm's among its own");
   tune->add_option("db", tu->db, "Results database of a sweep")->required();
   tune->add_option("--top", tu->top, "How many settings to print (the defaults are always shown)")
       ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
   tune->callback([tu] {
     sql::Database db = open_results(tu->db);
-    print_ranking(rank_variants(db), tu->top, std::cout);
+    const std::vector<std::string> swept = swept_algorithms(db);
+    for (const std::string& algorithm : swept) {
+      if (swept.size() > 1) fmt::print("{}{}\n", &algorithm == &swept.front() ? "" : "\n", algorithm);
+      print_ranking(rank_variants(db, algorithm), tu->top, std::cout);
+    }
   });
 
   struct ExportFlags {

@@ -266,6 +266,12 @@ name = "random"
   ASSERT_EQ(tune.code, 0) << tune.err;
   EXPECT_NE(tune.out.find("   1 "), std::string::npos) << tune.out;
   EXPECT_NE(tune.out.find("random *"), std::string::npos) << tune.out;  // the defaults are always shown
+  // Each algorithm's settings are ranked among its own: two rankings, each from rank 1.
+  EXPECT_NE(tune.out.find("pso-tabu\nrank"), std::string::npos) << tune.out;
+  EXPECT_NE(tune.out.find("\nrandom\nrank"), std::string::npos) << tune.out;
+  std::size_t firsts = 0;
+  for (std::size_t at = tune.out.find("\n   1 "); at != std::string::npos; at = tune.out.find("\n   1 ", at + 1)) ++firsts;
+  EXPECT_EQ(firsts, 2U) << tune.out;
   const Result robots = run("export " + db + " --table robots");
   ASSERT_EQ(robots.code, 0) << robots.err;
   EXPECT_EQ(std::count(robots.out.begin(), robots.out.end(), '\n'), 1 + 12 * 4);  // a row per run and robot

@@ -37,7 +37,8 @@ TEST(Spec, ShippedSpecsParseWithTheirSizes) {
   const std::vector<std::pair<std::string, std::size_t>> sizes{
       {"table1", 375}, {"fig6", 240}, {"fig7", 300}, {"fig8", 1500}, {"fig9", 1500}, {"fig10", 300},
       {"fig11", 300}, {"hbmo-sweep", 1440}, {"aco-sweep", 1440}, {"pso-sweep", 1440}, {"velocity-sweep", 90},
-      {"ablation", 1000}, {"fairness", 2250}, {"scaling", 60}, {"baselines", 750}, {"orca-sweep", 1440}};
+      {"ablation", 1000}, {"fairness", 2250}, {"scaling", 60}, {"baselines", 750}, {"orca-sweep", 1440},
+      {"pagmo-sweep", 6690}, {"roster", 2500}};
   EXPECT_EQ(shipped_spec_names().size(), sizes.size());
   for (const auto& [name, tasks] : sizes) {
     const ExperimentSpec s = shipped_spec(name);
@@ -274,7 +275,9 @@ TEST(Spec, ShippedSpecsKeepTheirHashes) {
       {"fig9", "f0fddbe0bff7d5e6"},
       {"hbmo-sweep", "42108cb924fb320a"},
       {"orca-sweep", "4b2d49861fe0625a"},
+      {"pagmo-sweep", "92b0a2d6d685c855"},
       {"pso-sweep", "26b90579dedca8cf"},
+      {"roster", "2e36c01e799322e3"},
       {"scaling", "75683e6016dfb84e"},
       {"table1", "4c184b15f4f6d7ac"},
       {"velocity-sweep", "4c27fa053901c509"},
