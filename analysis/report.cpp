@@ -177,20 +177,26 @@ TextTable failures_table(const RunSet& s) {
   return t;
 }
 
-// Where every run came from: seeds, parameters, code version, host, compiler.
+// Where every run came from: seeds, parameters, code version, host, compiler, plugin.
 TextTable provenance_table(const RunSet& s, sql::Database& db) {
   TextTable t;
   t.caption = fmt::format("{}: provenance of every run", s.experiment);
   t.header = {"task", "condition", "algorithm", "run", "world seed", "optimizer seed", "parameters", "version",
-              "commit", "compiler", "build", "host", "finished (UTC)"};
+              "commit", "compiler", "build", "host", "finished (UTC)", "plugin"};
+  // A database written before plugins (or only read since) may lack plugin_runs.
+  sql::Statement has(db, "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'plugin_runs'");
+  has.step();
+  const std::string plugin = has.integer(0) > 0 ? "coalesce(p.plugin || ' ' || p.version || ' (sha256 ' || p.sha256 || ')', '-')"
+                                                : "'-'";
+  const std::string join = has.integer(0) > 0 ? "LEFT JOIN plugin_runs p USING (task_id) " : "";
   sql::Statement q(db,
                    "SELECT task_id, conditions.label, variants.label, tasks.run, world_seed, optimizer_seed, "
-                   "params_json, swarmbench_version, git_describe, compiler, build_type, host, finished_utc FROM runs "
-                   "JOIN tasks USING (task_id) JOIN conditions USING (condition) JOIN variants USING (variant) "
-                   "ORDER BY task_id");
+                   "params_json, swarmbench_version, git_describe, compiler, build_type, host, finished_utc, " + plugin +
+                       " FROM runs JOIN tasks USING (task_id) JOIN conditions USING (condition) JOIN variants USING "
+                       "(variant) " + join + "ORDER BY task_id");
   while (q.step()) {
     std::vector<std::string> row;
-    for (int c = 0; c < 13; ++c) row.push_back(c == 0 || c == 3 ? std::to_string(q.integer(c)) : q.text(c));
+    for (int c = 0; c < 14; ++c) row.push_back(c == 0 || c == 3 ? std::to_string(q.integer(c)) : q.text(c));
     t.rows.push_back(std::move(row));
   }
   return t;
