@@ -13,10 +13,7 @@
 namespace swarmbench {
 
 void AcoOptimizer::check_budget(std::size_t budget) const {
-  if (static_cast<std::size_t>(settings_.archive) > budget) {
-    throw Error(fmt::format("{}.archive: {} is out of range for a budget of {} evaluations; allowed [2, {}]",
-                            settings_.name, settings_.archive, budget, budget));
-  }
+  require_within_budget(settings_.name, "archive", settings_.archive, 2, budget);
 }
 
 void AcoOptimizer::minimize(Evaluator& ev, const Eigen::MatrixXd& warm_start, Rng& rng) {

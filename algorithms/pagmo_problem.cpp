@@ -8,6 +8,7 @@
 #include <pagmo/population.hpp>
 #include <pagmo/problem.hpp>
 
+#include "algorithms/params.hpp"
 #include "algorithms/sampling.hpp"
 #include "core/error.hpp"
 
@@ -71,10 +72,7 @@ void search_with_pagmo(Evaluator& ev, const Eigen::MatrixXd& warm_start, Rng& rn
 }
 
 void check_population(const std::string& name, int population, int min_population, std::size_t budget) {
-  if (static_cast<std::size_t>(population) > budget) {
-    throw Error(fmt::format("{}.population: {} is out of range for a budget of {} evaluations; allowed [{}, {}]", name,
-                            population, budget, min_population, budget));
-  }
+  require_within_budget(name, "population", population, min_population, budget);
 }
 
 unsigned generations_for(std::size_t remaining, std::size_t per_generation) {

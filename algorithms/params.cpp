@@ -86,6 +86,14 @@ double Params::operator[](std::string_view name) const {
   return it->second;
 }
 
+void require_within_budget(const std::string& algorithm, const char* parameter, int value, int minimum,
+                           std::size_t budget) {
+  if (value < 0 || static_cast<std::size_t>(value) > budget) {
+    throw Error(fmt::format("{}.{}: {} is out of range for a budget of {} evaluations; allowed [{}, {}]", algorithm,
+                            parameter, value, budget, minimum, budget));
+  }
+}
+
 std::pair<std::string, std::string> split_param_assignment(const std::string& text) {
   const auto eq = text.find('=');
   if (eq == std::string::npos || eq == 0 || eq + 1 == text.size()) {

@@ -77,6 +77,12 @@ class Params {
   ParamValues values_;
 };
 
+// For check_budget: throws Error("<algorithm>.<parameter>: N is out of range for a
+// budget of B evaluations; allowed [minimum, B]") when `value` (a population, say) does
+// not fit the budget.
+void require_within_budget(const std::string& algorithm, const char* parameter, int value, int minimum,
+                           std::size_t budget);
+
 // Splits "name=value" (the command line's --param); throws Error naming the text.
 std::pair<std::string, std::string> split_param_assignment(const std::string& text);
 // The spec of `name` among `specs`, or Error naming the closest.

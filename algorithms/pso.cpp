@@ -11,10 +11,7 @@
 namespace swarmbench {
 
 void PsoOptimizer::check_budget(std::size_t budget) const {
-  if (static_cast<std::size_t>(settings_.particles) > budget) {
-    throw Error(fmt::format("{}.particles: {} is out of range for a budget of {} evaluations; allowed [2, {}]",
-                            settings_.name, settings_.particles, budget, budget));
-  }
+  require_within_budget(settings_.name, "particles", settings_.particles, 2, budget);
 }
 
 void PsoOptimizer::minimize(Evaluator& ev, const Eigen::MatrixXd& warm_start, Rng& rng) {

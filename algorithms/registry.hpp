@@ -24,10 +24,14 @@
 #include <vector>
 
 #include "algorithms/params.hpp"
-#include "core/local_policy.hpp"
 #include "core/optimizer.hpp"
 
 namespace swarmbench {
+
+// Declared only, so that a searcher's registration does not pull in the world and
+// perception; a local policy's own header includes core/local_policy.hpp.
+class LocalPolicy;
+using LocalPolicyPtr = std::unique_ptr<LocalPolicy>;
 
 enum class AlgorithmKind { searcher, local_policy, ideal_pursuer };
 const char* kind_name(AlgorithmKind kind);  // "searcher", "local policy", "ideal pursuer"

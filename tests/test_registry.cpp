@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "core/error.hpp"
+#include "core/local_policy.hpp"
 #include "experiments/contract_check.hpp"
 
 namespace swarmbench {

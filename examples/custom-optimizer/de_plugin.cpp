@@ -5,7 +5,6 @@
 
 #include "algorithms/plugin.hpp"
 #include "algorithms/sampling.hpp"
-#include "core/error.hpp"
 
 using namespace swarmbench;
 
@@ -30,10 +29,7 @@ class De final : public Optimizer {
   std::string name() const override { return s_.name; }
   ParamValues parameters() const override { return de_params().read(s_); }
   void check_budget(std::size_t budget) const override {
-    if (static_cast<std::size_t>(s_.population) > budget) {
-      throw Error(s_.name + ".population: " + std::to_string(s_.population) + " is out of range for a budget of " +
-                  std::to_string(budget) + " evaluations; allowed [4, " + std::to_string(budget) + "]");
-    }
+    require_within_budget(s_.name, "population", s_.population, 4, budget);  // one population must fit
   }
 
   void minimize(Evaluator& ev, const Eigen::MatrixXd& warm_start, Rng& rng) override {
