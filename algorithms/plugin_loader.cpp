@@ -6,6 +6,7 @@
 #include <cerrno>
 #include <cstring>
 #include <deque>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 
@@ -24,9 +25,16 @@ std::deque<LoadedPlugin>& plugins() {
 
 PluginEntry entry_of(const std::string& path) {
   // RTLD_LOCAL: a plugin's own symbols stay its own; ours it finds in the libraries
-  // already loaded. Never closed (see the header).
-  void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (handle == nullptr) throw Error(fmt::format("--plugin: cannot load {}: {}", path, dlerror()));
+  // already loaded. Never closed (see the header). An absolute path, so that a bare file
+  // name means the file here, not a search of the library path.
+  const std::string file = std::filesystem::absolute(path).string();
+  void* handle = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (handle == nullptr) {
+    const std::string why = dlerror();
+    const bool symbols = why.find("undefined symbol") != std::string::npos;
+    throw Error(fmt::format("--plugin: cannot load {}: {}{}", path, why,
+                            symbols ? " (built against another swarmbench or C++ ABI? rebuild it against this one)" : ""));
+  }
   void* entry = dlsym(handle, plugin_entry_name);
   if (entry == nullptr) {
     throw Error(fmt::format("--plugin: {} is not a swarmbench plugin (no {}; see SWARMBENCH_PLUGIN in "
@@ -39,6 +47,10 @@ PluginEntry entry_of(const std::string& path) {
 }  // namespace
 
 std::string file_sha256(const std::string& path) {
+  std::error_code error;
+  if (std::filesystem::exists(path, error) && !std::filesystem::is_regular_file(path, error)) {
+    throw Error(fmt::format("--plugin: {} is not a file; give the plugin's shared library (.so)", path));
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(fmt::format("--plugin: cannot read {}: {}", path, std::strerror(errno)));
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -72,8 +84,9 @@ const LoadedPlugin& load_plugin(const std::string& path) {
   if (code != 0) throw Error(fmt::format("--plugin: {} (plugin {} {}) failed to register: {}", path, name, version, error));
   for (const LoadedPlugin& p : plugins()) {
     if (p.id.name == name) {
-      throw Error(fmt::format("--plugin: {}: plugin '{}' is already loaded from {} (another build: sha256 {})", path,
-                              name, p.path, p.id.sha256));
+      throw Error(fmt::format("--plugin: {}: plugin '{}' is already loaded from {}, another build (sha256 {} there, {} "
+                              "here)",
+                              path, name, p.path, p.id.sha256, sha));
     }
   }
   LoadedPlugin loaded{path, PluginId{name, version, sha}, {}};

@@ -1,6 +1,10 @@
 // `swarmbench check ALGORITHM... | --all [--plugin PATH]`: the Optimizer contract
 // (experiments/contract_check.hpp) as a command anyone can run on their optimizer.
+#include <atomic>
+#include <chrono>
+#include <cstdlib>
 #include <iostream>
+#include <thread>
 #include <memory>
 #include <string>
 #include <vector>
@@ -13,6 +17,12 @@
 #include "experiments/contract_check.hpp"
 
 namespace swarmbench::cli {
+namespace {
+
+// How long one algorithm's checks may take; the slowest shipped one needs about 1 s.
+constexpr std::chrono::seconds watchdog{120};
+
+}  // namespace
 
 void add_check(CLI::App& app, int& exit_code) {
   struct Flags {
@@ -34,18 +44,41 @@ void add_check(CLI::App& app, int& exit_code) {
     for (const std::string& name : names) find_algorithm(name);  // every name known before any work
     std::size_t failed = 0;
     std::size_t total = 0;
+    // A minimize() that never returns (one that goes on asking after the budget is spent)
+    // is a failure to report, not a hang: a watchdog ends the command.
+    auto checked = std::make_shared<std::atomic<std::size_t>>(0);  // shared: the thread may outlive this call
+    std::thread([checked, count = names.size()] {
+      std::size_t last = checked->load();
+      auto since = std::chrono::steady_clock::now();
+      while (checked->load() < count) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(200));
+        if (checked->load() != last) {
+          last = checked->load();
+          since = std::chrono::steady_clock::now();
+        } else if (std::chrono::steady_clock::now() - since > watchdog) {
+          fmt::print("  FAIL  no answer in {} s: does minimize() return when the budget is spent "
+                     "(Evaluator::remaining() == 0)?\n", std::chrono::duration_cast<std::chrono::seconds>(watchdog).count());
+          std::fflush(stdout);
+          fmt::print(stderr, "swarmbench: error: check: an algorithm did not return\n");
+          std::_Exit(1);
+        }
+      }
+    }).detach();
     for (const std::string& name : names) {
       const AlgorithmInfo& a = find_algorithm(name);
       fmt::print("{} ({}, {})\n", a.name, kind_name(a.kind), a.origin());
       std::fflush(stdout);
-      for (const ContractCheck& c : check_contract(name)) {
+      const std::vector<ContractCheck> checks = check_contract(name);
+      ++*checked;
+      for (const ContractCheck& c : checks) {
         fmt::print("  {}  {:<13} {}\n", c.passed ? "pass" : "FAIL", c.name, c.detail);
         failed += c.passed ? 0 : 1;
         ++total;
       }
       std::fflush(stdout);
     }
-    fmt::print("check: {} of {} checks passed over {} algorithms\n", total - failed, total, names.size());
+    fmt::print("check: {} of {} checks passed over {} algorithm{}\n", total - failed, total, names.size(),
+               names.size() == 1 ? "" : "s");
     if (failed > 0) throw Error(fmt::format("check: {} of {} checks failed", failed, total));
     exit_code = 0;
   });

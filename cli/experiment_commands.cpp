@@ -18,6 +18,7 @@
 #include "core/error.hpp"
 #include "experiments/mpi_runner.hpp"
 #include "experiments/progress.hpp"
+#include "experiments/replay.hpp"
 #include "experiments/runner.hpp"
 #include "experiments/spec.hpp"
 #include "experiments/store.hpp"
@@ -113,6 +114,8 @@ void print_header(const ExperimentSpec& spec, const Store& store, const std::str
   fmt::print("  results in {}\n", store.path());
   if (store.added_tasks()) fmt::print("extending experiment {}: {} new tasks\n", spec.name, *store.added_tasks());
   std::fflush(stdout);
+  sql::Database read = open_results(store.path());
+  require_algorithms(read, "run");  // notes a plugin build other than the one that made stored runs
 }
 
 // What a run did (`details`: lines after the count), then the table; the exit code.

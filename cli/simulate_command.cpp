@@ -96,7 +96,10 @@ void print_metrics(const SimulateRequest& rq, const SimulateResult& r) {
              rq.algorithm, rq.episode.mode == PlanningMode::centralized ? "centralized" : "decentralized");
   if (!rq.algorithm_params.empty()) {
     std::string given;
-    for (const auto& [name, value] : rq.algorithm_params) given += fmt::format(" {}={}", name, value);
+    const AlgorithmInfo& info = find_algorithm(rq.algorithm);
+    for (const auto& [name, value] : rq.algorithm_params) {
+      given += fmt::format(" {}={}", name, find_param(info.name, info.params, name).value_text(value));
+    }
     fmt::print("  parameters  {}\n", given);
   }
   fmt::print("  world        n = {} robots, m = {} boxes, v = {}, W = {}, H = {}\n", m.robots,

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <optional>
 
 #include <fmt/format.h>
 
@@ -33,15 +32,17 @@ bool has_table(sql::Database& db, const char* name) {
   return q.integer(0) > 0;
 }
 
-// The plugin that made runs of `algorithm`, as the database recorded it, if any did.
-std::optional<PluginId> recorded_plugin(sql::Database& db, const std::string& algorithm) {
-  if (!has_table(db, "plugin_runs")) return std::nullopt;
+// The plugin builds that made runs of `algorithm`, as the database recorded them.
+std::vector<PluginId> recorded_plugins(sql::Database& db, const std::string& algorithm) {
+  std::vector<PluginId> out;
+  if (!has_table(db, "plugin_runs")) return out;
   sql::Statement q(db,
                    "SELECT p.plugin, p.version, p.sha256 FROM plugin_runs p JOIN tasks t ON t.task_id = p.task_id "
-                   "JOIN variants v ON v.variant = t.variant WHERE v.algorithm = ? ORDER BY p.task_id LIMIT 1");
+                   "JOIN variants v ON v.variant = t.variant WHERE v.algorithm = ? GROUP BY p.sha256 "
+                   "ORDER BY min(p.task_id)");
   q.bind(1, algorithm);
-  if (!q.step()) return std::nullopt;
-  return PluginId{q.text(0), q.text(1), q.text(2)};
+  while (q.step()) out.push_back(PluginId{q.text(0), q.text(1), q.text(2)});
+  return out;
 }
 
 ExperimentSpec stored_spec(sql::Database& db) {
@@ -60,29 +61,33 @@ ExperimentSpec stored_spec(sql::Database& db) {
 }  // namespace
 
 void require_algorithms(sql::Database& db, const std::string& command) {
-  sql::Statement q(db, "SELECT DISTINCT algorithm FROM variants ORDER BY variant");
+  std::vector<std::string> missing;
+  sql::Statement q(db, "SELECT algorithm FROM variants GROUP BY algorithm ORDER BY min(variant)");
   while (q.step()) {
     const std::string algorithm = q.text(0);
-    const std::optional<PluginId> made_by = recorded_plugin(db, algorithm);
+    const std::vector<PluginId> made_by = recorded_plugins(db, algorithm);
     const AlgorithmInfo* here = nullptr;
     for (const AlgorithmInfo& a : algorithms()) {
       if (a.name == algorithm) here = &a;
     }
-    if (here == nullptr && made_by) {
-      throw Error(fmt::format("{}: {} needs plugin '{}' {} (sha256 {}) for algorithm '{}'; load it with --plugin PATH",
-                              command, db.path(), made_by->name, made_by->version, made_by->sha256, algorithm));
-    }
     if (here == nullptr) {
-      throw Error(fmt::format("{}: {} holds runs of algorithm '{}', which is not registered here (a plugin's?); load "
-                              "its plugin with --plugin PATH",
-                              command, db.path(), algorithm));
+      missing.push_back(made_by.empty()
+                            ? fmt::format("algorithm '{}', which is not registered here (a plugin's?)", algorithm)
+                            : fmt::format("plugin '{}' {} (sha256 {}) for algorithm '{}'", made_by.front().name,
+                                          made_by.front().version, made_by.front().sha256, algorithm));
+      continue;
     }
-    if (made_by && made_by->sha256 != here->plugin.sha256) {
-      fmt::print(stderr, "{}: note: '{}' here is plugin {} {} (sha256 {}); {}'s runs were made by {} {} (sha256 {})\n",
-                 command, algorithm, here->plugin.name, here->plugin.version, here->plugin.sha256, db.path(),
-                 made_by->name, made_by->version, made_by->sha256);
+    for (const PluginId& p : made_by) {
+      if (p.sha256 == here->plugin.sha256) continue;
+      fmt::print(stderr, "{}: note: '{}' here is {} (sha256 {}); some of {}'s runs of it were made by {} {} (sha256 {})\n",
+                 command, algorithm, here->origin(), here->plugin.empty() ? "-" : here->plugin.sha256, db.path(),
+                 p.name, p.version, p.sha256);
     }
   }
+  if (missing.empty()) return;
+  std::string all;
+  for (const std::string& m : missing) all += (all.empty() ? "" : "; ") + m;
+  throw Error(fmt::format("{}: {} needs {}; load it with --plugin PATH", command, db.path(), all));
 }
 
 std::size_t ReplayReport::differing() const {

@@ -62,6 +62,7 @@ class Reader {
   Reader(std::string source, std::size_t max_tasks) : source_(std::move(source)), max_tasks_(max_tasks) {}
 
   std::size_t max_tasks() const { return max_tasks_; }
+  const std::string& source() const { return source_; }
 
   [[noreturn]] void fail(const toml::source_region& at, const std::string& field, const std::string& what) const {
     throw Error(fmt::format("spec {}:{}:{}: {}: {}", source_, at.begin.line, at.begin.column, field, what));
@@ -622,10 +623,20 @@ std::vector<std::string> read_plugins(const Reader& in, const toml::table& root,
     out.push_back(*path);
     if (base == nullptr) continue;
     const std::filesystem::path p(*path);
+    const std::filesystem::path file = p.is_absolute() || base->empty() ? p : *base / p;
+    std::error_code error;
+    if (!std::filesystem::exists(file, error) && !loaded_plugins().empty()) {
+      // The plugins given with --plugin stand in for a spec's that is not where it says.
+      fmt::print(stderr, "spec {}: {}: {} not found; using the plugins given with --plugin\n", in.source(), field,
+                 file.string());
+      continue;
+    }
     try {
-      load_plugin((p.is_absolute() || base->empty() ? p : *base / p).string());
+      load_plugin(file.string());
     } catch (const Error& e) {
-      in.fail(item, field, e.what());
+      std::string what = e.what();
+      if (what.rfind("--plugin: ", 0) == 0) what.erase(0, 10);
+      in.fail(item, field, what);
     }
   }
   return out;

@@ -54,7 +54,7 @@ def main():
     r = run([exe, "algorithms", "--plugin", plugin])
     expect(r.returncode == 0 and "de  (searcher, plugin custom-de 1.0)" in r.stdout, "algorithms lists the plugin's de", r)
     r = run([exe, "check", "de", "--plugin", plugin])
-    expect(r.returncode == 0 and "check: 5 of 5 checks passed" in r.stdout, "the plugin's de passes check", r)
+    expect(r.returncode == 0 and "check: 5 of 5 checks passed over 1 algorithm" in r.stdout, "the plugin's de passes check", r)
 
     db = os.path.join(work, "de.db")
     r = run([exe, "run", os.path.join(example, "table1-de.toml"), "--db", db])
@@ -81,6 +81,23 @@ def main():
         expect(r.returncode == 1 and len(lines) == 1 and "needs plugin 'custom-de' 1.0" in lines[0],
                f"{command[0]} without the plugin fails with one line naming it", r)
     expect(not os.path.exists(os.path.join(work, "report")), "report without the plugin writes nothing")
+
+    r = run([exe, "algorithms", "--plugin", os.path.join(example, "build")])
+    expect(r.returncode == 1 and r.stderr.strip().endswith("is not a file; give the plugin's shared library (.so)")
+           and len(r.stderr.strip().splitlines()) == 1, "a folder given as a plugin is refused in one line", r)
+    r = run([exe, "algorithms", "--plugin", "libcustom_de.so"], cwd=os.path.join(example, "build"))
+    expect(r.returncode == 0 and "plugin custom-de 1.0" in r.stdout, "a bare file name is the file in this folder", r)
+    moved = os.path.join(work, "moved")
+    os.makedirs(moved)
+    with open(os.path.join(moved, "small.toml"), "w") as f:
+        f.write('name = "small"\nplugins = ["build/libcustom_de.so"]\nruns = 1\n[world]\npaper_problem = [1]\n'
+                '[[algorithms]]\nname = "de"\n')
+    r = run([exe, "run", os.path.join(moved, "small.toml"), "--db", os.path.join(moved, "small.db"), "--plugin", plugin])
+    expect(r.returncode == 0 and "using the plugins given with --plugin" in r.stderr,
+           "--plugin stands in for a spec's plugin that is not where it says", r)
+    r = run([exe, "run", os.path.join(moved, "small.toml"), "--db", os.path.join(moved, "other.db")])
+    expect(r.returncode == 1 and "plugins[0]: cannot read" in r.stderr and len(r.stderr.strip().splitlines()) == 1,
+           "without --plugin, a spec's missing plugin is refused with its line", r)
 
     breakers = os.path.join(test_plugins, "test_plugin_contract_breakers.so")
     for algorithm, clause in (("skips-warm-start", "FAIL  warm start"), ("uses-the-clock", "FAIL  determinism")):
