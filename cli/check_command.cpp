@@ -46,14 +46,15 @@ void add_check(CLI::App& app, int& exit_code) {
     std::size_t total = 0;
     // A minimize() that never returns (one that goes on asking after the budget is spent)
     // is a failure to report, not a hang: a watchdog ends the command.
-    auto checked = std::make_shared<std::atomic<std::size_t>>(0);  // shared: the thread may outlive this call
-    std::thread([checked, count = names.size()] {
-      std::size_t last = checked->load();
+    std::atomic<std::size_t> checked{0};
+    // Stopped and joined when the command ends, however it ends.
+    const std::jthread guard([&checked](const std::stop_token& stop) {
+      std::size_t last = checked.load();
       auto since = std::chrono::steady_clock::now();
-      while (checked->load() < count) {
-        std::this_thread::sleep_for(std::chrono::milliseconds(200));
-        if (checked->load() != last) {
-          last = checked->load();
+      while (!stop.stop_requested()) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        if (checked.load() != last) {
+          last = checked.load();
           since = std::chrono::steady_clock::now();
         } else if (std::chrono::steady_clock::now() - since > watchdog) {
           fmt::print("  FAIL  no answer in {} s: does minimize() return when the budget is spent "
@@ -63,13 +64,13 @@ void add_check(CLI::App& app, int& exit_code) {
           std::_Exit(1);
         }
       }
-    }).detach();
+    });
     for (const std::string& name : names) {
       const AlgorithmInfo& a = find_algorithm(name);
       fmt::print("{} ({}, {})\n", a.name, kind_name(a.kind), a.origin());
       std::fflush(stdout);
       const std::vector<ContractCheck> checks = check_contract(name);
-      ++*checked;
+      ++checked;
       for (const ContractCheck& c : checks) {
         fmt::print("  {}  {:<13} {}\n", c.passed ? "pass" : "FAIL", c.name, c.detail);
         failed += c.passed ? 0 : 1;
