@@ -8,7 +8,6 @@
 #include <pagmo/population.hpp>
 #include <pagmo/problem.hpp>
 
-#include "algorithms/params.hpp"
 #include "algorithms/sampling.hpp"
 #include "core/error.hpp"
 
@@ -69,10 +68,6 @@ void search_with_pagmo(Evaluator& ev, const Eigen::MatrixXd& warm_start, Rng& rn
   } catch (const BudgetSpent&) {
     // The budget ended the run; the Evaluator holds the best point.
   }
-}
-
-void check_population(const std::string& name, int population, int min_population, std::size_t budget) {
-  require_within_budget(name, "population", population, min_population, budget);
 }
 
 unsigned generations_for(std::size_t remaining, std::size_t per_generation) {

@@ -50,10 +50,6 @@ using MakeAlgorithm = std::function<pagmo::algorithm(unsigned seed, std::size_t 
 void search_with_pagmo(Evaluator& ev, const Eigen::MatrixXd& warm_start, Rng& rng, int population,
                        const MakeAlgorithm& make);
 
-// Throws Error("<name>.population: N is out of range for a budget of B evaluations;
-// allowed [min, B]") when the population cannot fit the budget.
-void check_population(const std::string& name, int population, int min_population, std::size_t budget);
-
 // Generations of `per_generation` evaluations that cover `remaining` (at least one).
 unsigned generations_for(std::size_t remaining, std::size_t per_generation);
 

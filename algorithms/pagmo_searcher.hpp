@@ -34,7 +34,7 @@ class PagmoSearcher final : public Optimizer {
                       [this, d](unsigned seed, std::size_t remaining) { return s_.algorithm(seed, remaining, d); });
   }
   void check_budget(std::size_t budget) const override {
-    check_population(s_.name, s_.population, S::min_population, budget);
+    require_within_budget(s_.name, "population", s_.population, S::min_population, budget);
   }
   ParamValues parameters() const override { return S::params().read(s_); }
 

@@ -56,17 +56,25 @@ struct AlgorithmInfo {
   std::string origin() const;  // "swarmbench", or "plugin NAME VERSION"
 };
 
-// A searcher whose class Opt is constructed from its settings struct S; S's `name`, if
-// it has one, is set to the registered name.
+namespace registry_detail {
+// A factory of T (a Base) built from its settings struct S; S's `name`, if it has one,
+// is set to the registered name.
+template <class Base, class T, class S>
+std::function<std::unique_ptr<Base>(const Params&)> factory(const ParamDeclaration<S>& params, S defaults) {
+  return [params, defaults](const Params& p) -> std::unique_ptr<Base> {
+    S s = params.build(p, defaults);
+    if constexpr (requires { s.name = p.algorithm(); }) s.name = p.algorithm();
+    return std::make_unique<T>(std::move(s));
+  };
+}
+}  // namespace registry_detail
+
+// A searcher whose class Opt is constructed from its settings struct S.
 template <class Opt, class S>
 AlgorithmInfo searcher(std::string name, std::string description, const ParamDeclaration<S>& params,
                        S defaults = S{}) {
   AlgorithmInfo info{std::move(name), std::move(description), AlgorithmKind::searcher, params.specs(defaults), {}, {}, {}};
-  info.make_searcher = [params, defaults](const Params& p) -> OptimizerPtr {
-    S s = params.build(p, defaults);
-    if constexpr (requires { s.name = p.algorithm(); }) s.name = p.algorithm();
-    return std::make_unique<Opt>(std::move(s));
-  };
+  info.make_searcher = registry_detail::factory<Optimizer, Opt>(params, std::move(defaults));
   return info;
 }
 
@@ -75,11 +83,7 @@ template <class P, class S>
 AlgorithmInfo policy(std::string name, std::string description, const ParamDeclaration<S>& params,
                      S defaults = S{}, AlgorithmKind kind = AlgorithmKind::local_policy) {
   AlgorithmInfo info{std::move(name), std::move(description), kind, params.specs(defaults), {}, {}, {}};
-  info.make_policy = [params, defaults](const Params& p) -> LocalPolicyPtr {
-    S s = params.build(p, defaults);
-    if constexpr (requires { s.name = p.algorithm(); }) s.name = p.algorithm();
-    return std::make_unique<P>(std::move(s));
-  };
+  info.make_policy = registry_detail::factory<LocalPolicy, P>(params, std::move(defaults));
   return info;
 }
 

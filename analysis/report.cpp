@@ -184,11 +184,9 @@ TextTable provenance_table(const RunSet& s, sql::Database& db) {
   t.header = {"task", "condition", "algorithm", "run", "world seed", "optimizer seed", "parameters", "version",
               "commit", "compiler", "build", "host", "finished (UTC)", "plugin"};
   // A database written before plugins (or only read since) may lack plugin_runs.
-  sql::Statement has(db, "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'plugin_runs'");
-  has.step();
-  const std::string plugin = has.integer(0) > 0 ? "coalesce(p.plugin || ' ' || p.version || ' (sha256 ' || p.sha256 || ')', '-')"
-                                                : "'-'";
-  const std::string join = has.integer(0) > 0 ? "LEFT JOIN plugin_runs p USING (task_id) " : "";
+  const bool plugins = sql::has_table(db, "plugin_runs");
+  const std::string plugin = plugins ? "coalesce(p.plugin || ' ' || p.version || ' (sha256 ' || p.sha256 || ')', '-')" : "'-'";
+  const std::string join = plugins ? "LEFT JOIN plugin_runs p USING (task_id) " : "";
   sql::Statement q(db,
                    "SELECT task_id, conditions.label, variants.label, tasks.run, world_seed, optimizer_seed, "
                    "params_json, swarmbench_version, git_describe, compiler, build_type, host, finished_utc, " + plugin +

@@ -91,8 +91,7 @@ std::map<long long, StepCurve> load_step_curves(sql::Database& db) {
 
 std::vector<FailedTask> load_failures(sql::Database& db) {
   std::vector<FailedTask> out;
-  sql::Statement has(db, "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'failures'");
-  if (!has.step() || has.integer(0) == 0) return out;
+  if (!sql::has_table(db, "failures")) return out;
   sql::Statement f(db, "SELECT task_id, condition, variant, run, message, failed_utc FROM failures "
                        "JOIN tasks USING (task_id) ORDER BY task_id");
   while (f.step()) {

@@ -25,17 +25,10 @@ bool same_bits(double a, double b) {
 
 double column_value(const sql::Statement& q, int c) { return q.is_null(c) ? null_value : q.real(c); }
 
-bool has_table(sql::Database& db, const char* name) {
-  sql::Statement q(db, "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = ?");
-  q.bind(1, std::string(name));
-  q.step();
-  return q.integer(0) > 0;
-}
-
 // The plugin builds that made runs of `algorithm`, as the database recorded them.
 std::vector<PluginId> recorded_plugins(sql::Database& db, const std::string& algorithm) {
   std::vector<PluginId> out;
-  if (!has_table(db, "plugin_runs")) return out;
+  if (!sql::has_table(db, "plugin_runs")) return out;
   sql::Statement q(db,
                    "SELECT p.plugin, p.version, p.sha256 FROM plugin_runs p JOIN tasks t ON t.task_id = p.task_id "
                    "JOIN variants v ON v.variant = t.variant WHERE v.algorithm = ? GROUP BY p.sha256 "

@@ -156,4 +156,10 @@ void Transaction::commit() {
   done_ = true;
 }
 
+bool has_table(Database& db, const std::string& name) {
+  Statement q(db, "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = ?");
+  q.bind(1, name);
+  return q.step() && q.integer(0) > 0;
+}
+
 }  // namespace swarmbench::sql

@@ -75,4 +75,7 @@ class Transaction {
   bool done_ = false;
 };
 
+// Whether the database holds a table of that name (one a later version added, say).
+bool has_table(Database& db, const std::string& name);
+
 }  // namespace swarmbench::sql
