@@ -2,6 +2,7 @@
 # episodes and metrics. Knows nothing of the folders above it.
 add_library(swarmbench_core
   atomic_file.cpp
+  box_sweep.cpp
   episode.cpp
   error.cpp
   evaluator.cpp

@@ -69,6 +69,54 @@ double segment_disc_distance(const Vec2& a, const Vec2& b, const Disc& disc) {
   return std::max(0.0, point_segment_distance(disc.center, a, b) - disc.radius);
 }
 
+double min_signed_segment_box_distance(const Vec2& a, const Vec2& b, const Box& box) {
+  const Vec2 d = b - a;
+  double enter = 0.0;
+  double leave = 1.0;
+  for (int axis = 0; axis < 2; ++axis) {
+    if (d[axis] == 0.0) {
+      if (a[axis] < box.lo[axis] || a[axis] > box.hi[axis]) return segment_box_distance(a, b, box);
+      continue;
+    }
+    double s0 = (box.lo[axis] - a[axis]) / d[axis];
+    double s1 = (box.hi[axis] - a[axis]) / d[axis];
+    if (s0 > s1) std::swap(s0, s1);
+    enter = std::max(enter, s0);
+    leave = std::min(leave, s1);
+    if (enter > leave) return segment_box_distance(a, b, box);
+  }
+  // The four faces' affine functions f_k(s) = -depth_k(a + s d): lo.x - x, x - hi.x, ...
+  const std::array<double, 4> at0{box.lo.x() - a.x(), a.x() - box.hi.x(), box.lo.y() - a.y(), a.y() - box.hi.y()};
+  const std::array<double, 4> slope{-d.x(), d.x(), -d.y(), d.y()};
+  auto value = [&](double s) {
+    double v = -std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < 4; ++k) v = std::max(v, at0[k] + s * slope[k]);
+    return v;
+  };
+  double best = std::min(value(enter), value(leave));
+  for (std::size_t j = 0; j < 4; ++j) {
+    for (std::size_t k = j + 1; k < 4; ++k) {
+      if (slope[j] == slope[k]) continue;
+      const double s = (at0[k] - at0[j]) / (slope[j] - slope[k]);
+      if (s > enter && s < leave) best = std::min(best, value(s));
+    }
+  }
+  return best;
+}
+
+double signed_distance_slope(const Vec2& p, const Box& box, const Vec2& d) {
+  if (!box.contains(p)) return (p - p.cwiseMax(box.lo).cwiseMin(box.hi)).dot(d);
+  // Inside or on the boundary: the largest rate among the faces nearest to p.
+  const std::array<double, 4> depth{p.x() - box.lo.x(), box.hi.x() - p.x(), p.y() - box.lo.y(), box.hi.y() - p.y()};
+  const std::array<double, 4> rate{-d.x(), d.x(), -d.y(), d.y()};
+  const double nearest = *std::min_element(depth.begin(), depth.end());
+  double slope = -std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < 4; ++k) {
+    if (depth[k] == nearest) slope = std::max(slope, rate[k]);
+  }
+  return slope;
+}
+
 double closest_approach(const Vec2& a0, const Vec2& a1, const Vec2& b0, const Vec2& b1) {
   return point_segment_distance(Vec2::Zero(), a0 - b0, a1 - b1);
 }

@@ -36,6 +36,15 @@ bool segment_intersects_box(const Vec2& a, const Vec2& b, const Box& box);
 double segment_box_distance(const Vec2& a, const Vec2& b, const Box& box);
 // Distance from segment a-b to the solid disc; 0 when they meet.
 double segment_disc_distance(const Vec2& a, const Vec2& b, const Disc& disc);
+// The least signed distance (signed_point_box_distance) along segment a-b: inside the
+// box, the signed distance is a maximum of four affine functions of the position, so its
+// least value is at an end of the part inside or where two of them cross.
+double min_signed_segment_box_distance(const Vec2& a, const Vec2& b, const Box& box);
+// The sign of the rate at which the signed distance to the box changes as p moves along
+// d (the one-sided directional derivative at p): negative when the move goes deeper.
+// The signed distance is convex, so a zero or positive slope at p means it never falls
+// below its value at p anywhere along p + s d, s >= 0.
+double signed_distance_slope(const Vec2& p, const Box& box, const Vec2& d);
 
 // Swept tests, exact for straight-line motion over one step (s in [0, 1]):
 // the closest approach of two points moving a0 -> a1 and b0 -> b1 at once,

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "core/box_sweep.hpp"
 #include "core/error.hpp"
 
 namespace swarmbench {
@@ -110,31 +111,39 @@ std::vector<Collision> World::advance(std::span<const Vec2> proposed, bool block
   const double r = config_.robot_radius;
   const int next_t = state_.t + 1;
   const auto m = static_cast<int>(state_.boxes.size());
-  std::vector<Box> before(static_cast<std::size_t>(m));
-  for (int b = 0; b < m; ++b) before[b] = state_.boxes[b].shape();
-  for (auto& box : state_.boxes) advance_box(box, w);
+  std::vector<BoxSweep> sweeps;
+  sweeps.reserve(static_cast<std::size_t>(m));
+  for (auto& box : state_.boxes) {
+    MovingBox moved = box;
+    advance_box(moved, w);
+    sweeps.emplace_back(box, moved.center, w);
+    box = moved;
+  }
   for (int i = 0; i < n; ++i) {
     if (state_.captured[i] == 0) advance_goal(state_.goals[i], w);
   }
-  std::vector<Box> after(static_cast<std::size_t>(m));
-  for (int b = 0; b < m; ++b) after[b] = state_.boxes[b].shape();
+  const std::vector<Vec2>& now = state_.robots;
+  auto active = [this](int i) { return state_.captured[i] == 0; };
 
+  // Step 2: every box that blocks the move counts, and so does the wall.
   std::vector<Collision> collisions;
-  std::vector<std::uint8_t> box_hit(n, 0);
-  std::vector<Vec2> next = state_.robots;
+  std::vector<std::uint8_t> blocked_by(static_cast<std::size_t>(n * m), 0);
+  auto cell = [m](int i, int b) { return static_cast<std::size_t>(i * m + b); };
+  std::vector<Vec2> next = now;
   for (int i = 0; i < n; ++i) {
-    if (state_.captured[i] != 0) continue;
-    const Vec2& from = state_.robots[i];
+    if (!active(i)) continue;
+    const Vec2& from = now[i];
     const Vec2& to = proposed[i];
     if (to == from) continue;  // standing still is no move to block; step 4 sees a box reach it
     bool stopped = false;
     for (int b = 0; b < m; ++b) {
-      if (point_box_distance(from, before[b]) < r) continue;  // in contact at t: may leave
-      if (swept_box_distance(from, to, before[b], after[b]) < r) {
+      const BoxSweep& box = sweeps[static_cast<std::size_t>(b)];
+      const bool blocks = point_box_distance(from, box.before()) >= r ? box.distance(from, to) < r
+                                                                       : box.deepens(from, to);
+      if (blocks) {
         collisions.push_back({next_t, i, b, CollisionKind::box_blocked, blocking});
-        box_hit[i] = 1;
+        blocked_by[cell(i, b)] = 1;
         stopped = true;
-        break;
       }
     }
     if (!stopped && ((to.array() < r).any() || (to.array() > w - r).any())) {
@@ -144,40 +153,40 @@ std::vector<Collision> World::advance(std::span<const Vec2> proposed, bool block
     if (!stopped || !blocking) next[i] = to;
   }
 
-  // Undo both moves of a conflicting pair, until none is left; counts each pair once.
-  // Conflicting pairs are few: a short list, not an n^2 table per step.
+  // Step 3: all conflicts on the current moves at once, then every robot in one stays;
+  // again until none is left. No pair is looked at before another, so the outcome does
+  // not depend on the robots' order. Conflicting pairs are few: a short list.
   std::vector<std::pair<int, int>> counted;
-  for (bool changed = true; changed;) {
-    changed = false;
+  std::vector<int> undo;
+  do {
+    undo.clear();
     for (int i = 0; i < n; ++i) {
-      if (state_.captured[i] != 0) continue;
+      if (!active(i)) continue;
       for (int j = i + 1; j < n; ++j) {
-        if (state_.captured[j] != 0) continue;
-        const bool i_moved = next[i] != state_.robots[i];
-        const bool j_moved = next[j] != state_.robots[j];
-        if (!i_moved && !j_moved) continue;
-        if (closest_approach(state_.robots[i], next[i], state_.robots[j], next[j]) >= 2.0 * r) continue;
+        if (!active(j) || (next[i] == now[i] && next[j] == now[j])) continue;
+        if (closest_approach(now[i], next[i], now[j], next[j]) >= 2.0 * r) continue;
         if (std::find(counted.begin(), counted.end(), std::pair{i, j}) == counted.end()) {
           collisions.push_back({next_t, i, j, CollisionKind::robot, blocking});
           counted.emplace_back(i, j);
         }
-        if (blocking) {
-          next[i] = state_.robots[i];
-          next[j] = state_.robots[j];
-          changed = true;
-        }
+        undo.push_back(i);
+        undo.push_back(j);
       }
     }
-  }
+    if (blocking) {
+      for (const int i : undo) next[i] = now[i];
+    }
+  } while (blocking && !undo.empty());
 
+  // Step 4: each box that reached the robot on its final path, or ends within r of it.
   for (int i = 0; i < n; ++i) {
-    if (state_.captured[i] != 0 || box_hit[i] != 0) continue;
+    if (!active(i)) continue;
     for (int b = 0; b < m; ++b) {
-      const bool reached = point_box_distance(state_.robots[i], before[b]) >= r &&
-                           swept_box_distance(state_.robots[i], next[i], before[b], after[b]) < r;
-      if (reached || point_box_distance(next[i], after[b]) < r) {
+      if (blocked_by[cell(i, b)] != 0) continue;
+      const BoxSweep& box = sweeps[static_cast<std::size_t>(b)];
+      const bool reached = point_box_distance(now[i], box.before()) >= r && box.distance(now[i], next[i]) < r;
+      if (reached || point_box_distance(next[i], box.after()) < r) {
         collisions.push_back({next_t, i, b, CollisionKind::box_swept, false});
-        break;
       }
     }
   }
@@ -185,9 +194,7 @@ std::vector<Collision> World::advance(std::span<const Vec2> proposed, bool block
   state_.robots = std::move(next);
   state_.t = next_t;
   for (int i = 0; i < n; ++i) {
-    if (state_.captured[i] == 0 && (state_.robots[i] - state_.goals[i].position).norm() <= r) {
-      state_.captured[i] = 1;
-    }
+    if (active(i) && (state_.robots[i] - state_.goals[i].position).norm() <= r) state_.captured[i] = 1;
   }
   return collisions;
 }

@@ -2,27 +2,31 @@
 // The kinematic world of protocol §1: robots (discs), moving square boxes and moving
 // point goals in the square [0, W]^2, stepped in discrete time (dt = 1).
 //
-// Order of one step t -> t+1 (World::advance); every test is swept, exact for
-// straight-line motion within the step (a box that bounces off a wall mid-step is taken
-// along the chord between its positions at t and t+1):
+// Order of one step t -> t+1 (World::advance). Every test is swept: exact for the
+// robot's straight move against the box's true path, split at each wall bounce
+// (core/box_sweep.hpp), and for two robots' straight moves against each other.
 //   1. boxes and uncaptured goals move at constant velocity, reflecting off the walls;
-//   2. each active robot's proposed move is checked against the TRUE boxes: a move
-//      whose path, relative to a moving box, comes closer than r to it is blocked (the
-//      robot stays; one box_blocked collision), unless the robot was already within r of
-//      that box at t, so a robot in contact may always leave; a move not blocked by a box
-//      that ends outside [r, W - r]^2 is blocked by the wall (one wall collision);
+//   2. each active robot's proposed move is checked against every TRUE box. A robot
+//      clear of the box at t (at least r away) is blocked when its path, relative to the
+//      moving box, comes closer than r; a robot in contact at t is blocked when its path
+//      goes deeper (its signed distance to the box falls below its value at t), so it may
+//      back away or slide along but never cross. Each box that blocks is one box_blocked
+//      collision; a move no box blocks that ends outside [r, W - r]^2 is blocked by the
+//      wall (one wall collision). A blocked robot stays;
 //   3. two robots whose paths, relative to each other, come closer than 2r are in
-//      conflict: the moves of both are undone, until no conflict is left (undoing one
-//      move can expose another); one robot collision per pair per step;
-//   4. a robot without a box collision yet this step counts one box_swept collision when
-//      a box reached it during the step (it was clear at t and its final path, relative
-//      to the box, comes within r) or it ends the step within r of a box;
+//      conflict. All conflicts of the current moves are found at once, then every robot
+//      in one stays; again until none is left (staying can expose another). The outcome
+//      does not depend on the robots' order. One robot collision per pair per step;
+//   4. each box that did not block the robot counts one box_swept collision when it
+//      reached the robot during the step (clear at t, its final path relative to the box
+//      comes within r) or the robot ends the step within r of it;
 //   5. robot i is captured when ||C_i - G_i|| <= r; it and its goal stop for good and
 //      take no further part (a captured robot docks with its target).
-// So a robot has at most one box collision (blocked or swept) and at most one wall
-// collision per step, and one robot collision per conflicting teammate. With blocking
-// off (the oracle's ghost world) steps 2-3 never move a robot back, but contacts are
-// still counted.
+// So a robot has at most one event per box (blocked or swept) and one wall event per
+// step, and one robot event per conflicting teammate. A robot in contact that backs
+// away and ends clear counts nothing: its contact was counted when it began. With
+// blocking off (the oracle's ghost world) steps 2-3 never move a robot back, but
+// contacts are still counted.
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -30,6 +34,12 @@
 #include "core/geometry.hpp"
 
 namespace swarmbench {
+
+// The rules' version, part of every experiment's hash: results made under other rules
+// are never replayed, grown or mixed as this build's. 1: contacts at the ends of a step;
+// 2: swept contacts; 3: no deeper in contact, one event per box, order-free conflicts,
+// bounces split.
+inline constexpr int world_rules_version = 3;
 
 struct WorldConfig {
   double width = 500.0;         // W

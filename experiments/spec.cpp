@@ -17,6 +17,7 @@
 #include "algorithms/registry.hpp"
 #include "core/error.hpp"
 #include "core/random.hpp"
+#include "core/world.hpp"
 #include "experiments/shipped_specs.hpp"
 #include "scenarios/paper_problems.hpp"
 #include "scenarios/toml_text.hpp"
@@ -546,13 +547,13 @@ std::string values_canonical(const Axis& a) {
   return s;
 }
 
-// Canonical form 2: the defaults resolved, then the axes as given, in the order they
-// apply. It determines every condition, variant and task id, costs O(axes) to write,
-// and is what the hash covers. A variant's single values fold into its resolved
-// parameters, so spelling out a default does not change the hash.
+// Canonical form 2: the world rules' version, the defaults resolved, then the axes as
+// given, in the order they apply. It determines every condition, variant and task id,
+// costs O(axes) to write, and is what the hash covers. A variant's single values fold
+// into its resolved parameters, so spelling out a default does not change the hash.
 std::string spec_canonical(const ExperimentSpec& spec, const SpecExpansion& e) {
-  std::string s = fmt::format("swarmbench-spec 2\nruns={}\nmaster_seed={}\nconditions: {}\n", spec.runs,
-                              spec.master_seed, condition_canonical(Condition{}));
+  std::string s = fmt::format("swarmbench-spec 2\nworld-rules {}\nruns={}\nmaster_seed={}\nconditions: {}\n",
+                              world_rules_version, spec.runs, spec.master_seed, condition_canonical(Condition{}));
   auto grid_lines = [&s](const Grid& g, bool fold_single) {
     for (const Axis& a : g.axes()) {
       if (!fold_single || a.values.size() > 1) s += fmt::format("  axis {}: {}\n", a.key, values_canonical(a));

@@ -11,6 +11,7 @@ target_link_libraries(swarmbench_test_options INTERFACE GTest::gtest_main swarmb
 # Unit tests: one file per class or module, one executable (links once per build).
 add_executable(swarmbench_tests
   test_atomic_file.cpp
+  test_box_sweep.cpp
   test_episode.cpp
   test_evaluator.cpp
   test_algorithms.cpp
@@ -39,7 +40,8 @@ add_executable(swarmbench_tests
   test_tabu.cpp
   test_tabu_screen.cpp
   test_task_codec.cpp
-  test_world.cpp)
+  test_world.cpp
+  test_world_order.cpp)
 target_link_libraries(swarmbench_tests PRIVATE swarmbench_experiments swarmbench_analysis swarmbench_reference swarmbench_test_options)
 gtest_discover_tests(swarmbench_tests DISCOVERY_TIMEOUT 120)
 # GoogleTest, Eigen and fmt parsed once per build, not once per test file.

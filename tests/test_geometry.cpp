@@ -50,6 +50,25 @@ TEST(Geometry, SegmentMissingBox) {
               1e-12);
 }
 
+TEST(Geometry, LeastSignedDistanceAlongASegment) {
+  EXPECT_DOUBLE_EQ(min_signed_segment_box_distance(Vec2(-5, 5), Vec2(15, 5), unit_box), -5.0);  // through the centre
+  EXPECT_DOUBLE_EQ(min_signed_segment_box_distance(Vec2(-5, -5), Vec2(15, 15), unit_box), -5.0);
+  EXPECT_DOUBLE_EQ(min_signed_segment_box_distance(Vec2(2, 5), Vec2(3, 5), unit_box), -3.0);  // inside, deeper
+  EXPECT_DOUBLE_EQ(min_signed_segment_box_distance(Vec2(-5, 1), Vec2(15, 1), unit_box), -1.0);  // along a face
+  EXPECT_DOUBLE_EQ(min_signed_segment_box_distance(Vec2(-5, 12), Vec2(15, 12), unit_box), 2.0);  // misses
+}
+
+TEST(Geometry, SlopeOfTheSignedDistance) {
+  EXPECT_LT(signed_distance_slope(Vec2(13, 5), unit_box, Vec2(-1, 0)), 0.0);  // towards the face
+  EXPECT_EQ(signed_distance_slope(Vec2(13, 5), unit_box, Vec2(0, 1)), 0.0);   // along it
+  EXPECT_GT(signed_distance_slope(Vec2(13, 14), unit_box, Vec2(1, 0)), 0.0);  // off a corner
+  EXPECT_LT(signed_distance_slope(Vec2(2, 5), unit_box, Vec2(1, 0)), 0.0);    // inside, towards the centre
+  EXPECT_GT(signed_distance_slope(Vec2(2, 5), unit_box, Vec2(-1, 0)), 0.0);   // out the near face
+  EXPECT_GT(signed_distance_slope(Vec2(5, 5), unit_box, Vec2(0, 1)), 0.0);    // from the centre, any way is out
+  EXPECT_LT(signed_distance_slope(Vec2(10, 10), unit_box, Vec2(-1, -1)), 0.0);  // on the corner, inwards
+  EXPECT_GT(signed_distance_slope(Vec2(10, 10), unit_box, Vec2(1, -1)), 0.0);   // on the corner, along out
+}
+
 TEST(Geometry, SegmentDiscDistance) {
   const Disc d{Vec2(5, 5), 2};
   EXPECT_DOUBLE_EQ(segment_disc_distance(Vec2(0, 0), Vec2(10, 0), d), 3.0);

@@ -38,7 +38,7 @@ TEST(Spec, ShippedSpecsParseWithTheirSizes) {
       {"table1", 375}, {"fig6", 240}, {"fig7", 300}, {"fig8", 1500}, {"fig9", 1500}, {"fig10", 300},
       {"fig11", 300}, {"hbmo-sweep", 1440}, {"aco-sweep", 1440}, {"pso-sweep", 1440}, {"velocity-sweep", 90},
       {"ablation", 1000}, {"fairness", 2250}, {"scaling", 60}, {"baselines", 750}, {"orca-sweep", 1440},
-      {"pagmo-sweep", 6690}, {"roster", 2500}};
+      {"pagmo-sweep", 6690}, {"roster", 2500}, {"stress", 64}};
   EXPECT_EQ(shipped_spec_names().size(), sizes.size());
   for (const auto& [name, tasks] : sizes) {
     const ExperimentSpec s = shipped_spec(name);
@@ -263,24 +263,25 @@ TEST(Spec, UnknownShippedSpecSuggestsTheClosest) {
 // (update the pin only on purpose, and say so in the protocol's changes).
 TEST(Spec, ShippedSpecsKeepTheirHashes) {
   const std::map<std::string, std::string> pinned{
-      {"ablation", "8bc47baf74dc89bb"},
-      {"aco-sweep", "276a9b10adac680a"},
-      {"baselines", "e48fd7b86925a55e"},
-      {"fairness", "e4cb5b69d1ac4a2c"},
-      {"fig10", "94c67cca12a1d506"},
-      {"fig11", "3a1ee9e222d05ee6"},
-      {"fig6", "3dca478c0c0a0cab"},
-      {"fig7", "5baf073bf9161819"},
-      {"fig8", "f0fddbe0bff7d5e6"},
-      {"fig9", "f0fddbe0bff7d5e6"},
-      {"hbmo-sweep", "42108cb924fb320a"},
-      {"orca-sweep", "4b2d49861fe0625a"},
-      {"pagmo-sweep", "92b0a2d6d685c855"},
-      {"pso-sweep", "26b90579dedca8cf"},
-      {"roster", "2e36c01e799322e3"},
-      {"scaling", "75683e6016dfb84e"},
-      {"table1", "4c184b15f4f6d7ac"},
-      {"velocity-sweep", "4c27fa053901c509"},
+      {"ablation", "707c5d8586724ef0"},
+      {"aco-sweep", "06ccbbe9c092d1c7"},
+      {"baselines", "7bf99d22f1c0e345"},
+      {"fairness", "5ff78686c52f445d"},
+      {"fig10", "2c976a4477646a7f"},
+      {"fig11", "75c96be413f65d9f"},
+      {"fig6", "77b5e5b1bda264f0"},
+      {"fig7", "0474acca6c47a506"},
+      {"fig8", "18d52ff07db596bf"},
+      {"fig9", "18d52ff07db596bf"},
+      {"hbmo-sweep", "f797604f04e2abd9"},
+      {"orca-sweep", "1e77194c53e9fcaf"},
+      {"pagmo-sweep", "141995cfc7d07438"},
+      {"pso-sweep", "0e0a6e5b0ff6b986"},
+      {"roster", "f92a0b48a5731e4e"},
+      {"scaling", "dae5163da8af3197"},
+      {"stress", "2aaa32d60f015281"},
+      {"table1", "426c322fb3c10471"},
+      {"velocity-sweep", "216569731eac1e80"},
   };
   EXPECT_EQ(shipped_spec_names().size(), pinned.size());
   for (const auto& [name, hash] : pinned) EXPECT_EQ(shipped_spec(name).hash, hash) << name;

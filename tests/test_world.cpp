@@ -165,6 +165,96 @@ TEST(World, RobotInsideABoxMayLeaveIt) {
   EXPECT_EQ(w.state().robots[0], Vec2(116, 100));
 }
 
+TEST(World, RobotInsideABoxCannotGoDeeper) {
+  // Nearest face x = 110, 5 away; heading left goes deeper before it comes out.
+  World w = make_world({{Vec2(105, 100), Vec2(10, 100)}}, {box_at(Vec2(100, 100), 20)});
+  const Vec2 across[] = {Vec2(89, 100)};
+  const auto c = w.advance(across);
+  ASSERT_EQ(c.size(), 1U);
+  EXPECT_EQ(c[0].kind, CollisionKind::box_blocked);
+  EXPECT_EQ(w.state().robots[0], Vec2(105, 100));
+}
+
+TEST(World, RobotTouchingABoxCannotCrossIt) {
+  // The box spans x in [109, 115]; the robot, 4 from its face, would end 6 clear beyond
+  // it. Passing through is blocked and counted.
+  World w = make_world({{Vec2(105, 100), Vec2(400, 100)}}, {box_at(Vec2(112, 100), 6)});
+  const Vec2 through[] = {Vec2(121, 100)};
+  const auto c = w.advance(through);
+  ASSERT_EQ(c.size(), 1U);
+  EXPECT_EQ(c[0].kind, CollisionKind::box_blocked);
+  EXPECT_EQ(c[0].other, 0);
+  EXPECT_TRUE(c[0].blocked);
+  EXPECT_EQ(w.state().robots[0], Vec2(105, 100));
+}
+
+TEST(World, RobotTouchingABoxCanBackAwayOrSlideAlong) {
+  World back = make_world({{Vec2(106, 100), Vec2(10, 100)}}, {box_at(Vec2(120, 100), 20)});
+  const Vec2 away[] = {Vec2(90, 100)};
+  EXPECT_TRUE(back.advance(away).empty());  // ends clear: the contact was counted when it began
+  EXPECT_EQ(back.state().robots[0], Vec2(90, 100));
+  // Along the face x = 110, 4 from it all the way: not deeper, so allowed; it ends
+  // within r of the face, so the contact goes on and counts.
+  World slide = make_world({{Vec2(106, 108), Vec2(106, 10)}}, {box_at(Vec2(120, 100), 20)});
+  const Vec2 along[] = {Vec2(106, 92)};
+  const auto c = slide.advance(along);
+  ASSERT_EQ(c.size(), 1U);
+  EXPECT_EQ(c[0].kind, CollisionKind::box_swept);
+  EXPECT_EQ(slide.state().robots[0], Vec2(106, 92));
+}
+
+TEST(World, RobotTouchingABoxThatComesAtItFasterThanItLeavesIsBlocked) {
+  // Backing away at 4 from a box closing at 8 still goes deeper relative to the box.
+  World w = make_world({{Vec2(106, 100), Vec2(10, 100)}}, {box_at(Vec2(120, 100), 20, Vec2(-8, 0))});
+  const Vec2 slow[] = {Vec2(102, 100)};
+  const auto c = w.advance(slow);
+  ASSERT_EQ(c.size(), 1U);
+  EXPECT_EQ(c[0].kind, CollisionKind::box_blocked);
+  EXPECT_EQ(w.state().robots[0], Vec2(106, 100));
+}
+
+TEST(World, EachBoxARobotTouchesIsItsOwnEvent) {
+  // Two boxes close on a standing robot from above and from the left.
+  World swept = make_world({{Vec2(100, 100), Vec2(400, 400)}},
+                           {box_at(Vec2(100, 120), 20, Vec2(0, -8)), box_at(Vec2(80, 100), 20, Vec2(8, 0))});
+  const Vec2 stay[] = {Vec2(100, 100)};
+  const auto c = swept.advance(stay);
+  ASSERT_EQ(c.size(), 2U);
+  for (int b = 0; b < 2; ++b) {
+    EXPECT_EQ(c[static_cast<std::size_t>(b)].kind, CollisionKind::box_swept);
+    EXPECT_EQ(c[static_cast<std::size_t>(b)].other, b);
+  }
+  // A move into two boxes is blocked by both.
+  World blocked = make_world({{Vec2(100, 100), Vec2(400, 100)}},
+                             {box_at(Vec2(112, 104), 6), box_at(Vec2(112, 96), 6)});
+  const Vec2 into[] = {Vec2(116, 100)};
+  const auto d = blocked.advance(into);
+  ASSERT_EQ(d.size(), 2U);
+  EXPECT_EQ(d[0].kind, CollisionKind::box_blocked);
+  EXPECT_EQ(d[1].kind, CollisionKind::box_blocked);
+  EXPECT_NE(d[0].other, d[1].other);
+}
+
+TEST(World, ABoxBouncingOffTheFloorIsTestedAlongItsTruePath) {
+  // Side 39.5: the centre stays in y >= 19.75. From y = 40 at speed 40 it touches the
+  // floor at mid-step and comes back to 39.5. The chord between its ends stays 14.75
+  // above a robot on the floor (y = 5); its true path covers the robot.
+  const MovingBox bouncing = box_at(Vec2(100, 40), 39.5, Vec2(0, -40));
+  World standing = make_world({{Vec2(100, 5), Vec2(400, 400)}}, {bouncing});
+  const Vec2 stay[] = {Vec2(100, 5)};
+  const auto c = standing.advance(stay);
+  ASSERT_EQ(c.size(), 1U);
+  EXPECT_EQ(c[0].kind, CollisionKind::box_swept);
+  EXPECT_EQ(standing.state().boxes[0].center, Vec2(100, 39.5));
+  // A move along the floor under the box's bounce is blocked.
+  World moving = make_world({{Vec2(70, 5), Vec2(400, 5)}}, {bouncing});
+  const Vec2 along[] = {Vec2(86, 5)};
+  const auto d = moving.advance(along);
+  ASSERT_EQ(d.size(), 1U);
+  EXPECT_EQ(d[0].kind, CollisionKind::box_blocked);
+  EXPECT_EQ(moving.state().robots[0], Vec2(70, 5));
+}
+
 TEST(World, RobotsMovingIntoEachOtherBothStay) {
   World w = make_world({{Vec2(100, 100), Vec2(400, 100)}, {Vec2(130, 100), Vec2(10, 100)}});
   const Vec2 meet[] = {Vec2(113, 100), Vec2(117, 100)};  // 4 apart < 2r
