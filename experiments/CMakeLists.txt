@@ -6,7 +6,7 @@ swarmbench_embed(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/shipped_specs.cpp FUNCTION s
 
 add_library(swarmbench_experiments
   contract_check.cpp progress.cpp replay.cpp runner.cpp simulate.cpp spec.cpp sqlite.cpp store.cpp store_extend.cpp
-  store_rows.cpp task_codec.cpp writer_lock.cpp
+  store_rows.cpp task_codec.cpp trajectory_rows.cpp writer_lock.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/shipped_specs.cpp)
 target_link_libraries(swarmbench_experiments
   PUBLIC swarmbench_core swarmbench_scenarios swarmbench_algorithms
