@@ -10,10 +10,18 @@ namespace swarmbench {
 namespace {
 
 constexpr std::uint32_t magic = 0x53425452;  // "SBTR"
-constexpr std::uint32_t version = 1;
+constexpr std::uint32_t version = 2;  // 2: the whole recording
 
-// One list of fields serves both directions: Writer and Reader each define
-// field(T&) for numbers, vectors, points, strings and collision counts.
+// The fewest bytes an encoded T takes, to refuse lengths the bytes left cannot hold.
+template <typename T>
+constexpr std::size_t min_bytes() {
+  if constexpr (std::is_same_v<T, Collision>) return 3 * sizeof(int) + 2;
+  if constexpr (std::is_same_v<T, Decision>) return 3 * sizeof(std::uint64_t);  // three lengths
+  return sizeof(T);
+}
+
+// One list of fields serves both directions: Writer and Reader each define field(T&)
+// for numbers, vectors, points, strings, collision counts, collisions and decisions.
 class Writer {
  public:
   template <typename T>
@@ -40,6 +48,18 @@ class Writer {
     field(c.robot);
     field(c.wall);
   }
+  void field(const Collision& c) {
+    field(c.step);
+    field(c.robot);
+    field(c.other);
+    field(static_cast<std::uint8_t>(c.kind));
+    field(static_cast<std::uint8_t>(c.blocked ? 1 : 0));
+  }
+  void field(const Decision& d) {
+    field(d.proposed);
+    field(d.delta);
+    field(d.heading);
+  }
   std::string take() { return std::move(out_); }
 
  private:
@@ -58,7 +78,7 @@ class Reader {
   }
   template <typename T>
   void field(std::vector<T>& v) {
-    v.resize(count(sizeof(T)));
+    v.resize(count(min_bytes<T>()));
     for (T& x : v) field(x);
   }
   void field(Vec2& p) {
@@ -78,6 +98,22 @@ class Reader {
     field(c.box_swept);
     field(c.robot);
     field(c.wall);
+  }
+  void field(Collision& c) {
+    field(c.step);
+    field(c.robot);
+    field(c.other);
+    std::uint8_t kind = 0;
+    std::uint8_t blocked = 0;
+    field(kind);
+    field(blocked);
+    c.kind = static_cast<CollisionKind>(kind);
+    c.blocked = blocked != 0;
+  }
+  void field(Decision& d) {
+    field(d.proposed);
+    field(d.delta);
+    field(d.heading);
   }
   void finish() const {
     if (at_ != in_.size()) fail();
@@ -135,14 +171,24 @@ void fields(Archive& a, R& r) {
   a.field(r.host);
 }
 
-// Of a recording, what the store writes: each frame's t, robots, goals, boxes, flags.
+// Of a recording, what the store writes: each frame, the box sides, the decisions and
+// the collisions (not the world's configuration, nor the per-step costs: step_costs).
 template <typename Archive, typename F>
 void frame_fields(Archive& a, F& f) {
   a.field(f.t);
   a.field(f.robots);
   a.field(f.goals);
+  a.field(f.goal_velocities);
   a.field(f.boxes);
+  a.field(f.box_velocities);
   a.field(f.captured);
+}
+
+template <typename Archive, typename R>
+void recording_fields(Archive& a, R& rec) {
+  a.field(rec.box_sides);
+  a.field(rec.decisions);
+  a.field(rec.collisions);
 }
 
 }  // namespace
@@ -156,6 +202,7 @@ std::string encode_task_result(const TaskResult& r) {
   if (r.recording) {
     w.field(static_cast<std::uint64_t>(r.recording->frames.size()));
     for (const Frame& f : r.recording->frames) frame_fields(w, f);
+    recording_fields(w, *r.recording);
   }
   return w.take();
 }
@@ -179,6 +226,7 @@ TaskResult decode_task_result(const std::string& bytes) {
     if (n > bytes.size()) throw Error("task result: truncated or malformed bytes");
     frames.resize(static_cast<std::size_t>(n));
     for (Frame& f : frames) frame_fields(in, f);
+    recording_fields(in, rec);
     r.recording = std::move(rec);
   }
   in.finish();

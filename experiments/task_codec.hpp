@@ -2,8 +2,8 @@
 // A finished task as bytes and back, for results that travel between processes (the
 // MPI runner's workers send them to the rank that stores them). Every number is copied
 // bit for bit, so a stored run is the same whichever process ran it. A recording keeps
-// only what the store writes of it: each frame's t, robots, goals, boxes and captured
-// flags. decode() throws Error on bytes that are not a whole encoded result.
+// only what the store writes of it: its frames, box sides, decisions and collisions.
+// decode() throws Error on bytes that are not a whole encoded result.
 #include <string>
 
 #include "experiments/store.hpp"

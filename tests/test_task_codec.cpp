@@ -4,10 +4,13 @@
 
 #include <bit>
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <gtest/gtest.h>
 
 #include "core/error.hpp"
 #include "experiments/runner.hpp"
+#include "experiments/trajectory_rows.hpp"
 
 namespace swarmbench {
 namespace {
@@ -22,6 +25,18 @@ horizon = 30
 [[algorithms]]
 name = "hbmo-tabu"
 )";
+
+// What the store writes of a recording, as text (NaN prints as nan: NULLs compare equal).
+std::string stored_rows(const Recording& rec) {
+  std::string out;
+  for (const TrajectoryRow& r : trajectory_rows(rec)) {
+    out += fmt::format("{} {} {} {}\n", r.t, r.kind, r.id, fmt::join(r.values, " "));
+  }
+  for (const CollisionRow& c : collision_rows(rec)) {
+    out += fmt::format("{} {} {} {} {}\n", c.step, c.robot, c.kind, c.other, c.blocked);
+  }
+  return out;
+}
 
 TEST(TaskCodec, EveryStoredValueRoundTripsBitForBit) {
   const ExperimentSpec spec = parse_spec(spec_text, "codec.toml");
@@ -40,6 +55,12 @@ TEST(TaskCodec, EveryStoredValueRoundTripsBitForBit) {
   ASSERT_EQ(back.recording->frames.size(), r.recording->frames.size());
   EXPECT_EQ(back.recording->frames.back().robots, r.recording->frames.back().robots);
   EXPECT_EQ(back.recording->frames.back().captured, r.recording->frames.back().captured);
+  // Every trajectory value and collision the store writes, one made up to be sure of one.
+  TaskResult collided = r;
+  collided.recording->collisions.push_back({5, 2, 1, CollisionKind::box_swept, true});
+  const TaskResult collided_back = decode_task_result(encode_task_result(collided));
+  EXPECT_EQ(stored_rows(*collided_back.recording), stored_rows(*collided.recording));
+  EXPECT_NE(stored_rows(*collided_back.recording).find("\n5 2 box_swept 1 true\n"), std::string::npos);
   // Without a recording, none comes back.
   EXPECT_FALSE(decode_task_result(encode_task_result(run_task(spec, 0, false))).recording.has_value());
 }
