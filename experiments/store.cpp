@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -12,6 +13,7 @@
 #include "core/error.hpp"
 #include "experiments/store_extend.hpp"
 #include "experiments/store_rows.hpp"
+#include "experiments/trajectory_rows.hpp"
 #include "swarmbench/version.hpp"
 
 namespace swarmbench {
@@ -63,7 +65,11 @@ CREATE TABLE steps (
   PRIMARY KEY (task_id, t));
 CREATE TABLE trajectories (
   task_id INTEGER NOT NULL REFERENCES runs, t INTEGER NOT NULL, kind TEXT NOT NULL, id INTEGER NOT NULL,
-  x REAL NOT NULL, y REAL NOT NULL, captured INTEGER NOT NULL, PRIMARY KEY (task_id, t, kind, id));
+  x REAL NOT NULL, y REAL NOT NULL, captured INTEGER NOT NULL, vx REAL, vy REAL, side REAL, heading REAL,
+  delta REAL, to_x REAL, to_y REAL, PRIMARY KEY (task_id, t, kind, id));
+CREATE TABLE collisions (
+  task_id INTEGER NOT NULL REFERENCES runs, step INTEGER NOT NULL, robot INTEGER NOT NULL, kind TEXT NOT NULL,
+  other INTEGER NOT NULL, blocked INTEGER NOT NULL, PRIMARY KEY (task_id, step, robot, kind, other));
 )sql";
 
 // The plugin behind each run of a plugin's algorithm (a run of a shipped one has no
@@ -186,6 +192,31 @@ void check_swarmbench(sql::Database& db) {
   if (version != std::to_string(results_schema_version)) {
     throw Error(fmt::format("--db: {} has results schema {}; this build reads {}", db.path(), version,
                             results_schema_version));
+  }
+}
+
+// A run's trajectories and collisions (trajectory_rows.hpp), NaN stored as NULL.
+void insert_recording(sql::Database& db, std::int64_t id, const Recording& rec) {
+  sql::Statement traj(db, "INSERT INTO trajectories VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+  for (const TrajectoryRow& row : trajectory_rows(rec)) {
+    traj.bind(1, id).bind(2, std::int64_t{row.t}).bind(3, row.kind).bind(4, std::int64_t{row.id});
+    for (std::size_t k = 0; k < row.values.size(); ++k) {
+      const int at = 5 + static_cast<int>(k);
+      const double v = row.values[k];
+      if (std::isnan(v)) {
+        traj.bind_null(at);
+      } else if (k == trajectory_captured) {
+        traj.bind(at, static_cast<std::int64_t>(v));
+      } else {
+        traj.bind(at, v);
+      }
+    }
+    traj.run();
+  }
+  sql::Statement event(db, "INSERT INTO collisions VALUES (?, ?, ?, ?, ?, ?)");
+  for (const CollisionRow& e : collision_rows(rec)) {
+    event.bind(1, id).bind(2, std::int64_t{e.step}).bind(3, std::int64_t{e.robot}).bind(4, e.kind);
+    event.bind(5, std::int64_t{e.other}).bind(6, std::int64_t{e.blocked ? 1 : 0}).run();
   }
 }
 
@@ -333,18 +364,7 @@ void Store::save(const TaskResult& r) {
     }
     step.run();
   }
-  if (r.recording) {
-    sql::Statement traj(db_, "INSERT INTO trajectories VALUES (?, ?, ?, ?, ?, ?, ?)");
-    auto put = [&](const Frame& f, const char* kind, std::size_t k, const Vec2& p, int captured) {
-      traj.bind(1, id).bind(2, std::int64_t{f.t}).bind(3, std::string(kind)).bind(4, static_cast<std::int64_t>(k));
-      traj.bind(5, p.x()).bind(6, p.y()).bind(7, std::int64_t{captured}).run();
-    };
-    for (const Frame& f : r.recording->frames) {
-      for (std::size_t k = 0; k < f.robots.size(); ++k) put(f, "robot", k, f.robots[k], f.captured[k]);
-      for (std::size_t k = 0; k < f.goals.size(); ++k) put(f, "goal", k, f.goals[k], f.captured[k]);
-      for (std::size_t k = 0; k < f.boxes.size(); ++k) put(f, "box", k, f.boxes[k], 0);
-    }
-  }
+  if (r.recording) insert_recording(db_, id, *r.recording);
   sql::Statement(db_, "DELETE FROM failures WHERE task_id = ?").bind(1, id).run();
   tx.commit();
 }

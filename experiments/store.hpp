@@ -11,9 +11,9 @@
 // that is not a swarmbench database, or a corrupt one (quick_check) is refused, saying
 // why, before anything is written, and is left byte for byte as it was. After that the
 // store only ever adds rows: each finished run is committed in a transaction of its own
-// (the run, its robots, its per-step curve and, on request, its trajectory), so a crash
-// or kill -9 loses at most the runs in flight, and resuming relies on nothing but which
-// task ids have a row in `runs`. save() is thread-safe.
+// (the run, its robots, its per-step curve and, on request, its trajectory and
+// collisions), so a crash or kill -9 loses at most the runs in flight, and resuming
+// relies on nothing but which task ids have a row in `runs`. save() is thread-safe.
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -52,7 +52,7 @@ struct TaskResult {
   std::optional<Recording> recording;  // stored only when trajectories are asked for
 };
 
-inline constexpr int results_schema_version = 4;
+inline constexpr int results_schema_version = 5;
 
 // The reproducible values of a run's row in `runs`, by column, in schema order: what
 // replay compares (wall and CPU times are measurements and left out).

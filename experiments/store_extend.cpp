@@ -120,7 +120,8 @@ std::string gone_variant(const ExperimentSpec& spec, const std::string& algorith
 }
 
 // Every table but `tasks` with a task_id column (runs, robots, steps, trajectories,
-// failures, ...): found, not listed, so a table added to the schema is renumbered too.
+// collisions, failures, ...): found, not listed, so a table added to the schema is
+// renumbered too.
 std::vector<std::string> tables_with_task_ids(sql::Database& db) {
   std::vector<std::string> out;
   for (sql::Statement q(db, "SELECT m.name FROM sqlite_master m JOIN pragma_table_info(m.name) c WHERE m.type = "

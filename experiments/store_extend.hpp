@@ -26,9 +26,9 @@ struct ExtensionPlan {
 ExtensionPlan plan_extension(sql::Database& db, const ExperimentSpec& spec);
 
 // In one transaction: renumbers every stored task id to its id in `spec`, in every table
-// with a task_id column (runs, robots, steps, trajectories, failures, ...), and rewrites
-// the experiment row (keeping created_utc), the conditions, variants and tasks as `spec`
-// creates them.
+// with a task_id column (runs, robots, steps, trajectories, collisions, failures, ...),
+// and rewrites the experiment row (keeping created_utc), the conditions, variants and
+// tasks as `spec` creates them.
 void extend(sql::Database& db, const ExperimentSpec& spec, const ExtensionPlan& plan);
 
 }  // namespace swarmbench

@@ -1,7 +1,11 @@
 #include "experiments/store.hpp"
 
+#include <array>
+#include <bit>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -121,6 +125,94 @@ TEST_F(StoreTest, TrajectoriesAreStoredOnRequest) {
   EXPECT_EQ(q.integer(0), 0);
   EXPECT_EQ(static_cast<std::size_t>(q.integer(1)), again.recording->frames.size() * per_frame);
   EXPECT_FALSE(q.step());  // task 1 stored none
+}
+
+// Checked against the recording itself, not through the rows the store writes.
+TEST_F(StoreTest, TrajectoriesHoldEveryValueAnAuditNeeds) {
+  // greedy runs into boxes: a run with collisions, and robots captured before the end
+  const ExperimentSpec spec = parse_spec(
+      "name = \"crowded\"\nruns = 1\nmaster_seed = 4\n[world]\nrobots = 3\nobstacles = 12\nhorizon = 25\n"
+      "[[algorithms]]\nname = \"greedy\"\n",
+      "crowded.toml");
+  constexpr std::size_t task = 0;
+  { Store(path("r.db"), spec).save(run_task(spec, task, true)); }
+  const Recording rec = *run_task(spec, task, true).recording;
+  ASSERT_GE(rec.collisions.size(), 2U);
+  constexpr double null = std::numeric_limits<double>::quiet_NaN();
+  const auto same = [](double a, double b) {
+    return std::isnan(a) ? std::isnan(b) : std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+  };
+  sql::Database db = open_results(path("r.db"));
+  sql::Statement q(db, "SELECT t, kind, id, x, y, captured, vx, vy, side, heading, delta, to_x, to_y FROM trajectories "
+                       "WHERE task_id = ?");
+  q.bind(1, std::int64_t{task});
+  std::size_t rows = 0;
+  std::size_t decided = 0;
+  std::size_t undecided = 0;
+  while (q.step()) {
+    ++rows;
+    const auto t = static_cast<std::size_t>(q.integer(0));
+    const std::string kind = q.text(1);
+    const auto i = static_cast<std::size_t>(q.integer(2));
+    const Frame& f = rec.frames.at(t);
+    std::array<double, 10> expect{};
+    if (kind == "box") {
+      expect = {f.boxes[i].x(), f.boxes[i].y(), 0, f.box_velocities[i].x(), f.box_velocities[i].y(), rec.box_sides[i],
+                null, null, null, null};
+    } else if (kind == "goal") {
+      expect = {f.goals[i].x(), f.goals[i].y(), static_cast<double>(f.captured[i]), f.goal_velocities[i].x(),
+                f.goal_velocities[i].y(), null, null, null, null, null};
+    } else {
+      ASSERT_EQ(kind, "robot");
+      const bool decides = t < rec.decisions.size() && !std::isnan(rec.decisions[t].heading[i]);
+      const Decision& d = rec.decisions[std::min(t, rec.decisions.size() - 1)];
+      expect = {f.robots[i].x(), f.robots[i].y(), static_cast<double>(f.captured[i]), null, null, null,
+                decides ? d.heading[i] : null, decides ? d.delta[i] : null, decides ? d.proposed[i].x() : null,
+                decides ? d.proposed[i].y() : null};
+      ++(decides ? decided : undecided);
+    }
+    for (int c = 0; c < 10; ++c) {
+      const double stored = q.is_null(3 + c) ? null : q.real(3 + c);
+      EXPECT_TRUE(same(stored, expect[static_cast<std::size_t>(c)])) << "t=" << t << " " << kind << "[" << i << "]."
+                                                                     << q.column_name(3 + c) << " " << stored;
+    }
+  }
+  EXPECT_EQ(rows, rec.frames.size() * (3 + 3 + 12));
+  EXPECT_GT(decided, 0U);
+  EXPECT_GT(undecided, 3U);  // the last frame's robots, and captured ones
+
+  sql::Statement count(db, "SELECT count(*) FROM collisions WHERE task_id = ?");
+  count.bind(1, std::int64_t{task});
+  ASSERT_TRUE(count.step());
+  EXPECT_EQ(static_cast<std::size_t>(count.integer(0)), rec.collisions.size());
+  sql::Statement one(db, "SELECT blocked FROM collisions WHERE task_id = ? AND step = ? AND robot = ? AND kind = ? AND "
+                         "other = ?");
+  for (const Collision& c : rec.collisions) {
+    one.bind(1, std::int64_t{task}).bind(2, std::int64_t{c.step}).bind(3, std::int64_t{c.robot});
+    one.bind(4, std::string(collision_kind_name(c.kind))).bind(5, std::int64_t{c.other});
+    ASSERT_TRUE(one.step()) << c.step << " " << c.robot << " " << collision_kind_name(c.kind) << " " << c.other;
+    EXPECT_EQ(one.integer(0), c.blocked ? 1 : 0);
+    one.reset();
+  }
+}
+
+TEST_F(StoreTest, AnOlderSchemaIsRefusedUntouched) {
+  const ExperimentSpec spec = parse_spec(tiny_spec, "tiny.toml");
+  { Store s(path("r.db"), spec); }
+  {
+    sql::Database db(path("r.db"), sql::Database::Mode::read_write_create);
+    sql::Statement(db, "UPDATE meta SET value = ? WHERE key = 'schema_version'")
+        .bind(1, std::to_string(results_schema_version - 1))
+        .run();
+  }
+  const std::string before = bytes(path("r.db"));
+  const std::string why = fmt::format("r.db has results schema {}; this build reads {}", results_schema_version - 1,
+                                      results_schema_version);
+  for (const std::string& e : {error_of([&] { Store s(path("r.db"), spec); }), error_of([&] { open_results(path("r.db")); })}) {
+    EXPECT_NE(e.find(why), std::string::npos) << e;
+    EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+  }
+  EXPECT_EQ(bytes(path("r.db")), before);
 }
 
 TEST_F(StoreTest, ThreadCountDoesNotChangeAnyResult) {

@@ -9,6 +9,8 @@
 #include <map>
 #include <optional>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -55,10 +57,11 @@ std::string database(const std::string& path) { return database_rows(path, measu
 // Each stored run with its robots and steps, every column (measurements too) but the
 // task id, keyed by what the task is (and, among equal tasks, by its rank): a run that
 // was kept, not rerun, keeps its times.
-std::map<std::string, std::string> runs_by_task(const std::string& path) {
+std::map<std::string, std::string> runs_by_task(const std::string& path,
+                                                const std::vector<std::string>& tables = {"runs", "robots", "steps"}) {
   sql::Database db = open_results(path);
   std::map<std::string, std::string> out;
-  for (const char* table : {"runs", "robots", "steps"}) {
+  for (const std::string& table : tables) {
     sql::Statement q(db, fmt::format("WITH keyed AS (SELECT t.task_id, c.canonical || ' | ' || v.algorithm || ' ' || "
                                      "v.params_json || ' | run ' || t.run || ' #' || row_number() OVER (PARTITION BY "
                                      "c.canonical, v.algorithm, v.params_json, t.run ORDER BY t.task_id) AS task FROM "
@@ -209,6 +212,25 @@ TEST_F(StoreExtend, AllAtOnceWithTrajectoriesAndAFailureStillToRetry) {
   const std::string fresh = database(path("fresh.db"));
   EXPECT_EQ(fresh.find("== trajectories: 0 rows"), std::string::npos);
   EXPECT_EQ(first_difference(database(path("grown.db")), fresh), "");
+}
+
+TEST_F(StoreExtend, GrowingKeepsEveryCollisionOfTheStoredRuns) {
+  // greedy runs into boxes: every task collides; a third run moves the second
+  // condition's task ids.
+  const std::string small =
+      edited(edited(base_spec, "obstacles = [2, 4]", "obstacles = [12, 14]"), "\"random\"", "\"greedy\"");
+  const std::string large = edited(small, "runs = 2", "runs = 3");
+  ASSERT_EQ(run_into(small, path("grown.db"), true).completed, 4U);
+  const auto before = runs_by_task(path("grown.db"), {"collisions"});
+  ASSERT_EQ(before.size(), 4U);  // each task has some
+  run_into(large, path("grown.db"), true);
+  const auto after = runs_by_task(path("grown.db"), {"collisions"});
+  for (const auto& [task, rows] : before) {
+    ASSERT_EQ(after.count(task), 1U) << task;
+    EXPECT_EQ(after.at(task), rows) << task;
+  }
+  run_into(large, path("fresh.db"), true);
+  EXPECT_EQ(first_difference(database(path("grown.db")), database(path("fresh.db"))), "");
 }
 
 TEST_F(StoreExtend, EveryTableWithATaskIdIsRenumbered) {
