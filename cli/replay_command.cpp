@@ -1,5 +1,7 @@
 // `replay`: re-runs stored tasks from their database's own spec and compares every
 // reproducible value bit for bit (experiments/replay.hpp).
+#include <algorithm>
+#include <cmath>
 #include <memory>
 #include <string>
 
@@ -25,7 +27,10 @@ struct ReplayFlags {
   std::string svg;
 };
 
-// One task: every run value, and any robot or step value that differs.
+// NaN stands for NULL, or for a row one side lacks.
+std::string shown_value(double v) { return std::isnan(v) ? "NULL" : fmt::format("{}", v); }
+
+// One task: every run value, and any other value that differs.
 std::size_t replay_one(sql::Database& db, const ReplayFlags& f) {
   std::unique_ptr<AtomicFile> trajectory_out;
   std::unique_ptr<AtomicFile> svg_out;
@@ -36,14 +41,18 @@ std::size_t replay_one(sql::Database& db, const ReplayFlags& f) {
   }
   const ReplayReport rep = replay_task(db, f.task);
   fmt::print("swarmbench replay: task {} of {} ({})\n", rep.task_id, db.path(), rep.label);
-  fmt::print("  {:<28} {:>24} {:>24}\n", "value", "stored", "replayed");
+  const auto shown = [](const ReplayedValue& v) { return v.name.rfind("runs.", 0) == 0 || !v.equal; };
+  std::size_t width = 28;  // the longest name shown: trajectory and collision names are long
+  for (const ReplayedValue& v : rep.values) width = shown(v) ? std::max(width, v.name.size()) : width;
+  fmt::print("  {:<{}} {:>24} {:>24}\n", "value", width, "stored", "replayed");
   for (const ReplayedValue& v : rep.values) {
-    if (v.name.rfind("runs.", 0) != 0 && v.equal) continue;
-    fmt::print("  {:<28} {:>24} {:>24}  {}\n", v.name, v.stored, v.replayed, v.equal ? "equal" : "DIFFERS");
+    if (!shown(v)) continue;
+    fmt::print("  {:<{}} {:>24} {:>24}  {}\n", v.name, width, shown_value(v.stored), shown_value(v.replayed),
+               v.equal ? "equal" : "DIFFERS");
   }
   const std::size_t differ = rep.differing();
-  fmt::print("  {} of {} values bitwise equal (runs, every robot, every step)\n", rep.values.size() - differ,
-             rep.values.size());
+  fmt::print("  {} of {} values bitwise equal (runs, every robot, every step{})\n", rep.values.size() - differ,
+             rep.values.size(), rep.trajectories ? ", every trajectory value and collision" : "");
   const Recording& rec = *rep.result.recording;
   if (trajectory_out) {
     write_trajectory_csv(rec, trajectory_out->stream());

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <tuple>
 
 #include <fmt/format.h>
 
@@ -12,6 +13,7 @@
 #include "core/error.hpp"
 #include "experiments/runner.hpp"
 #include "experiments/spec.hpp"
+#include "experiments/trajectory_rows.hpp"
 
 namespace swarmbench {
 namespace {
@@ -24,6 +26,80 @@ bool same_bits(double a, double b) {
 }
 
 double column_value(const sql::Statement& q, int c) { return q.is_null(c) ? null_value : q.real(c); }
+
+// Walks two lists sorted by `key`, calling on(stored, replayed) once per key, with
+// nullptr for the list that lacks it: a missing or extra row is compared with NULLs.
+template <typename Row, typename Key, typename On>
+void merge_by_key(const std::vector<Row>& stored, const std::vector<Row>& replayed, Key key, On on) {
+  std::size_t s = 0;
+  std::size_t r = 0;
+  while (s < stored.size() || r < replayed.size()) {
+    if (r == replayed.size() || (s < stored.size() && key(stored[s]) < key(replayed[r]))) {
+      on(&stored[s++], nullptr);
+    } else if (s == stored.size() || key(replayed[r]) < key(stored[s])) {
+      on(nullptr, &replayed[r++]);
+    } else {
+      on(&stored[s++], &replayed[r++]);
+    }
+  }
+}
+
+// The task's stored trajectories and collisions, one ordered query each.
+std::vector<TrajectoryRow> stored_trajectory(sql::Database& db, std::int64_t id) {
+  std::string columns;
+  for (const char* c : trajectory_columns) columns += std::string(", ") + c;
+  sql::Statement q(db, "SELECT t, kind, id" + columns + " FROM trajectories WHERE task_id = ? ORDER BY t, kind, id");
+  q.bind(1, id);
+  std::vector<TrajectoryRow> rows;
+  while (q.step()) {
+    TrajectoryRow& row = rows.emplace_back();
+    row.t = static_cast<int>(q.integer(0));
+    row.kind = q.text(1);
+    row.id = static_cast<int>(q.integer(2));
+    for (std::size_t c = 0; c < row.values.size(); ++c) row.values[c] = column_value(q, 3 + static_cast<int>(c));
+  }
+  return rows;
+}
+
+std::vector<CollisionRow> stored_collisions(sql::Database& db, std::int64_t id) {
+  sql::Statement q(db, "SELECT step, robot, kind, other, blocked FROM collisions WHERE task_id = ? ORDER BY step, "
+                       "robot, kind, other");
+  q.bind(1, id);
+  std::vector<CollisionRow> rows;
+  while (q.step()) {
+    rows.push_back({static_cast<int>(q.integer(0)), static_cast<int>(q.integer(1)), q.text(2),
+                    static_cast<int>(q.integer(3)), q.integer(4) != 0});
+  }
+  return rows;
+}
+
+// Every stored trajectory value and collision against the replayed recording's rows.
+template <typename Add>
+void compare_trajectory(const std::vector<TrajectoryRow>& stored_rows, const std::vector<CollisionRow>& stored_events,
+                        const Recording& rec, Add add) {
+  const std::vector<TrajectoryRow> rows = trajectory_rows(rec);
+  merge_by_key(
+      stored_rows, rows, [](const TrajectoryRow& r) { return std::tie(r.t, r.kind, r.id); },
+      [&](const TrajectoryRow* s, const TrajectoryRow* r) {
+        const TrajectoryRow& at = s != nullptr ? *s : *r;
+        const std::string name = fmt::format("trajectories[t={}].{}[{}].", at.t, at.kind, at.id);
+        for (std::size_t c = 0; c < trajectory_columns.size(); ++c) {
+          add(name + trajectory_columns[c], s != nullptr ? s->values[c] : null_value,
+              r != nullptr ? r->values[c] : null_value);
+        }
+      });
+  add("trajectories.count", static_cast<double>(stored_rows.size()), static_cast<double>(rows.size()));
+  const std::vector<CollisionRow> events = collision_rows(rec);
+  const auto blocked = [](const CollisionRow* c) { return c == nullptr ? null_value : c->blocked ? 1.0 : 0.0; };
+  merge_by_key(
+      stored_events, events, [](const CollisionRow& c) { return std::tie(c.step, c.robot, c.kind, c.other); },
+      [&](const CollisionRow* s, const CollisionRow* r) {
+        const CollisionRow& at = s != nullptr ? *s : *r;
+        add(fmt::format("collisions[step={}].robot[{}].{}[{}].blocked", at.step, at.robot, at.kind, at.other),
+            blocked(s), blocked(r));
+      });
+  add("collisions.count", static_cast<double>(stored_events.size()), static_cast<double>(events.size()));
+}
 
 // The plugin builds that made runs of `algorithm`, as the database recorded them.
 std::vector<PluginId> recorded_plugins(sql::Database& db, const std::string& algorithm) {
@@ -159,6 +235,13 @@ ReplayReport replay_task(sql::Database& db, std::size_t task_id) {
     add(at + "screen_calls", column_value(steps, 3), planned ? static_cast<double>(costs.screens[t]) : null_value);
   }
   add("steps.count", stored_steps, static_cast<double>(m.utd.size()));
+
+  // Rows in either table mean the task was stored with trajectories (it may have had no
+  // collisions); a task stored without them compares as above.
+  const std::vector<TrajectoryRow> stored_rows = stored_trajectory(db, id);
+  const std::vector<CollisionRow> stored_events = stored_collisions(db, id);
+  rep.trajectories = !stored_rows.empty() || !stored_events.empty();
+  if (rep.trajectories) compare_trajectory(stored_rows, stored_events, *rep.result.recording, add);
   return rep;
 }
 

@@ -1,9 +1,10 @@
 #pragma once
 // Replaying a stored run: the task is run again from the database's own spec and every
-// reproducible value it stored (the run's metrics and costs, each robot's, each step's)
-// is compared with the new one bit for bit. Any task of any spec can be replayed,
-// explicit worlds included, because a task is a pure function of (spec, task id).
-// Wall and CPU times are not compared: they are measurements, not results.
+// reproducible value it stored (the run's metrics and costs, each robot's, each step's,
+// and when it was stored with them every trajectory value and collision) is compared
+// with the new one bit for bit; a missing or extra row is a difference. Any task of any
+// spec can be replayed, explicit worlds included, because a task is a pure function of
+// (spec, task id). Wall and CPU times are not compared: they are measurements.
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -14,7 +15,9 @@
 namespace swarmbench {
 
 struct ReplayedValue {
-  std::string name;  // "runs.tpd", "robots[3].path_length", "steps[17].utd"
+  // "runs.tpd", "robots[3].path_length", "steps[17].utd", "trajectories[t=17].robot[3].x",
+  // "collisions[step=5].robot[1].box_blocked[2].blocked" (the row's blocked flag), ".count"s
+  std::string name;
   double stored = 0.0;
   double replayed = 0.0;
   bool equal = false;  // bitwise (both NULL counts as equal; NULL is stored as NaN here)
@@ -25,6 +28,7 @@ struct ReplayReport {
   std::string label;  // condition, variant and run
   TaskResult result;  // the replayed run, with its recording
   std::vector<ReplayedValue> values;
+  bool trajectories = false;  // its stored trajectories and collisions were compared too
   std::size_t differing() const;
 };
 

@@ -1,6 +1,8 @@
 // `run`, `reproduce`, `table` and `export` as a user meets them (kills, refusals and
 // damaged inputs: test_cli_reliability.cpp).
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <sstream>
 #include <vector>
 
@@ -282,6 +284,43 @@ name = "random"
   expect_refused_keeping("replay " + db + " 12", "task 12 is out of range; allowed [0, 11]");
   expect_refused_keeping("replay " + db, "give a task id or --all");
   expect_refused_keeping("replay " + path("none.db").string() + " 0", "no results database");
+}
+
+TEST_F(CliExperiments, ReplayComparesStoredTrajectoriesAndNamesWhatDiffers) {
+  std::string one = spec_text;
+  one.replace(one.find("runs = 5"), 8, "runs = 1");  // 4 tasks
+  std::ofstream(path("one.toml")) << one;
+  const std::string db = path("r.db").string();
+  ASSERT_EQ(run("run " + path("one.toml").string() + " --db " + db + " --quiet --trajectories").code, 0);
+  const Result same = run("replay " + db + " 1");
+  ASSERT_EQ(same.code, 0) << same.out << same.err;
+  EXPECT_NE(same.out.find("values bitwise equal (runs, every robot, every step, every trajectory value and collision)"),
+            std::string::npos)
+      << same.out;
+  {
+    // One ulp more in one stored position.
+    Database d(db, Database::Mode::read_write_create);
+    const std::string where = " WHERE task_id = 1 AND t = 4 AND kind = 'robot' AND id = 2";
+    double x = 0.0;
+    {
+      Statement q(d, "SELECT x FROM trajectories" + where);
+      ASSERT_TRUE(q.step());
+      x = q.real(0);
+    }
+    Statement(d, "UPDATE trajectories SET x = ?" + where)
+        .bind(1, std::nextafter(x, std::numeric_limits<double>::infinity()))
+        .run();
+  }
+  const Result differs = run("replay " + db + " 1");
+  EXPECT_EQ(differs.code, 1) << differs.out << differs.err;
+  const auto at = differs.out.find("  trajectories[t=4].robot[2].x ");
+  ASSERT_NE(at, std::string::npos) << differs.out;
+  const std::string line = differs.out.substr(at, differs.out.find('\n', at) - at);
+  EXPECT_TRUE(line.ends_with("DIFFERS")) << line;
+  EXPECT_NE(differs.err.find("replay: 1 values differ from the stored run"), std::string::npos) << differs.err;
+  const Result all = run("replay " + db + " --all");
+  EXPECT_EQ(all.code, 1) << all.out << all.err;
+  EXPECT_NE(all.out.find("1 values DIFFER"), std::string::npos) << all.out;
 }
 
 // spec.toml with one more run and one more obstacle count: 3 x 2 x 6 tasks.

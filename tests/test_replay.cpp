@@ -2,8 +2,11 @@
 // bit, and a value that does not reproduce is reported, never hidden.
 #include "experiments/replay.hpp"
 
+#include <cmath>
 #include <filesystem>
+#include <limits>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "scratch_dir.hpp"
@@ -29,18 +32,35 @@ name = "hbmo-tabu"
 name = "aco"
 )";
 
+// 2 tasks of a crowded world, stored with trajectories: greedy runs into boxes and
+// other robots.
+const char* crowded_text = R"(name = "crowded"
+runs = 2
+master_seed = 1
+[world]
+robots = 4
+obstacles = 12
+horizon = 30
+[[algorithms]]
+name = "greedy"
+)";
+
 class Replay : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fresh_scratch_dir("swarmbench-replay-");
     db_ = (dir_ / "r.db").string();
-    const ExperimentSpec spec = parse_spec(spec_text, "replayed.toml");
+    store(spec_text, false);
+  }
+  void store(const char* text, bool trajectories) {
+    const ExperimentSpec spec = parse_spec(text, "replayed.toml");
     Store store(db_, spec);
     RunOptions options;
     options.threads = 2;
     options.progress = false;
+    options.trajectories = trajectories;
     const std::atomic<bool> never{false};
-    ASSERT_EQ(run_experiment(spec, store, options, never).completed, 8U);
+    ASSERT_EQ(run_experiment(spec, store, options, never).completed, spec.task_count());
   }
   void TearDown() override { fs::remove_all(dir_); }
   void execute(const std::string& sql) {
@@ -48,8 +68,48 @@ class Replay : public ::testing::Test {
     db.exec(sql);
   }
 
+  // The names of the values of task `id` that differ, in the report's order.
+  std::vector<std::string> differing(std::size_t id) {
+    sql::Database db(db_, sql::Database::Mode::read_only);
+    std::vector<std::string> out;
+    for (const ReplayedValue& v : replay_task(db, id).values) {
+      if (!v.equal) out.push_back(v.name);
+    }
+    return out;
+  }
+
   fs::path dir_;
   std::string db_;
+};
+
+class ReplayTrajectories : public Replay {
+ protected:
+  void SetUp() override {
+    dir_ = fresh_scratch_dir("swarmbench-replay-");
+    db_ = (dir_ / "r.db").string();
+    store(crowded_text, true);
+  }
+  // Moves one stored trajectory value by one ulp, by its column and row.
+  void nudge(const std::string& column, int t, const std::string& kind, int id) {
+    sql::Database db(db_, sql::Database::Mode::read_write_create);
+    const std::string where = " FROM trajectories WHERE task_id = 0 AND t = ? AND kind = ? AND id = ?";
+    sql::Statement q(db, "SELECT " + column + where);
+    q.bind(1, std::int64_t{t}).bind(2, kind).bind(3, std::int64_t{id});
+    ASSERT_TRUE(q.step() && !q.is_null(0)) << column << " t=" << t << " " << kind << "[" << id << "]";
+    const double v = q.real(0);
+    sql::Statement u(db, "UPDATE trajectories SET " + column + " = ? WHERE task_id = 0 AND t = ? AND kind = ? AND id = ?");
+    u.bind(1, std::nextafter(v, std::numeric_limits<double>::infinity())).bind(2, std::int64_t{t}).bind(3, kind).bind(4, std::int64_t{id}).run();
+  }
+  // The name replay gives the collision row of task 0 at `rank` in key order.
+  std::string collision(int rank) {
+    sql::Database db(db_, sql::Database::Mode::read_only);
+    sql::Statement q(db, "SELECT step, robot, kind, other FROM collisions WHERE task_id = 0 ORDER BY step, robot, kind, "
+                         "other LIMIT 1 OFFSET ?");
+    q.bind(1, std::int64_t{rank});
+    EXPECT_TRUE(q.step()) << rank;
+    return fmt::format("collisions[step={}].robot[{}].{}[{}].blocked", q.integer(0), q.integer(1), q.text(2),
+                       q.integer(3));
+  }
 };
 
 TEST_F(Replay, EveryStoredTaskReproducesBitForBit) {
@@ -59,6 +119,7 @@ TEST_F(Replay, EveryStoredTaskReproducesBitForBit) {
     EXPECT_EQ(rep.differing(), 0U) << rep.label;
     // runs (17), robots (3 x 7 + count), steps (31 x 3 + count)
     EXPECT_EQ(rep.values.size(), 17U + 22U + 94U) << rep.label;
+    EXPECT_FALSE(rep.trajectories);  // stored without them
     ASSERT_TRUE(rep.result.recording.has_value());
   }
 }
@@ -95,6 +156,63 @@ TEST_F(Replay, RefusesWhatItCannotReplay) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("code or defaults changed"), std::string::npos) << e.what();
   }
+}
+
+TEST_F(ReplayTrajectories, EveryStoredFrameAndCollisionReproducesBitForBit) {
+  sql::Database db(db_, sql::Database::Mode::read_only);
+  for (std::size_t id = 0; id < 2; ++id) {
+    const ReplayReport rep = replay_task(db, id);
+    EXPECT_EQ(rep.differing(), 0U) << rep.label;
+    EXPECT_TRUE(rep.trajectories);
+    const Recording& rec = *rep.result.recording;
+    ASSERT_GE(rec.collisions.size(), 3U) << "the test needs a run with collisions";
+    const std::size_t rows = rec.frames.size() * (4 + 4 + 12);
+    // runs, robots (4 x 7 + count), steps (3 per frame + count), 10 per trajectory row
+    // and a count, one per collision and a count
+    EXPECT_EQ(rep.values.size(), 17U + 29U + (3 * rec.frames.size() + 1) + (10 * rows + 1) + (rec.collisions.size() + 1))
+        << rep.label;
+  }
+}
+
+TEST_F(ReplayTrajectories, OneUlpInAnyTrajectoryValueIsADifference) {
+  nudge("x", 0, "robot", 1);
+  nudge("heading", 3, "robot", 2);
+  nudge("to_y", 3, "robot", 2);
+  nudge("vx", 5, "goal", 0);
+  nudge("side", 7, "box", 4);
+  EXPECT_EQ(differing(0), (std::vector<std::string>{"trajectories[t=0].robot[1].x", "trajectories[t=3].robot[2].heading",
+                                                    "trajectories[t=3].robot[2].to_y", "trajectories[t=5].goal[0].vx",
+                                                    "trajectories[t=7].box[4].side"}));
+  EXPECT_EQ(differing(1), std::vector<std::string>{});  // the other task still reproduces
+  // A NULL given a value (a decision in the last frame), and a row gone.
+  int last = 0;
+  {
+    sql::Database db(db_, sql::Database::Mode::read_write_create);
+    db.exec("UPDATE trajectories SET heading = 0 WHERE task_id = 1 AND kind = 'robot' AND id = 0 AND t = (SELECT "
+            "max(t) FROM trajectories WHERE task_id = 1); DELETE FROM trajectories WHERE task_id = 1 AND t = 2 AND "
+            "kind = 'goal' AND id = 3");
+    sql::Statement q(db, "SELECT max(t) FROM trajectories WHERE task_id = 1");
+    ASSERT_TRUE(q.step());
+    last = static_cast<int>(q.integer(0));
+  }
+  EXPECT_EQ(differing(1),
+            (std::vector<std::string>{"trajectories[t=2].goal[3].x", "trajectories[t=2].goal[3].y",
+                                      "trajectories[t=2].goal[3].captured", "trajectories[t=2].goal[3].vx",
+                                      "trajectories[t=2].goal[3].vy",
+                                      fmt::format("trajectories[t={}].robot[0].heading", last), "trajectories.count"}));
+}
+
+TEST_F(ReplayTrajectories, AMissingChangedOrExtraCollisionIsADifference) {
+  const std::string first = collision(0);
+  const std::string second = collision(1);
+  sql::Database(db_, sql::Database::Mode::read_write_create)
+      .exec("DELETE FROM collisions WHERE rowid = (SELECT rowid FROM collisions WHERE task_id = 0 ORDER BY step, robot, "
+            "kind, other LIMIT 1); UPDATE collisions SET blocked = 1 - blocked WHERE rowid = (SELECT rowid FROM "
+            "collisions WHERE task_id = 0 ORDER BY step, robot, kind, other LIMIT 1)");
+  EXPECT_EQ(differing(0), (std::vector<std::string>{first, second, "collisions.count"}));
+  sql::Database(db_, sql::Database::Mode::read_write_create)
+      .exec("INSERT INTO collisions VALUES (1, 999, 0, 'wall', -1, 1)");
+  EXPECT_EQ(differing(1), (std::vector<std::string>{"collisions[step=999].robot[0].wall[-1].blocked", "collisions.count"}));
 }
 
 }  // namespace
