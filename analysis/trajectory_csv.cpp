@@ -1,6 +1,7 @@
 #include "analysis/trajectory_csv.hpp"
 
 #include <cmath>
+#include <string>
 
 #include <fmt/format.h>
 #include <fmt/ostream.h>
@@ -17,8 +18,10 @@ void write_trajectory_csv(const Recording& recording, std::ostream& out) {
     const Decision* d = step < recording.decisions.size() ? &recording.decisions[step] : nullptr;
     for (std::size_t i = 0; i < f.robots.size(); ++i) {
       fmt::print(out, "{},robot,{},{},{},{},,,,", f.t, i, f.robots[i].x(), f.robots[i].y(), int{f.captured[i]});
-      if (d != nullptr && !std::isnan(d->heading[i])) {
-        fmt::print(out, "{},{},{},{},,\n", d->heading[i], d->delta[i], d->proposed[i].x(), d->proposed[i].y());
+      if (d != nullptr && f.captured[i] == 0) {
+        auto value = [](double x) { return std::isnan(x) ? std::string() : fmt::format("{}", x); };
+        fmt::print(out, "{},{},{},{},,\n", value(d->heading[i]), value(d->delta[i]), d->proposed[i].x(),
+                   d->proposed[i].y());
       } else {
         out << ",,,,,\n";
       }

@@ -25,11 +25,13 @@ std::vector<TrajectoryRow> trajectory_rows(const Recording& rec) {
                        f.goal_velocities[i].y(), null, null, null, null, null}});
     }
     for (std::size_t i = 0; i < f.robots.size(); ++i) {
-      const bool decided = d != nullptr && !std::isnan(d->heading[i]);
+      // Every active robot has a proposed move; a heading and an offset only when it was
+      // searched for (a local policy has no offset, a robot it keeps still no heading).
+      const bool active = d != nullptr && f.captured[i] == 0;
       rows.push_back({f.t, "robot", static_cast<int>(i),
                       {f.robots[i].x(), f.robots[i].y(), static_cast<double>(f.captured[i]), null, null, null,
-                       decided ? d->heading[i] : null, decided ? d->delta[i] : null,
-                       decided ? d->proposed[i].x() : null, decided ? d->proposed[i].y() : null}});
+                       active ? d->heading[i] : null, active ? d->delta[i] : null,
+                       active ? d->proposed[i].x() : null, active ? d->proposed[i].y() : null}});
     }
   }
   return rows;

@@ -71,8 +71,9 @@ target_precompile_headers(swarmbench_replay_tests REUSE_FROM swarmbench_tests)
 target_link_libraries(swarmbench_replay_tests PRIVATE swarmbench_experiments swarmbench_test_options)
 add_dependencies(swarmbench_replay_tests swarmbench)
 gtest_discover_tests(swarmbench_replay_tests DISCOVERY_TIMEOUT 120 PROPERTIES LABELS long)
-# An independent audit: a Python script (standard library only) recomputes TPD, AUTD,
-# clearances and every collision by kind from exported trajectories. Label "long".
+# An independent audit of the world from results databases alone (the stress spec and a
+# sample of the paper's problems, every algorithm, both modes): a Python script,
+# standard library only. Label "long".
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME audit_trajectory
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/audit_trajectory.py $<TARGET_FILE:swarmbench>

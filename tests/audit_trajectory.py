@@ -9,7 +9,7 @@ with nothing but Python's standard library and code that shares nothing with cor
     every stored next position and every stored collision event (robot, kind, box or
     robot, blocked), exactly;
   * resolves every step again with the robots in reversed order: the same outcome;
-  * samples every step at SUBSTEPS points along the robot's and the box's true paths
+  * samples every step at 100 points (--full: 1000) along the robot's and the box's true paths
     (the box's reflections unfolded, not split into pieces as the world does) and checks
     that no robot's own move takes it deeper into a box or within r of a box it was
     clear of (so no centre ever enters a box), and that every box a robot comes within
@@ -35,7 +35,7 @@ import subprocess
 import sys
 
 REL = 1e-9
-SUBSTEPS = 1000
+SUBSTEPS = 100  # --substeps; --full takes 1000
 KINDS = ("box_blocked", "box_swept", "robot", "wall")
 HERE = os.path.dirname(os.path.abspath(__file__))
 SOURCE = os.path.dirname(HERE)
@@ -250,15 +250,16 @@ def resolve(world, now, nxt, order, blocking):
     return events, target, sweeps
 
 
-def sampled(world, now, nxt, target, sweeps, events, blocking, tally):
-    """The checks by sub-steps along the true paths; returns the list of failures."""
+def sampled(world, now, nxt, sweeps, events, blocking, tally):
+    """The checks by sub-steps of what was stored: the robots' paths from one frame to
+    the next and the boxes' true paths, against the stored events; the failures."""
     r, w = world["r"], world["width"]
     bad = []
-    touched = {(e[0], e[2]) for e in events if e[1] in ("box_blocked", "box_swept")}
+    touched = {(e[1], e[3]) for e in events if e[2] in ("box_blocked", "box_swept")}
     for i, rob in now["robot"].items():
         if rob["captured"] != 0:
             continue
-        p0, p1 = (rob["x"], rob["y"]), target[i]
+        p0, p1 = (rob["x"], rob["y"]), (nxt["robot"][i]["x"], nxt["robot"][i]["y"])
         moved = p0 != p1
         for b, box in now["box"].items():
             s = sweeps[b]
@@ -386,6 +387,9 @@ def audit_task(args):
     blocking = world["algorithm"] != "oracle"  # the ideal pursuer moves in a ghost world
     stored = sorted(conn.execute("SELECT step, robot, kind, other, blocked FROM collisions WHERE task_id = ?",
                                  (task,)).fetchall())
+    by_step = {}
+    for e in stored:
+        by_step.setdefault(e[0], []).append(e)
     bad, found = [], []
     tally = {"steps": 0, "pairs": 0, "moved": 0, "contacts": 0, "reversed": 0}
     for t in range(len(frames) - 1):
@@ -402,7 +406,7 @@ def audit_task(args):
             if got != target[i]:
                 bad.append(f"step {t + 1}: robot {i} is stored at {got}, the rules put it at {target[i]}")
         found += [(t + 1, i, kind, other, int(blk)) for i, kind, other, blk in events]
-        bad += [f"step {t + 1}: {m}" for m in sampled(world, now, nxt, target, sweeps, events, blocking, tally)]
+        bad += [f"step {t + 1}: {m}" for m in sampled(world, now, nxt, sweeps, by_step.get(t + 1, []), blocking, tally)]
     found.sort()
     if found != stored:
         extra, missing = sorted(set(stored) - set(found)), sorted(set(found) - set(stored))
@@ -426,6 +430,11 @@ def audit_task(args):
     return task, world, tally, kinds, bad
 
 
+def use_substeps(n):
+    global SUBSTEPS
+    SUBSTEPS = n
+
+
 def audit_db(path, jobs):
     conn = sqlite3.connect(f"file:{path}?mode=ro", uri=True)
     tasks = [t for (t,) in conn.execute("SELECT DISTINCT task_id FROM trajectories ORDER BY task_id")]
@@ -436,7 +445,7 @@ def audit_db(path, jobs):
     totals = dict.fromkeys(KINDS, 0)
     tally = {"steps": 0, "pairs": 0, "moved": 0, "contacts": 0, "reversed": 0}
     modes, failures = set(), 0
-    with multiprocessing.Pool(jobs) as pool:
+    with multiprocessing.Pool(jobs, initializer=use_substeps, initargs=(SUBSTEPS,)) as pool:
         for task, world, t, kinds, bad in pool.imap(audit_task, [(path, t) for t in tasks], chunksize=4):
             modes.add(world["mode"])
             for k in tally:
@@ -476,7 +485,9 @@ def main():
     parser.add_argument("--full", action="store_true", help="25 problems x every algorithm x 2 runs")
     parser.add_argument("--db", nargs="+", help="audit these databases instead of running")
     parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
+    parser.add_argument("--substeps", type=int, help="sub-steps per step of the sampled checks (100; --full: 1000)")
     a = parser.parse_args()
+    use_substeps(a.substeps or (1000 if a.full else 100))
     if a.db:
         dbs = a.db
     else:

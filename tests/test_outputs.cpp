@@ -1,4 +1,5 @@
 // The trajectory CSV and the episode SVG (analysis/).
+#include <cmath>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -38,11 +39,13 @@ TEST(TrajectoryCsv, OneRowPerFrameAndObject) {
   EXPECT_EQ(count(csv, "\n"), 2 + r.recording.frames.size() * per_frame + r.recording.collisions.size());
   EXPECT_EQ(count(csv, ",robot,"), r.recording.frames.size() * 5);
   EXPECT_EQ(count(csv, ",collision,"), r.recording.collisions.size());
-  // Robot 0 at t = 0 is the world's start, exactly, with the first step's decision.
+  // Robot 0 at t = 0 is the world's start, exactly, with the first step's decision; a
+  // local policy (greedy) has no offset to write.
   const Vec2 s = r.initial.state().robots[0];
   const Decision& d = r.recording.decisions.at(0);
-  EXPECT_NE(csv.find(fmt::format("0,robot,0,{},{},0,,,,{},{},{},{},,\n", s.x(), s.y(), d.heading[0], d.delta[0],
-                                 d.proposed[0].x(), d.proposed[0].y())),
+  ASSERT_TRUE(std::isnan(d.delta[0]));
+  EXPECT_NE(csv.find(fmt::format("0,robot,0,{},{},0,,,,{},,{},{},,\n", s.x(), s.y(), d.heading[0], d.proposed[0].x(),
+                                 d.proposed[0].y())),
             std::string::npos);
   // Every box row carries its side and velocity.
   const MovingBox& b = r.initial.state().boxes[3];
