@@ -18,9 +18,9 @@ namespace swarmbench {
 
 struct AcoSettings {
   std::string name = "aco";
-  int archive = 10;   // k
+  int archive = 30;   // k; tuned (aco-sweep; BENCHMARKS.md): 10 under world rules 2
   int ants = 10;      // samples per iteration
-  double q = 0.3;     // locality: small q favours the best ranks
+  double q = 0.1;     // locality: small q favours the best ranks; 0.3 under world rules 2
   double xi = 0.85;   // spread
   TabuSettings tabu;  // the tabu operator on every new sample (off for "aco")
 };

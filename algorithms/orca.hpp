@@ -28,11 +28,11 @@
 namespace swarmbench {
 
 struct OrcaSettings {
-  double time_horizon = 5.0;        // steps, for teammates
+  double time_horizon = 2.0;        // steps, for teammates; tuned (orca-sweep): 5 under world rules 2
   double time_horizon_boxes = 4.0;  // steps, for boxes
   int sub_steps = 1;
   double neighbour_distance = 80.0;
-  double margin = 0.5;  // added to every combined radius
+  double margin = 1.0;  // added to every combined radius; tuned: 0.5 under world rules 2
 };
 
 class OrcaPlanner final : public LocalPolicy {

@@ -44,7 +44,7 @@ struct SadeSettings {
   static constexpr int min_population = 7;
   std::string name = "pagmo-sade";
   int population = 10;  // tuned (pagmo-sweep; BENCHMARKS.md): 20 before
-  int variant = 2;
+  int variant = 7;      // tuned under world rules 3: 2 before
   int variant_adptv = 1;
   double ftol = 1e-6;
   double xtol = 1e-6;

@@ -57,9 +57,9 @@ struct CmaesSettings {
 struct XnesSettings {
   static constexpr int min_population = 5;
   std::string name = "pagmo-xnes";
-  int population = 40;  // tuned (pagmo-sweep; BENCHMARKS.md): 20 before
+  int population = 20;   // tuned (pagmo-sweep; BENCHMARKS.md): 40 under world rules 2
   double eta_mu = 1.0;
-  double sigma0 = 0.1;  // tuned: 0.5 before
+  double sigma0 = 0.05;  // tuned: 0.5 (pagmo's), then 0.1 under world rules 2
   double ftol = 1e-6;
   double xtol = 1e-6;
   bool memory = false;
@@ -127,7 +127,7 @@ struct SgaSettings {
 struct SeaSettings {
   static constexpr int min_population = 1;
   std::string name = "pagmo-sea";
-  int population = 40;  // tuned (pagmo-sweep; BENCHMARKS.md): 20 before
+  int population = 20;  // tuned (pagmo-sweep; BENCHMARKS.md): 40 under world rules 2
 
   static const ParamDeclaration<SeaSettings>& params() {
     static const auto d = pagmo_params<SeaSettings>();
@@ -146,7 +146,7 @@ struct IhsSettings {
   double ppar_min = 0.35;
   double ppar_max = 0.99;
   double bw_min = 1e-5;
-  double bw_max = 1.0;
+  double bw_max = 0.1;  // tuned under world rules 3: 1 before
 
   static const ParamDeclaration<IhsSettings>& params() {
     static const auto d = pagmo_params<IhsSettings>()

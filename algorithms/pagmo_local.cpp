@@ -20,7 +20,7 @@ namespace {
 struct AnnealingSettings {
   static constexpr int min_population = 1;
   std::string name = "pagmo-simulated_annealing";
-  int population = 60;  // tuned (pagmo-sweep; BENCHMARKS.md): 20 before
+  int population = 20;  // tuned (pagmo-sweep; BENCHMARKS.md): 60 under world rules 2
   double Ts = 10.0;
   double Tf = 0.1;
   int n_range_adj = 1;

@@ -36,23 +36,35 @@ double point_segment_distance(const Vec2& p, const Vec2& a, const Vec2& b) {
   return (p - (a + s * ab)).norm();
 }
 
-bool segment_intersects_box(const Vec2& a, const Vec2& b, const Box& box) {
-  double t0 = 0.0;
-  double t1 = 1.0;
+namespace {
+
+// The part [enter, leave] of segment a + s (b - a), s in [0, 1], inside the solid box
+// (slab test); false when they do not meet.
+bool clip_to_box(const Vec2& a, const Vec2& b, const Box& box, double& enter, double& leave) {
+  enter = 0.0;
+  leave = 1.0;
   const Vec2 d = b - a;
   for (int axis = 0; axis < 2; ++axis) {
     if (d[axis] == 0.0) {
       if (a[axis] < box.lo[axis] || a[axis] > box.hi[axis]) return false;
       continue;
     }
-    double enter = (box.lo[axis] - a[axis]) / d[axis];
-    double leave = (box.hi[axis] - a[axis]) / d[axis];
-    if (enter > leave) std::swap(enter, leave);
-    t0 = std::max(t0, enter);
-    t1 = std::min(t1, leave);
-    if (t0 > t1) return false;
+    double s0 = (box.lo[axis] - a[axis]) / d[axis];
+    double s1 = (box.hi[axis] - a[axis]) / d[axis];
+    if (s0 > s1) std::swap(s0, s1);
+    enter = std::max(enter, s0);
+    leave = std::min(leave, s1);
+    if (enter > leave) return false;
   }
   return true;
+}
+
+}  // namespace
+
+bool segment_intersects_box(const Vec2& a, const Vec2& b, const Box& box) {
+  double enter = 0.0;
+  double leave = 1.0;
+  return clip_to_box(a, b, box, enter, leave);
 }
 
 double segment_box_distance(const Vec2& a, const Vec2& b, const Box& box) {
@@ -70,21 +82,10 @@ double segment_disc_distance(const Vec2& a, const Vec2& b, const Disc& disc) {
 }
 
 double min_signed_segment_box_distance(const Vec2& a, const Vec2& b, const Box& box) {
-  const Vec2 d = b - a;
   double enter = 0.0;
   double leave = 1.0;
-  for (int axis = 0; axis < 2; ++axis) {
-    if (d[axis] == 0.0) {
-      if (a[axis] < box.lo[axis] || a[axis] > box.hi[axis]) return segment_box_distance(a, b, box);
-      continue;
-    }
-    double s0 = (box.lo[axis] - a[axis]) / d[axis];
-    double s1 = (box.hi[axis] - a[axis]) / d[axis];
-    if (s0 > s1) std::swap(s0, s1);
-    enter = std::max(enter, s0);
-    leave = std::min(leave, s1);
-    if (enter > leave) return segment_box_distance(a, b, box);
-  }
+  if (!clip_to_box(a, b, box, enter, leave)) return segment_box_distance(a, b, box);
+  const Vec2 d = b - a;
   // The four faces' affine functions f_k(s) = -depth_k(a + s d): lo.x - x, x - hi.x, ...
   const std::array<double, 4> at0{box.lo.x() - a.x(), a.x() - box.hi.x(), box.lo.y() - a.y(), a.y() - box.hi.y()};
   const std::array<double, 4> slope{-d.x(), d.x(), -d.y(), d.y()};
