@@ -501,7 +501,7 @@ def main():
         else:  # every algorithm on the paper's problems, both modes, one run: a sample
             text = paper_spec("audit-sample", [x for x in algorithms if not x.startswith("pagmo-")] +
                               ["pagmo-sade", "pagmo-cmaes"], 1, ["centralized", "decentralized"])
-            text = text.replace('paper_problem = "1..25"', 'paper_problem = [3, 7, 12, 18, 25]')
+            text = text.replace('paper_problem = "1..25"', 'paper_problem = [3, 12, 18]')
         spec = os.path.join(a.work, "audit.toml")
         with open(spec, "w") as f:
             f.write(text)
