@@ -14,6 +14,7 @@
 #include "analysis/paper_table1.hpp"
 #include "analysis/results_table.hpp"
 #include "analysis/text_table.hpp"
+#include "analysis/verdict_tables.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "experiments/replay.hpp"
@@ -24,8 +25,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string num(double v, int digits = 2) { return std::isfinite(v) ? fmt::format("{:.{}f}", v, digits) : "-"; }
-std::string sci(double v) { return std::isfinite(v) ? fmt::format("{:.3g}", v) : "-"; }
 std::string with_ci(const stats::Interval& i) { return fmt::format("{:.2f} [{:.2f}, {:.2f}]", i.estimate, i.lo, i.hi); }
 
 // The paper's Table 1 value of (problem, algorithm), or NaN.
@@ -101,64 +100,18 @@ TextTable summary_table(const RunSet& s) {
                                    with_ci(stats::bootstrap_mean(per_robot, 0.95, 2000, seed)),
                                    with_ci(stats::bootstrap_mean(autd, 0.95, 2000, seed)),
                                    fmt::format("{:.0f}%", 100.0 * success / n),
-                                   tpd_sum > 0 ? fmt::format("{:.1f}%", 100.0 * below / tpd_sum) : "-", num(blocked / n),
-                                   num(swept / n),
-                                   num(robot / n), num(wall / n), num(steps > 0 ? evals / steps : 0.0, 1),
-                                   num(steps > 0 ? screens / steps : 0.0, 1),
-                                   num(steps > 0 ? 1e3 * cpu / steps : 0.0, 3)};
+                                   tpd_sum > 0 ? fmt::format("{:.1f}%", 100.0 * below / tpd_sum) : "-", cell_fixed(blocked / n),
+                                   cell_fixed(swept / n),
+                                   cell_fixed(robot / n), cell_fixed(wall / n), cell_fixed(steps > 0 ? evals / steps : 0.0, 1),
+                                   cell_fixed(steps > 0 ? screens / steps : 0.0, 1),
+                                   cell_fixed(steps > 0 ? 1e3 * cpu / steps : 0.0, 3)};
       if (paper) {
         const double pa = paper_value(s.conditions[c].problem, s.variants[v], true);
-        row.push_back(num(pa) + (pa == best_paper ? " *" : ""));
-        row.push_back(num(paper_value(s.conditions[c].problem, s.variants[v], false)));
+        row.push_back(cell_fixed(pa) + (pa == best_paper ? " *" : ""));
+        row.push_back(cell_fixed(paper_value(s.conditions[c].problem, s.variants[v], false)));
       }
       t.rows.push_back(std::move(row));
     }
-  }
-  return t;
-}
-
-TextTable comparisons_table(const RunSet& s) {
-  TextTable t;
-  t.caption = fmt::format("{}: every pair of algorithms, paired Wilcoxon signed-rank over (condition, run) pairs, "
-                          "Holm-adjusted per metric; A = P(first lower) + P(tie)/2",
-                          s.experiment);
-  t.header = {"metric", "first", "second", "pairs", "z", "p", "p (Holm)", "A (first lower)"};
-  for (const Metric m : {Metric::atpd, Metric::autd}) {
-    for (const PairComparison& c : compare_all_pairs(s, m)) {
-      t.rows.push_back({metric_name(m), s.variants[c.a], s.variants[c.b], std::to_string(c.test.n), num(c.test.z),
-                        sci(c.test.p_value), sci(c.p_holm), num(c.a_lower, 3)});
-    }
-  }
-  return t;
-}
-
-TextTable ranks_table(const RunSet& s) {
-  TextTable t;
-  t.header = {"metric", "blocks", "Friedman chi2", "p", "Nemenyi CD"};
-  for (const auto& v : s.variants) t.header.push_back("mean rank " + v);
-  for (const Metric m : {Metric::atpd, Metric::autd}) {
-    const RankTest r = rank_variants(s, m);
-    if (r.friedman.mean_ranks.empty()) continue;
-    std::vector<std::string> row{metric_name(m), std::to_string(r.blocks), num(r.friedman.statistic),
-                                 sci(r.friedman.p_value), num(r.critical_difference, 3)};
-    for (const double mr : r.friedman.mean_ranks) row.push_back(num(mr, 3));
-    t.rows.push_back(std::move(row));
-  }
-  t.caption = fmt::format("{}: Friedman over the (condition, run) blocks where every algorithm ran; rank 1 = lowest; "
-                          "two algorithms differ at alpha = 0.05 when their mean ranks differ by more than the CD",
-                          s.experiment);
-  return t;
-}
-
-TextTable claims_table(const RunSet& s) {
-  TextTable t;
-  t.caption = fmt::format("{}: the paper's claims (protocol section 7), alpha = 0.05", s.experiment);
-  t.header = {"claim", "", "conditions", "verdict", "test", "statistic", "p", "effect size", "rows", "note"};
-  for (const ClaimResult& c : judge_claims(s)) {
-    const bool tested = c.verdict != Verdict::not_tested;
-    t.rows.push_back({c.id, c.claim, c.group, verdict_name(c.verdict), c.test, tested ? sci(c.statistic) : "-",
-                      tested ? sci(c.p_value) : "-", c.effect.empty() ? "-" : c.effect, c.rows.empty() ? "-" : c.rows,
-                      c.note.empty() ? "-" : c.note});
   }
   return t;
 }
@@ -228,7 +181,8 @@ struct Input {
 };
 
 // Writes the whole report into `stage`; its warnings name the files as they will be in `dir`.
-ReportSummary write_staged(std::vector<Input>& inputs, const fs::path& stage, const std::string& dir, Written& w) {
+ReportSummary write_staged(std::vector<Input>& inputs, const fs::path& stage, const std::string& dir,
+                           const VerdictSettings& settings, Written& w) {
   ReportSummary summary;
   std::map<std::string, int> seen;
   std::ostringstream index;
@@ -246,10 +200,10 @@ ReportSummary write_staged(std::vector<Input>& inputs, const fs::path& stage, co
     const std::string name = copies == 0 ? s.experiment : fmt::format("{}-{}", s.experiment, copies + 1);
     const fs::path folder = stage / name;
     fs::create_directories(folder);
-    const std::vector<std::pair<std::string, TextTable>> tables{{"claims", claims_table(s)},
+    const std::vector<std::pair<std::string, TextTable>> tables{{"claims", claims_table(s, settings)},
                                                                  {"summary", summary_table(s)},
-                                                                 {"comparisons", comparisons_table(s)},
-                                                                 {"ranks", ranks_table(s)},
+                                                                 {"comparisons", comparisons_table(s, settings)},
+                                                                 {"ranks", ranks_table(s, settings)},
                                                                  {"failures", failures_table(s)},
                                                                  {"provenance", provenance_table(s, in.db)}};
     const std::vector<FigureFile> figures = draw_figures(s, in.curves, in.db, folder, w.inputs, w.files,
@@ -322,22 +276,24 @@ std::vector<std::string> publish(const std::vector<std::string>& staged, const f
 
 }  // namespace
 
-void print_claims(const std::string& database, std::ostream& out) {
+void print_claims(const std::string& database, const VerdictSettings& settings, std::ostream& out) {
   sql::Database db = open_results(database);
   const RunSet s = load_runs(db);
   TextTable t;
   t.header = {"claim", "", "conditions", "verdict", "statistic", "p", "effect size", "note"};
-  for (const ClaimResult& c : judge_claims(s)) {
+  for (const ClaimResult& c : judge_claims(s, settings.alpha)) {
     const bool tested = c.verdict != Verdict::not_tested;
-    t.rows.push_back({c.id, c.claim, c.group, verdict_name(c.verdict), tested ? sci(c.statistic) : "-",
-                      tested ? sci(c.p_value) : "-", tested ? c.effect : c.test, c.note.empty() ? "-" : c.note});
+    t.rows.push_back({c.id, c.claim, c.group, verdict_name(c.verdict), tested ? cell_sci(c.statistic) : "-",
+                      tested ? cell_sci(c.p_value) : "-", tested ? c.effect : c.test, c.note.empty() ? "-" : c.note});
   }
   out << fmt::format("{}: the paper's claims at alpha = 0.05 ({} runs; tests and rows: swarmbench report)\n\n",
                      s.experiment, s.runs.size());
   t.write_markdown(out);
 }
 
-ReportSummary write_report(const std::vector<std::string>& databases, const std::string& dir) {
+ReportSummary write_report(const std::vector<std::string>& databases, const std::string& dir,
+                           const VerdictSettings& settings) {
+  validate(settings);
   if (databases.empty()) throw Error("report: no database given");
   // Everything is read first, so a bad database writes nothing.
   std::vector<Input> inputs;
@@ -360,7 +316,7 @@ ReportSummary write_report(const std::vector<std::string>& databases, const std:
   fs::remove_all(stage, error);
   try {
     fs::create_directories(stage);
-    ReportSummary summary = write_staged(inputs, stage, dir, w);
+    ReportSummary summary = write_staged(inputs, stage, dir, settings, w);
     summary.files = publish(summary.files, stage, dir, w.inputs);
     fs::remove_all(stage);
     return summary;

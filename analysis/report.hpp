@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "analysis/verdict_settings.hpp"
+
 namespace swarmbench {
 
 struct ReportSummary {
@@ -23,10 +25,11 @@ struct ReportSummary {
 // anything is written. Failed tasks (table failures) are listed in failures.md/csv/tex
 // and counted on the experiment's page; they and tasks not run yet leave their
 // (condition, run) blocks incomplete, which every paired comparison leaves out.
-ReportSummary write_report(const std::vector<std::string>& databases, const std::string& dir);
+ReportSummary write_report(const std::vector<std::string>& databases, const std::string& dir,
+                           const VerdictSettings& settings = {});
 
 // `swarmbench claims DB`: the claims' verdicts as a Markdown table, in short (the
 // report's claims table also gives each test and the rows it used).
-void print_claims(const std::string& database, std::ostream& out);
+void print_claims(const std::string& database, const VerdictSettings& settings, std::ostream& out);
 
 }  // namespace swarmbench

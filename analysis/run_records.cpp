@@ -145,7 +145,7 @@ RunSet load_runs(sql::Database& db, const std::map<long long, StepCurve>& curves
   sql::Statement q(db,
                    "SELECT tasks.condition, tasks.variant, tasks.run, tpd, autd, success, robots, steps, "
                    "collisions_box_blocked, collisions_box_swept, collisions_robot, collisions_wall, evaluations, "
-                   "screen_calls, planning_cpu_seconds, task_id FROM runs JOIN tasks USING (task_id) ORDER BY task_id");
+                   "screen_calls, planning_cpu_seconds, task_id, world_seed FROM runs JOIN tasks USING (task_id) ORDER BY task_id");
   while (q.step()) {
     RunRecord r;
     r.condition = static_cast<std::size_t>(q.integer(0));
@@ -164,6 +164,7 @@ RunSet load_runs(sql::Database& db, const std::map<long long, StepCurve>& curves
     r.screens = static_cast<double>(q.integer(13));
     r.cpu_seconds = q.real(14);
     r.task = q.integer(15);
+    r.world_seed = std::stoull(q.text(16), nullptr, 16);  // stored as 16 hex digits
     if (r.condition >= s.conditions.size() || r.variant >= s.variants.size()) {
       throw Error(s.experiment + ": a run names a condition or variant the database does not have");
     }

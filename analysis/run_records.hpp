@@ -2,6 +2,7 @@
 // Every stored run of a results database, one record each, with its condition and
 // variant: what the report's tables and tests are computed from.
 #include <cstddef>
+#include <cstdint>
 #include <initializer_list>
 #include <map>
 #include <string>
@@ -17,6 +18,9 @@ struct RunRecord {
   std::size_t condition = 0;
   std::size_t variant = 0;
   int run = 0;
+  // The world the run was made in (tasks.world_seed): runs that share it are dependent,
+  // so they belong to one unit of analysis (protocol §7.1).
+  std::uint64_t world_seed = 0;
   double tpd = 0.0;
   double autd = 0.0;
   bool success = false;

@@ -1,6 +1,9 @@
 #include "analysis/text_table.hpp"
 
 #include <cctype>
+#include <cmath>
+
+#include <fmt/format.h>
 
 namespace swarmbench {
 namespace {
@@ -104,5 +107,10 @@ void TextTable::write_html(std::ostream& out) const {
   }
   out << "</tbody></table>\n";
 }
+
+std::string cell_fixed(double v, int digits) {
+  return std::isfinite(v) ? fmt::format("{:.{}f}", v, digits) : "-";
+}
+std::string cell_sci(double v) { return std::isfinite(v) ? fmt::format("{:.3g}", v) : "-"; }
 
 }  // namespace swarmbench

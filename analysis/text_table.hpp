@@ -21,6 +21,10 @@ struct TextTable {
 
 // Text escaped for HTML (and SVG).
 std::string html_escape(const std::string& s);
+// A number for a table cell: fixed digits, or 3 significant ones; "-" when not finite.
+std::string cell_fixed(double v, int digits = 2);
+std::string cell_sci(double v);
+
 // A CSV field, quoted when it must be (RFC 4180).
 std::string csv_field(const std::string& s);
 

@@ -246,7 +246,7 @@ void add_experiments(CLI::App& app, int& exit_code) {
   auto claims_db = std::make_shared<std::string>();
   CLI::App* claims = app.add_subcommand("claims", "Print the verdicts on the paper's claims C1-C8 from a database");
   claims->add_option("db", *claims_db, "Results database")->required();
-  claims->callback([claims_db] { print_claims(*claims_db, std::cout); });
+  claims->callback([claims_db] { print_claims(*claims_db, VerdictSettings{}, std::cout); });
 
   struct TuneFlags {
     std::string db;
