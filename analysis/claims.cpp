@@ -2,11 +2,10 @@
 
 #include <algorithm>
 #include <array>
-#include <tuple>
 #include <cmath>
 #include <limits>
 #include <map>
-#include <set>
+#include <tuple>
 
 #include <fmt/format.h>
 
@@ -15,89 +14,80 @@ namespace {
 
 constexpr const char* subject = "hbmo-tabu";
 
-// values[block][variant], NaN where the block lacks that variant's run; a block is a
-// (condition, run) pair, numbered in the order first seen.
-struct Blocks {
-  std::vector<std::vector<double>> values;
-  std::vector<std::size_t> condition;  // per block
+std::string g3(double v) { return fmt::format("{:.3g}", v); }
+
+// The pairs of variants a and b in `s` (one group): each (condition, run) where both
+// ran, aggregated into units. d[u] is unit u's mean log-ratio of a over b.
+struct Paired {
+  std::vector<double> d;
+  std::size_t pairs = 0;
 };
 
-Blocks blocks_of(const RunSet& s, Metric m) {
-  Blocks b;
-  std::map<std::pair<std::size_t, int>, std::size_t> index;
+Paired paired_units(const RunSet& s, std::size_t a, std::size_t b, Metric m) {
+  std::map<std::pair<std::size_t, int>, std::array<const RunRecord*, 2>> cells;
   for (const RunRecord& r : s.runs) {
-    const auto [it, fresh] = index.try_emplace({r.condition, r.run}, b.values.size());
-    if (fresh) {
-      b.values.emplace_back(s.variants.size(), std::numeric_limits<double>::quiet_NaN());
-      b.condition.push_back(r.condition);
-    }
-    b.values[it->second][r.variant] = metric_value(r, m);
+    if (r.variant == a) cells[{r.condition, r.run}][0] = &r;
+    if (r.variant == b) cells[{r.condition, r.run}][1] = &r;
   }
-  return b;
+  std::vector<double> ratio;
+  std::vector<std::vector<std::uint64_t>> seeds;
+  for (const auto& [key, runs] : cells) {
+    if (runs[0] == nullptr || runs[1] == nullptr) continue;
+    ratio.push_back(log_ratio(metric_value(*runs[0], m), metric_value(*runs[1], m)));
+    seeds.push_back({runs[0]->world_seed, runs[1]->world_seed});
+  }
+  Paired p;
+  p.pairs = ratio.size();
+  for (const auto& unit : units_of(seeds)) {
+    double sum = 0.0;
+    for (const std::size_t i : unit) sum += ratio[i];
+    p.d.push_back(sum / static_cast<double>(unit.size()));
+  }
+  return p;
 }
 
-void paired(const Blocks& b, std::size_t va, std::size_t vb, std::vector<double>& x, std::vector<double>& y) {
-  x.clear();
-  y.clear();
-  for (const auto& row : b.values) {
-    if (std::isnan(row[va]) || std::isnan(row[vb])) continue;
-    x.push_back(row[va]);
-    y.push_back(row[vb]);
-  }
+std::string unit_words(std::size_t units, std::size_t items, const char* item) {
+  return fmt::format("{} worlds (units: runs sharing a world seed), {} {}", units, items, item);
 }
 
-std::string fixed(double v) { return fmt::format("{:.3g}", v); }
+std::string ratio_words(const PairedEffect& e, const std::string& a, const std::string& b) {
+  return fmt::format("median ratio {}/{} {} [{}, {}]; P({} lower) {} [{}, {}]", a, b, g3(e.ratio.estimate),
+                     g3(e.ratio.lo), g3(e.ratio.hi), a, g3(e.lower.estimate), g3(e.lower.lo), g3(e.lower.hi));
+}
 
-// C1/C2: the subject lower than each rival, Holm over the rivals.
-ClaimResult lower_than_rivals(const RunSet& s, Metric m, const char* id, const std::string& words,
-                              const std::array<const char*, 2>& names, double alpha) {
-  ClaimResult c{id, "", words, Verdict::not_tested, "", 0.0, 1.0, "", "", ""};
+// C1/C2: the subject lower than each rival, one row per rival.
+std::vector<ClaimResult> lower_than_rivals(const RunSet& s, Metric m, const char* id, const std::string& words,
+                                           const std::array<const char*, 2>& names, const VerdictSettings& v) {
   const std::size_t h = s.variant(subject);
-  const std::vector<std::size_t> rivals{s.variant(names[0]), s.variant(names[1])};
-  if (h == s.variants.size() || rivals[0] == s.variants.size() || rivals[1] == s.variants.size()) {
-    c.test = fmt::format("needs hbmo-tabu, {} and {} in one experiment", names[0], names[1]);
-    return c;
-  }
-  const Blocks b = blocks_of(s, m);
-  std::vector<stats::SignedRank> tests;
-  std::vector<double> p;
-  std::vector<double> a_lower;
-  std::vector<double> x;
-  std::vector<double> y;
-  std::size_t pairs = 0;
-  for (const std::size_t r : rivals) {
-    paired(b, h, r, x, y);
-    if (x.empty()) {
-      c.test = "hbmo-tabu and a rival share no (condition, run) pair";
-      return c;
+  std::vector<ClaimResult> out;
+  for (const char* name : names) {
+    ClaimResult c;
+    c.id = id;
+    c.claim = words;
+    c.rival = name;
+    const std::size_t r = s.variant(name);
+    if (h == s.variants.size() || r == s.variants.size()) {
+      c.test = fmt::format("needs hbmo-tabu, {} and {} in one experiment", names[0], names[1]);
+      out.push_back(c);
+      continue;
     }
-    pairs = x.size();
-    tests.push_back(stats::wilcoxon_signed_rank(x, y));
-    p.push_back(tests.back().p_value);
-    a_lower.push_back(stats::vargha_delaney_a(y, x));
-  }
-  const std::vector<double> adjusted = stats::holm(p);
-  const bool all_lower = std::all_of(tests.begin(), tests.end(), [](const auto& t) { return t.z < 0.0; });
-  const bool all_significant = std::all_of(adjusted.begin(), adjusted.end(), [&](double q) { return q < alpha; });
-  std::size_t worst = adjusted[0] >= adjusted[1] ? 0 : 1;
-  c.verdict = all_lower && all_significant ? Verdict::supported : Verdict::inconclusive;
-  for (std::size_t i = 0; i < tests.size(); ++i) {
-    if (tests[i].z > 0.0 && adjusted[i] < alpha) {
-      c.verdict = Verdict::contradicted;
-      worst = i;
+    const Paired p = paired_units(s, h, r, m);
+    if (p.d.empty()) {
+      c.test = fmt::format("hbmo-tabu and {} share no (condition, run) pair", name);
+      out.push_back(c);
+      continue;
     }
+    c.paired = paired_effect(p.d, p.pairs, v);
+    c.test = "Wilcoxon signed-rank of the worlds' log-ratios (two-sided), TOST within the margin";
+    c.unit = unit_words(p.d.size(), p.pairs, "(condition, run) pairs");
+    c.effect = ratio_words(*c.paired, subject, name);
+    c.rows = fmt::format("{} of {}, {}", m == Metric::atpd ? "TPD" : "AUTD", s.experiment, c.unit);
+    out.push_back(c);
   }
-  c.test = fmt::format("paired Wilcoxon signed-rank vs {} and {} (z of the deciding pair: {}), Holm over 2", names[0],
-                       names[1], s.variants[rivals[worst]]);
-  c.statistic = tests[worst].z;
-  c.p_value = adjusted[worst];
-  c.effect = fmt::format("A(hbmo-tabu lower) = {} vs {}, {} vs {}", fixed(a_lower[0]), names[0], fixed(a_lower[1]),
-                         names[1]);
-  c.rows = fmt::format("{} (condition, run) pairs of {}, {}", pairs, m == Metric::atpd ? "TPD" : "AUTD", s.experiment);
-  return c;
+  return out;
 }
 
-// A trend claim: `value` of the subject's runs rising (or falling) along `axis` with the
+// A trend claim: `of` of the subject's runs rising (or falling) along `axis` with the
 // other world axes fixed.
 struct TrendClaim {
   const char* id;
@@ -105,79 +95,92 @@ struct TrendClaim {
   WorldAxis axis;
   bool rising;        // the claimed direction
   const char* value;  // what is compared, in words
-  double (*of)(const RunRecord&);
+  double (*of)(const RunRecord&, const ConditionInfo&);
 };
 
-// Page's test over blocks (the other axes' values, run), levels in the claimed order.
-ClaimResult trend(const RunSet& s, const TrendClaim& t, double alpha) {
-  ClaimResult c{t.id, "", t.words, Verdict::not_tested, "", 0.0, 1.0, "", "", ""};
+ClaimResult trend(const RunSet& s, const TrendClaim& t, const VerdictSettings& v) {
+  ClaimResult c;
+  c.id = t.id;
+  c.claim = t.words;
   const std::size_t h = s.variant(subject);
   if (h == s.variants.size()) {
     c.test = "needs hbmo-tabu";
     return c;
   }
-  // cells[(other axes, run)][level] = the subject's value
-  std::map<std::tuple<double, double, double, int>, std::map<double, double>> cells;
+  // cells[(other axes, run)][level] = the subject's run
+  std::map<std::tuple<double, double, double, int>, std::map<double, const RunRecord*>> cells;
   const std::vector<double> levels = s.levels(t.axis);
   for (const RunRecord& r : s.runs) {
     if (r.variant != h) continue;
     const ConditionInfo& ci = s.conditions[r.condition];
     std::array<double, 3> others{ci.speed, ci.robots * 1.0, ci.obstacles * 1.0};  // in WorldAxis order
     others[static_cast<std::size_t>(t.axis)] = 0.0;
-    const double level = axis_value(ci, t.axis);
-    cells[{others[0], others[1], others[2], r.run}][level] = t.of(r);
+    cells[{others[0], others[1], others[2], r.run}][axis_value(ci, t.axis)] = &r;
   }
   std::vector<std::vector<double>> blocks;
-  std::vector<double> level;
-  std::vector<double> value;
+  std::vector<std::vector<std::uint64_t>> seeds;
   for (const auto& [key, row] : cells) {
     if (row.size() != levels.size()) continue;  // only complete rows of the grid
     std::vector<double> b;
-    for (const auto& [v, x] : row) {
-      b.push_back(x);
-      level.push_back(v);
-      value.push_back(x);
+    std::vector<std::uint64_t> w;
+    for (const auto& [level, r] : row) {
+      b.push_back(t.of(*r, s.conditions[r->condition]));
+      w.push_back(r->world_seed);
     }
     if (!t.rising) std::reverse(b.begin(), b.end());
     blocks.push_back(std::move(b));
+    seeds.push_back(std::move(w));
   }
   const char* sym = axis_symbol(t.axis);
-  if (levels.size() < 3 || blocks.size() < 2) {
-    c.test = fmt::format("needs hbmo-tabu at 3 or more values of {} with the other world axes fixed", sym);
+  const std::vector<std::vector<std::size_t>> units = units_of(seeds);
+  if (levels.size() < 3 || units.size() < 2) {
+    c.test = fmt::format("needs hbmo-tabu at 3 or more values of {} with the other world axes fixed, in 2 or more worlds", sym);
     return c;
   }
-  const stats::Page claimed = stats::page_trend(blocks);
-  for (auto& b : blocks) std::reverse(b.begin(), b.end());
-  const stats::Page opposite = stats::page_trend(blocks);
-  c.verdict = claimed.p_value < alpha    ? Verdict::supported
-              : opposite.p_value < alpha ? Verdict::contradicted
-                                         : Verdict::inconclusive;
-  c.test = fmt::format("Page's trend test ({} along {}), hbmo-tabu's {} over {} = {}..{}",
+  std::vector<std::vector<double>> rows;
+  std::vector<double> rho;
+  for (const auto& unit : units) {
+    std::vector<double> row(levels.size(), 0.0);
+    double r = 0.0;
+    for (const std::size_t i : unit) {
+      const std::vector<double> ranks = stats::mid_ranks(blocks[i]);
+      for (std::size_t k = 0; k < row.size(); ++k) row[k] += ranks[k];
+      r += trend_rho(blocks[i]);
+    }
+    for (double& x : row) x /= static_cast<double>(unit.size());
+    rows.push_back(std::move(row));
+    rho.push_back(r / static_cast<double>(unit.size()));
+  }
+  c.trend = trend_effect(rows, rho, blocks.size(), v);
+  c.test = fmt::format("Page's trend test ({} along {}, two-sided) over the worlds' mean within-block ranks of "
+                       "hbmo-tabu's {}, {} = {}..{}; TOST of rho within the margin",
                        t.rising ? "rising" : "falling", sym, t.value, sym, levels.front(), levels.back());
-  c.statistic = claimed.z;
-  c.p_value = c.verdict == Verdict::contradicted ? opposite.p_value : claimed.p_value;
-  const bool constant = std::all_of(value.begin(), value.end(), [&](double x) { return x == value.front(); });
-  c.effect = constant ? fmt::format("every {} is {}", t.value, fixed(value.front()))
-                      : fmt::format("Spearman rho({}, {}) = {}", sym, t.value, fixed(stats::spearman(level, value).rho));
-  c.rows = fmt::format("{} blocks (other axes, run) x {} levels, {}", blocks.size(), levels.size(), s.experiment);
+  c.unit = unit_words(units.size(), blocks.size(), "blocks (other axes, run)");
+  c.effect = fmt::format("within-block Spearman rho (claimed direction) {} [{}, {}]", g3(c.trend->rho.estimate),
+                         g3(c.trend->rho.lo), g3(c.trend->rho.hi));
+  c.rows = fmt::format("{} x {} levels, {}", c.unit, levels.size(), s.experiment);
   return c;
 }
 
-double per_robot_tpd(const RunRecord& r) { return metric_value(r, Metric::atpd_per_robot); }
-double half_time(const RunRecord& r) { return r.t50; }
-double capture_time(const RunRecord& r) { return r.capture_time; }
+double per_robot_tpd(const RunRecord& r, const ConditionInfo&) { return metric_value(r, Metric::atpd_per_robot); }
+double half_time_distance(const RunRecord& r, const ConditionInfo& c) { return r.t50 * c.speed; }
+double half_time(const RunRecord& r, const ConditionInfo&) { return r.t50; }
+double capture_time(const RunRecord& r, const ConditionInfo&) { return r.capture_time; }
 
 constexpr std::array<TrendClaim, 5> trend_claims{{
     {"C3", "ATPD does not decrease with n at fixed m", WorldAxis::robots, true, "per-robot TPD", per_robot_tpd},
     {"C4", "ATPD increases with m at fixed n", WorldAxis::obstacles, true, "per-robot TPD", per_robot_tpd},
-    {"C5", "lower speed v, slower AUTD fall-off", WorldAxis::speed, false, "UTD half-time t50", half_time},
+    {"C5", "lower speed v, slower AUTD fall-off", WorldAxis::speed, false, "UTD half-time times v (t50 v)",
+     half_time_distance},
     {"C6", "more robots, slower AUTD fall-off", WorldAxis::robots, true, "UTD half-time t50", half_time},
     {"C7", "more obstacles, longer to reach the goals", WorldAxis::obstacles, true, "team capture time (censored at H)",
      capture_time},
 }};
 
 ClaimResult never_hit(const RunSet& s) {
-  ClaimResult c{"C8", "", "no obstacle is ever hit", Verdict::not_tested, "", 0.0, 1.0, "", "", ""};
+  ClaimResult c;
+  c.id = "C8";
+  c.claim = "no obstacle is ever hit";
   const std::size_t h = s.variant(subject);
   if (h == s.variants.size()) {
     c.test = "needs hbmo-tabu";
@@ -192,11 +195,10 @@ ClaimResult never_hit(const RunSet& s) {
     hit += r.box_blocked + r.box_swept > 0 ? 1 : 0;
     contacts += r.box_blocked + r.box_swept;
   }
-  c.verdict = hit > 0 ? Verdict::contradicted : Verdict::supported;
+  c.verdict = c.claim_verdict = hit > 0 ? Verdict::contradicted : Verdict::supported;
   c.test = "count of hbmo-tabu runs with a box collision (one is a counterexample)";
-  c.statistic = static_cast<double>(hit);
-  c.p_value = std::numeric_limits<double>::quiet_NaN();
-  c.effect = fmt::format("box collisions per run: {}; {} of {} runs collision-free", fixed(contacts / runs), runs - hit, runs);
+  c.effect = fmt::format("{} runs with a box collision; box collisions per run: {}; {} of {} runs collision-free", hit,
+                         g3(contacts / runs), runs - hit, runs);
   c.rows = fmt::format("{} hbmo-tabu runs, {}", runs, s.experiment);
   return c;
 }
@@ -212,19 +214,43 @@ double shared_screen_cost(const RunSet& s) {
   return cost;
 }
 
+// Each row's verdict from the adjusted p-values, then each claim's over its rows:
+// contradicted when any row is, supported when all are, negligible when any is.
+void decide(std::vector<ClaimResult>& rows, const VerdictSettings& v) {
+  for (ClaimResult& c : rows) {
+    if (c.paired) c.verdict = paired_verdict(*c.paired, v);
+    if (c.trend) c.verdict = trend_verdict(*c.trend, v);
+  }
+  for (ClaimResult& c : rows) {
+    if (!c.paired && !c.trend) continue;
+    std::vector<Verdict> mine;
+    for (const ClaimResult& o : rows) {
+      if (o.id == c.id && o.group == c.group && o.claim == c.claim) mine.push_back(o.verdict);
+    }
+    auto any = [&](Verdict x) { return std::find(mine.begin(), mine.end(), x) != mine.end(); };
+    c.claim_verdict = any(Verdict::not_tested)     ? Verdict::not_tested
+                      : any(Verdict::contradicted) ? Verdict::contradicted
+                      : std::all_of(mine.begin(), mine.end(), [](Verdict x) { return x == Verdict::supported; })
+                          ? Verdict::supported
+                      : any(Verdict::negligible) ? Verdict::negligible
+                                                 : Verdict::inconclusive;
+  }
+}
+
 // A claim supported with the free screen (screen_cost = 0) but not at equal accounting
 // (screen_cost = 1) on otherwise equal conditions holds only with the free screen.
 void mark_free_screen_only(std::vector<ClaimResult>& claims, const std::vector<double>& screen_cost) {
   for (std::size_t i = 0; i < claims.size(); ++i) {
-    if (screen_cost[i] != 0.0 || claims[i].verdict != Verdict::supported) continue;
+    if (screen_cost[i] != 0.0 || claims[i].claim_verdict != Verdict::supported) continue;
     for (std::size_t j = 0; j < claims.size(); ++j) {
       if (screen_cost[j] != 1.0 || claims[j].id != claims[i].id || claims[j].claim != claims[i].claim ||
+          claims[j].rival != claims[i].rival ||
           label_without(claims[j].group, {"screen_cost="}, "") != label_without(claims[i].group, {"screen_cost="}, "") ||
-          claims[j].verdict == Verdict::supported || claims[j].verdict == Verdict::not_tested) {
+          claims[j].claim_verdict == Verdict::supported || claims[j].claim_verdict == Verdict::not_tested) {
         continue;
       }
       claims[i].note = fmt::format("holds only with the free screen: {} at equal accounting (screen_cost=1)",
-                                   verdict_name(claims[j].verdict));
+                                   verdict_name(claims[j].claim_verdict));
       claims[j].note = "supported only with the free screen (screen_cost=0)";
     }
   }
@@ -250,73 +276,84 @@ double metric_value(const RunRecord& r, Metric m) {
   return 0.0;
 }
 
-const char* verdict_name(Verdict v) {
+const char* comparison_verdict_name(Verdict v) {
   switch (v) {
-    case Verdict::supported: return "supported";
-    case Verdict::contradicted: return "contradicted";
-    case Verdict::inconclusive: return "inconclusive";
-    case Verdict::not_tested: return "not tested";
+    case Verdict::supported: return "first lower";
+    case Verdict::contradicted: return "second lower";
+    default: return verdict_name(v);
   }
-  return "?";
 }
 
-std::vector<PairComparison> compare_all_pairs(const RunSet& s, Metric metric) {
-  const Blocks b = blocks_of(s, metric);
+std::vector<PairComparison> compare_all_pairs(const RunSet& all, const VerdictSettings& v) {
   std::vector<PairComparison> out;
-  std::vector<double> x;
-  std::vector<double> y;
-  for (std::size_t a = 0; a < s.variants.size(); ++a) {
-    for (std::size_t c = a + 1; c < s.variants.size(); ++c) {
-      paired(b, a, c, x, y);
-      const bool any_difference = !x.empty() && x != y;
-      if (!any_difference) continue;
-      out.push_back({metric, a, c, stats::wilcoxon_signed_rank(x, y), 1.0, stats::vargha_delaney_a(y, x)});
+  for (const std::string& group : all.groups()) {
+    const RunSet s = all.only_group(group);
+    for (const Metric m : {Metric::atpd, Metric::autd}) {
+      for (std::size_t a = 0; a < s.variants.size(); ++a) {
+        for (std::size_t b = a + 1; b < s.variants.size(); ++b) {
+          const Paired p = paired_units(s, a, b, m);
+          if (p.d.empty()) continue;
+          out.push_back({m, group, a, b, paired_effect(p.d, p.pairs, v), Verdict::inconclusive});
+        }
+      }
     }
   }
-  std::vector<double> p;
-  for (const auto& c : out) p.push_back(c.test.p_value);
-  const std::vector<double> adjusted = stats::holm(p);
-  for (std::size_t i = 0; i < out.size(); ++i) out[i].p_holm = adjusted[i];
+  std::vector<PairedEffect*> family;
+  for (PairComparison& c : out) family.push_back(&c.effect);
+  adjust_family(family);
+  for (PairComparison& c : out) c.verdict = paired_verdict(c.effect, v);
   return out;
 }
 
-RankTest rank_variants(const RunSet& s, Metric metric) {
-  RankTest t;
-  t.metric = metric;
-  std::vector<std::vector<double>> complete;
-  for (const auto& row : blocks_of(s, metric).values) {
-    if (std::none_of(row.begin(), row.end(), [](double v) { return std::isnan(v); })) complete.push_back(row);
-  }
-  t.blocks = complete.size();
-  if (s.variants.size() < 2 || complete.size() < 2) return t;
-  t.friedman = stats::friedman(complete);
-  t.critical_difference = stats::nemenyi_critical_difference(static_cast<int>(s.variants.size()), complete.size());
-  return t;
-}
-
-std::vector<ClaimResult> judge_claims(const RunSet& all, double alpha) {
+std::vector<ClaimResult> judge_claims(const RunSet& all, const VerdictSettings& v) {
+  validate(v);
   std::vector<ClaimResult> out;
-  std::vector<double> screen_cost;  // per claim, its group's
+  std::vector<double> screen_cost;  // per row, its group's
   for (const std::string& group : all.groups()) {
     const RunSet s = all.only_group(group);
-    std::vector<ClaimResult> claims{
-        lower_than_rivals(s, Metric::atpd, "C1", "hbmo-tabu has lower ATPD than aco and pso", {"aco", "pso"}, alpha),
-        lower_than_rivals(s, Metric::autd, "C2", "hbmo-tabu has lower AUTD than aco and pso", {"aco", "pso"}, alpha)};
+    std::vector<ClaimResult> rows;
+    auto add = [&](std::vector<ClaimResult> more) {
+      for (ClaimResult& c : more) rows.push_back(std::move(c));
+    };
+    add(lower_than_rivals(s, Metric::atpd, "C1", "hbmo-tabu has lower ATPD than aco and pso", {"aco", "pso"}, v));
+    add(lower_than_rivals(s, Metric::autd, "C2", "hbmo-tabu has lower AUTD than aco and pso", {"aco", "pso"}, v));
     // The equal-information comparison, where the rivals have the screen too.
     if (s.variant("aco-tabu") < s.variants.size() && s.variant("pso-tabu") < s.variants.size()) {
-      claims.push_back(lower_than_rivals(s, Metric::atpd, "C1", "equal information: lower ATPD than aco-tabu and pso-tabu",
-                                         {"aco-tabu", "pso-tabu"}, alpha));
-      claims.push_back(lower_than_rivals(s, Metric::autd, "C2", "equal information: lower AUTD than aco-tabu and pso-tabu",
-                                         {"aco-tabu", "pso-tabu"}, alpha));
+      add(lower_than_rivals(s, Metric::atpd, "C1", "equal information: lower ATPD than aco-tabu and pso-tabu",
+                            {"aco-tabu", "pso-tabu"}, v));
+      add(lower_than_rivals(s, Metric::autd, "C2", "equal information: lower AUTD than aco-tabu and pso-tabu",
+                            {"aco-tabu", "pso-tabu"}, v));
     }
-    for (const TrendClaim& t : trend_claims) claims.push_back(trend(s, t, alpha));
-    claims.push_back(never_hit(s));
-    for (ClaimResult& c : claims) {
+    for (const TrendClaim& t : trend_claims) rows.push_back(trend(s, t, v));
+    rows.push_back(never_hit(s));
+    for (ClaimResult& c : rows) {
       c.group = group;
       screen_cost.push_back(shared_screen_cost(s));
       out.push_back(std::move(c));
     }
   }
+  std::vector<PairedEffect*> paired;
+  std::vector<TrendEffect*> trends;
+  for (ClaimResult& c : out) {
+    if (c.paired) paired.push_back(&*c.paired);
+    if (c.trend) trends.push_back(&*c.trend);
+  }
+  // One family: Holm over the paired and the trend rows together.
+  std::vector<double> p;
+  std::vector<double> tost;
+  for (const auto* e : paired) p.push_back(e->p), tost.push_back(e->tost_p);
+  for (const auto* e : trends) p.push_back(e->p), tost.push_back(e->tost_p);
+  const std::vector<double> p_adjusted = stats::holm(p);
+  const std::vector<double> tost_adjusted = stats::holm(tost);
+  for (std::size_t i = 0; i < paired.size(); ++i) {
+    paired[i]->p_holm = p_adjusted[i];
+    paired[i]->tost_holm = tost_adjusted[i];
+  }
+  for (std::size_t i = 0; i < trends.size(); ++i) {
+    trends[i]->p_holm = p_adjusted[paired.size() + i];
+    trends[i]->tost_holm = tost_adjusted[paired.size() + i];
+  }
+  decide(out, v);
   mark_free_screen_only(out, screen_cost);
   return out;
 }

@@ -8,13 +8,14 @@
 #include <fmt/format.h>
 
 #include "analysis/claims.hpp"
+#include "analysis/ranks.hpp"
 #include "analysis/statistics.hpp"
 
 namespace swarmbench {
 namespace {
 
 Figure cd_diagram(const RunSet& s, const FigureWriter& w, Metric metric) {
-  const RankTest ranks = rank_variants(s, metric);
+  const RankTest ranks = rank_treatments(s, metric);
   const std::string stem = metric == Metric::atpd ? "cd_atpd" : "cd_autd";
   const std::vector<double>& r = ranks.friedman.mean_ranks;
   std::vector<std::size_t> order(r.size());
@@ -25,7 +26,7 @@ Figure cd_diagram(const RunSet& s, const FigureWriter& w, Metric metric) {
   std::ostringstream data;
   data << fmt::format("# Friedman mean ranks of {} over {} blocks (1 = lowest); Nemenyi CD = {}\n",
                       metric_name(metric), ranks.blocks, cd);
-  for (const std::size_t v : order) data << fmt::format("{} \"{}\"\n", r[v], s.variants[v]);
+  for (const std::size_t v : order) data << fmt::format("{} \"{}\"\n", r[v], ranks.treatments[v]);
   w.write(stem + ".dat", data.str());
 
   std::ostringstream gp;
@@ -49,7 +50,7 @@ Figure cd_diagram(const RunSet& s, const FigureWriter& w, Metric metric) {
     const double rank = r[order[i]];
     gp << fmt::format("set arrow from {0},0 to {0},{1} nohead lw 1\nset arrow from {0},{1} to {2},{1} nohead lw 1\n",
                       rank, y, end);
-    gp << fmt::format("set label {} at {},{} {}\n", gp_quoted(fmt::format("{} ({:.2f})", s.variants[order[i]], rank)),
+    gp << fmt::format("set label {} at {},{} {}\n", gp_quoted(fmt::format("{} ({:.2f})", ranks.treatments[order[i]], rank)),
                       left ? end - 0.05 : end + 0.05, y, left ? "right" : "left");
   }
   // Cliques: maximal runs of neighbours (in rank order) within one CD of each other.
@@ -67,8 +68,8 @@ Figure cd_diagram(const RunSet& s, const FigureWriter& w, Metric metric) {
   }
   gp << "plot NaN";
   const std::string caption = fmt::format(
-      "critical-difference diagram of {}: Friedman mean ranks over {} (condition, run) blocks; algorithms joined "
-      "by a red bar do not differ at alpha = 0.05 (Nemenyi CD = {:.3f})",
+      "critical-difference diagram of {}: Friedman mean ranks over {} worlds (units: runs sharing a world seed), "
+      "each distinct run counted once; algorithms joined by a red bar do not differ at alpha = 0.05 (Nemenyi CD = {:.3f})",
       metric_name(metric), ranks.blocks, cd);
   return {{stem, caption}, gp_terminals(stem, gp.str())};
 }
@@ -199,7 +200,7 @@ std::vector<Figure> heat_maps(const RunSet& s, const FigureWriter& w, const std:
 std::vector<Figure> critical_difference_diagrams(const RunSet& s, const FigureWriter& w) {
   std::vector<Figure> out;
   for (const Metric m : {Metric::atpd, Metric::autd}) {
-    const RankTest t = rank_variants(s, m);
+    const RankTest t = rank_treatments(s, m);
     if (t.friedman.mean_ranks.size() >= 2) out.push_back(cd_diagram(s, w, m));
   }
   return out;

@@ -280,14 +280,16 @@ void print_claims(const std::string& database, const VerdictSettings& settings, 
   sql::Database db = open_results(database);
   const RunSet s = load_runs(db);
   TextTable t;
-  t.header = {"claim", "", "conditions", "verdict", "statistic", "p", "effect size", "note"};
-  for (const ClaimResult& c : judge_claims(s, settings.alpha)) {
-    const bool tested = c.verdict != Verdict::not_tested;
-    t.rows.push_back({c.id, c.claim, c.group, verdict_name(c.verdict), tested ? cell_sci(c.statistic) : "-",
-                      tested ? cell_sci(c.p_value) : "-", tested ? c.effect : c.test, c.note.empty() ? "-" : c.note});
+  t.header = {"claim", "", "conditions", "against", "verdict", "claim verdict", "effect [95% CI]", "p (Holm)", "note"};
+  for (const ClaimResult& c : judge_claims(s, settings)) {
+    const double p_holm = c.paired ? c.paired->p_holm : c.trend ? c.trend->p_holm : NAN;
+    t.rows.push_back({c.id, c.claim, c.group, c.rival.empty() ? "-" : c.rival, verdict_name(c.verdict),
+                      verdict_name(c.claim_verdict), c.verdict == Verdict::not_tested ? c.test : c.effect,
+                      cell_sci(p_holm), c.note.empty() ? "-" : c.note});
   }
-  out << fmt::format("{}: the paper's claims at alpha = 0.05 ({} runs; tests and rows: swarmbench report)\n\n",
-                     s.experiment, s.runs.size());
+  out << fmt::format("{}: the paper's claims ({} runs; protocol section 7: alpha = {} two-sided, margin {}%, Holm over "
+                     "every claim row; tests, intervals and power: swarmbench report)\n\n",
+                     s.experiment, s.runs.size(), settings.alpha, 100.0 * settings.margin);
   t.write_markdown(out);
 }
 

@@ -237,15 +237,49 @@ Interval bootstrap_mean(std::span<const double> x, double level, std::size_t res
     m = sum / n;
   }
   std::sort(means.begin(), means.end());
-  auto quantile = [&](double q) {
-    const double at = q * static_cast<double>(means.size() - 1);
-    const auto below = static_cast<std::size_t>(std::floor(at));
-    const std::size_t above = std::min(below + 1, means.size() - 1);
-    return means[below] + (at - static_cast<double>(below)) * (means[above] - means[below]);
-  };
-  out.lo = quantile(0.5 * (1.0 - level));
-  out.hi = quantile(0.5 * (1.0 + level));
+  out.lo = quantile_sorted(means, 0.5 * (1.0 - level));
+  out.hi = quantile_sorted(means, 0.5 * (1.0 + level));
   return out;
+}
+
+double median(std::span<const double> x) {
+  if (x.empty()) throw Error("median: an empty sample");
+  std::vector<double> v(x.begin(), x.end());
+  const std::size_t mid = v.size() / 2;
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(mid), v.end());
+  const double upper = v[mid];
+  if (v.size() % 2 == 1) return upper;
+  const double lower = *std::max_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(mid));
+  return 0.5 * (lower + upper);
+}
+
+double quantile_sorted(std::span<const double> sorted, double q) {
+  if (sorted.empty()) throw Error("quantile: an empty sample");
+  const double at = q * static_cast<double>(sorted.size() - 1);
+  const auto below = static_cast<std::size_t>(std::floor(at));
+  const std::size_t above = std::min(below + 1, sorted.size() - 1);
+  return sorted[below] + (at - static_cast<double>(below)) * (sorted[above] - sorted[below]);
+}
+
+std::size_t resample_index(std::uint64_t seed, std::size_t b, std::size_t i, std::size_t n) {
+  std::uint64_t z = seed + (static_cast<std::uint64_t>(b) * n + i + 1) * 0x9E3779B97F4A7C15ULL;
+  z = (z ^ (z >> 30U)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27U)) * 0x94D049BB133111EBULL;
+  z ^= z >> 31U;
+  const double u = static_cast<double>(z >> 11U) * 0x1.0p-53;
+  return std::min(static_cast<std::size_t>(u * static_cast<double>(n)), n - 1);
+}
+
+double signed_rank_p_below(std::span<const double> d) {
+  if (std::all_of(d.begin(), d.end(), [](double v) { return v == 0.0; })) return 1.0;
+  const std::vector<double> zero(d.size(), 0.0);
+  return boost::math::cdf(boost::math::normal(), wilcoxon_signed_rank(d, zero).z);
+}
+
+double signed_rank_p_above(std::span<const double> d) {
+  if (std::all_of(d.begin(), d.end(), [](double v) { return v == 0.0; })) return 1.0;
+  const std::vector<double> zero(d.size(), 0.0);
+  return upper_normal(wilcoxon_signed_rank(d, zero).z);
 }
 
 std::vector<SurvivalStep> kaplan_meier(std::span<const double> times, std::span<const std::uint8_t> observed) {

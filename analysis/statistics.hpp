@@ -76,6 +76,25 @@ struct Interval {
 Interval bootstrap_mean(std::span<const double> x, double level = 0.95, std::size_t resamples = 2000,
                         std::uint64_t seed = 1);
 
+// The median (the mean of the two middle values for an even count); x not empty.
+double median(std::span<const double> x);
+// The q-quantile of ascending `sorted`, linearly interpolated between order statistics
+// at position q (n - 1) (numpy.quantile's default).
+double quantile_sorted(std::span<const double> sorted, double q);
+
+// The cluster bootstrap's resampling (protocol §7.2): resample b's i-th index among n
+// units, floor(u n) with u = (mix(seed + (b n + i + 1) 0x9E3779B97F4A7C15) >> 11) 2^-53,
+// a pure function of its arguments (mix: the SplitMix64 finalizer), so that an
+// interval can be recomputed elsewhere (tests/fixtures/make_verdict_fixtures.py).
+std::size_t resample_index(std::uint64_t seed, std::size_t b, std::size_t i, std::size_t n);
+
+// The one-sided p-values of the signed-rank test of d against 0 (zero values dropped,
+// normal approximation, tie correction, no continuity correction): that d tends to be
+// below 0 (scipy.stats.wilcoxon(d, alternative="less", method="approx")) or above it.
+// 1 when every value is 0.
+double signed_rank_p_below(std::span<const double> d);
+double signed_rank_p_above(std::span<const double> d);
+
 struct SurvivalStep {
   double time = 0.0;
   double survival = 1.0;  // S(time), just after the events at `time`

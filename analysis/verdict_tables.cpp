@@ -1,10 +1,13 @@
 #include "analysis/verdict_tables.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 
 #include <fmt/format.h>
 
 #include "analysis/claims.hpp"
+#include "analysis/ranks.hpp"
 #include "core/error.hpp"
 
 namespace swarmbench {
@@ -18,54 +21,165 @@ void validate(const VerdictSettings& v) {
   open_unit(v.rho_margin, "rho margin");
 }
 
-TextTable comparisons_table(const RunSet& s, const VerdictSettings& /*v*/) {
+namespace {
+
+std::string interval(const stats::Interval& i) {
+  return fmt::format("{} [{}, {}]", cell_fixed(i.estimate, 3), cell_fixed(i.lo, 3), cell_fixed(i.hi, 3));
+}
+
+std::string family_note(const RunSet& s, const char* what, const VerdictSettings& v) {
+  return fmt::format("{}: Holm over every {} of {} (raw and adjusted p shown); alpha = {} two-sided, {} per direction; "
+                     "margin: median ratio within [1/{}, {}] (rho within +-{} for trends) is negligible (TOST at {})",
+                     s.experiment, what, s.experiment, v.alpha, v.alpha / 2.0, 1.0 + v.margin, 1.0 + v.margin,
+                     v.rho_margin, v.alpha / 2.0);
+}
+
+std::string winner(const RunSet& s, const PairComparison& c) {
+  if (c.verdict == Verdict::supported) return s.variants[c.a];
+  if (c.verdict == Verdict::contradicted) return s.variants[c.b];
+  return "-";
+}
+
+// The treatment of variant v in `group`: the one whose label names the group, else the
+// variant's merged one.
+std::size_t treatment_of(const RankTest& r, const RunSet& s, std::size_t v, const std::string& group) {
+  std::size_t found = r.treatments.size();
+  for (std::size_t t = 0; t < r.treatments.size(); ++t) {
+    if (r.variant[t] != v) continue;
+    const std::string& label = r.treatments[t];
+    const std::size_t open = label.find(" [");
+    if (open == std::string::npos) {
+      found = t;
+      continue;
+    }
+    const std::string names = " = " + label.substr(open + 2, label.size() - open - 3) + " = ";
+    if (names.find(" = " + group + " = ") != std::string::npos) return t;
+  }
+  (void)s;
+  return found;
+}
+
+}  // namespace
+
+TextTable claims_table(const RunSet& s, const VerdictSettings& v) {
   TextTable t;
-  t.caption = fmt::format("{}: every pair of algorithms, paired Wilcoxon signed-rank over (condition, run) pairs, "
-                          "Holm-adjusted per metric; A = P(first lower) + P(tie)/2",
+  t.caption = family_note(s, "claim row", v) + "; the unit of analysis is the world (runs sharing a world seed)";
+  t.header = {"claim", "", "conditions", "against", "verdict", "claim verdict", "effect [95% CI]", "P(hbmo-tabu lower) [95% CI]",
+              "z", "p", "p (Holm)", "TOST p (Holm)", "minimal detectable effect (80% power)", "unit", "test", "note"};
+  for (const ClaimResult& c : judge_claims(s, v)) {
+    std::vector<std::string> row{c.id, c.claim, c.group, c.rival.empty() ? "-" : c.rival, verdict_name(c.verdict),
+                                 verdict_name(c.claim_verdict)};
+    if (c.paired) {
+      const PairedEffect& e = *c.paired;
+      row.insert(row.end(), {"median ratio " + interval(e.ratio), interval(e.lower), cell_fixed(e.z), cell_sci(e.p),
+                             cell_sci(e.p_holm), cell_sci(e.tost_holm),
+                             fmt::format("median ratio {} or {}; P(lower) {}", cell_fixed(e.mde_ratio, 3),
+                                         cell_fixed(1.0 / e.mde_ratio, 3), cell_fixed(e.mde_lower, 3))});
+    } else if (c.trend) {
+      const TrendEffect& e = *c.trend;
+      row.insert(row.end(), {"rho " + interval(e.rho), "-", cell_fixed(e.z), cell_sci(e.p), cell_sci(e.p_holm),
+                             cell_sci(e.tost_holm), fmt::format("rho {}", cell_fixed(e.mde_rho, 3))});
+    } else {
+      row.insert(row.end(), {c.effect.empty() ? "-" : c.effect, "-", "-", "-", "-", "-", "-"});
+    }
+    row.insert(row.end(), {c.unit.empty() ? "-" : c.unit, c.test, c.note.empty() ? "-" : c.note});
+    t.rows.push_back(std::move(row));
+  }
+  return t;
+}
+
+TextTable comparisons_table(const RunSet& s, const VerdictSettings& v) {
+  TextTable t;
+  t.caption = family_note(s, "pairwise comparison", v) +
+              "; pairs within a group, the unit of analysis is the world (runs sharing a world seed); "
+              "ratio: first / second, below 1 when the first is lower";
+  t.header = {"metric", "conditions", "first", "second", "verdict", "winner", "worlds", "pairs", "median ratio [95% CI]",
+              "P(first lower) [95% CI]", "z", "p", "p (Holm)", "TOST p (Holm)", "minimal detectable ratio (80% power)"};
+  for (const PairComparison& c : compare_all_pairs(s, v)) {
+    const PairedEffect& e = c.effect;
+    t.rows.push_back({metric_name(c.metric), c.group, s.variants[c.a], s.variants[c.b], comparison_verdict_name(c.verdict),
+                      winner(s, c), std::to_string(e.units), std::to_string(e.pairs), interval(e.ratio), interval(e.lower),
+                      cell_fixed(e.z), cell_sci(e.p), cell_sci(e.p_holm), cell_sci(e.tost_holm),
+                      fmt::format("{} or {}", cell_fixed(e.mde_ratio, 3), cell_fixed(1.0 / e.mde_ratio, 3))});
+  }
+  return t;
+}
+
+TextTable ranks_table(const RunSet& s, const VerdictSettings&) {
+  TextTable t;
+  t.caption = fmt::format("{}: Friedman over the worlds (units) where every distinct algorithm run ran, on each world's "
+                          "mean ln(x + 1); rank 1 = lowest; two differ at alpha = 0.05 when their mean ranks differ by "
+                          "more than the CD; runs identical at both screen costs are one treatment",
                           s.experiment);
-  t.header = {"metric", "first", "second", "pairs", "z", "p", "p (Holm)", "A (first lower)"};
+  t.header = {"metric", "algorithm", "mean rank", "worlds", "Friedman chi2", "p", "Nemenyi CD", "runs counted once"};
   for (const Metric m : {Metric::atpd, Metric::autd}) {
-    for (const PairComparison& c : compare_all_pairs(s, m)) {
-      t.rows.push_back({metric_name(m), s.variants[c.a], s.variants[c.b], std::to_string(c.test.n), cell_fixed(c.test.z),
-                        cell_sci(c.test.p_value), cell_sci(c.p_holm), cell_fixed(c.a_lower, 3)});
+    const RankTest r = rank_treatments(s, m);
+    if (r.friedman.mean_ranks.empty()) continue;
+    for (std::size_t i = 0; i < r.treatments.size(); ++i) {
+      t.rows.push_back({metric_name(m), r.treatments[i], cell_fixed(r.friedman.mean_ranks[i], 3), std::to_string(r.blocks),
+                        cell_fixed(r.friedman.statistic), cell_sci(r.friedman.p_value), cell_fixed(r.critical_difference, 3),
+                        std::to_string(r.merged)});
     }
   }
   return t;
 }
 
-TextTable ranks_table(const RunSet& s, const VerdictSettings& /*v*/) {
-  TextTable t;
-  t.header = {"metric", "blocks", "Friedman chi2", "p", "Nemenyi CD"};
-  for (const auto& v : s.variants) t.header.push_back("mean rank " + v);
-  for (const Metric m : {Metric::atpd, Metric::autd}) {
-    const RankTest r = rank_variants(s, m);
-    if (r.friedman.mean_ranks.empty()) continue;
-    std::vector<std::string> row{metric_name(m), std::to_string(r.blocks), cell_fixed(r.friedman.statistic),
-                                 cell_sci(r.friedman.p_value), cell_fixed(r.critical_difference, 3)};
-    for (const double mr : r.friedman.mean_ranks) row.push_back(cell_fixed(mr, 3));
-    t.rows.push_back(std::move(row));
-  }
-  t.caption = fmt::format("{}: Friedman over the (condition, run) blocks where every algorithm ran; rank 1 = lowest; "
-                          "two algorithms differ at alpha = 0.05 when their mean ranks differ by more than the CD",
-                          s.experiment);
-  return t;
-}
-
-TextTable claims_table(const RunSet& s, const VerdictSettings& /*v*/) {
-  TextTable t;
-  t.caption = fmt::format("{}: the paper's claims (protocol section 7), alpha = 0.05", s.experiment);
-  t.header = {"claim", "", "conditions", "verdict", "test", "statistic", "p", "effect size", "rows", "note"};
-  for (const ClaimResult& c : judge_claims(s)) {
-    const bool tested = c.verdict != Verdict::not_tested;
-    t.rows.push_back({c.id, c.claim, c.group, verdict_name(c.verdict), c.test, tested ? cell_sci(c.statistic) : "-",
-                      tested ? cell_sci(c.p_value) : "-", c.effect.empty() ? "-" : c.effect, c.rows.empty() ? "-" : c.rows,
-                      c.note.empty() ? "-" : c.note});
-  }
-  return t;
-}
-
 Leaderboard leaderboard(const RunSet& s, const VerdictSettings& v) {
-  return {{ranks_table(s, v), comparisons_table(s, v)}, {}};
+  Leaderboard out;
+  const std::vector<PairComparison> pairs = compare_all_pairs(s, v);
+  out.notes.push_back(family_note(s, "pairwise comparison", v) + ".");
+  out.notes.push_back("The unit of analysis is the world: runs that share a world seed are one unit, so no test "
+                      "treats dependent pairs as independent. Effects are paired and scale-free: per-world median "
+                      "ratios of (x + 1), with 95% cluster-bootstrap intervals.");
+  for (const Metric m : {Metric::atpd, Metric::autd}) {
+    const RankTest r = rank_treatments(s, m);
+    if (r.friedman.mean_ranks.size() < 2) continue;
+    std::vector<std::size_t> order(r.treatments.size());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return r.friedman.mean_ranks[a] < r.friedman.mean_ranks[b]; });
+    TextTable ranks;
+    ranks.caption = fmt::format("{} leaderboard of {}: Friedman mean ranks over {} worlds (chi2 = {}, p = {}), "
+                                "Nemenyi CD = {}; {} runs identical to another's counted once",
+                                metric_name(m), s.experiment, r.blocks, cell_fixed(r.friedman.statistic),
+                                cell_sci(r.friedman.p_value), cell_fixed(r.critical_difference, 3), r.merged);
+    ranks.header = {"place", "algorithm", "mean rank", "within the CD of the first"};
+    const double best = r.friedman.mean_ranks[order.front()];
+    for (std::size_t i = 0; i < order.size(); ++i) {
+      const double mr = r.friedman.mean_ranks[order[i]];
+      ranks.rows.push_back({std::to_string(i + 1), r.treatments[order[i]], cell_fixed(mr, 3),
+                            mr - best <= r.critical_difference ? "yes" : "no"});
+    }
+    out.tables.push_back(std::move(ranks));
+    TextTable verdicts;
+    verdicts.caption = fmt::format("{} of {}: each pair's verdict within its group, the effect and its 95% interval",
+                                   metric_name(m), s.experiment);
+    verdicts.header = {"conditions", "first", "second", "verdict", "winner", "median ratio [95% CI]", "P(first lower) [95% CI]",
+                       "p (Holm)"};
+    for (const PairComparison& c : pairs) {
+      if (c.metric != m) continue;
+      verdicts.rows.push_back({c.group, s.variants[c.a], s.variants[c.b], comparison_verdict_name(c.verdict), winner(s, c),
+                               interval(c.effect.ratio), interval(c.effect.lower), cell_sci(c.effect.p_holm)});
+      // Where the CD and the paired test disagree, say so and why.
+      const std::size_t ta = treatment_of(r, s, c.a, c.group);
+      const std::size_t tb = treatment_of(r, s, c.b, c.group);
+      if (ta >= r.treatments.size() || tb >= r.treatments.size()) continue;
+      const double gap = std::abs(r.friedman.mean_ranks[ta] - r.friedman.mean_ranks[tb]);
+      const bool ranks_differ = gap > r.critical_difference;
+      const bool paired_differ = c.verdict == Verdict::supported || c.verdict == Verdict::contradicted;
+      if (ranks_differ == paired_differ) continue;
+      out.notes.push_back(fmt::format(
+          "{} {} and {} ({}): the mean ranks differ by {} {} the CD of {}, while the paired test says {}. {}",
+          metric_name(m), s.variants[c.a], s.variants[c.b], c.group, cell_fixed(gap, 3), ranks_differ ? "beyond" : "within",
+          cell_fixed(r.critical_difference, 3), comparison_verdict_name(c.verdict),
+          ranks_differ ? "Ranks count only which is lower in each world; the paired verdict also needs the median "
+                         "ratio's interval beyond the margin, so a consistent but small difference is not a win."
+                       : "Nemenyi's CD guards all pairs of every treatment at once and sees only ranks among all of "
+                         "them; the paired test compares the two alone, on the sizes of their per-world ratios."));
+    }
+    out.tables.push_back(std::move(verdicts));
+  }
+  return out;
 }
 
 }  // namespace swarmbench

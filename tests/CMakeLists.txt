@@ -40,6 +40,9 @@ add_executable(swarmbench_tests
   test_tabu.cpp
   test_tabu_screen.cpp
   test_task_codec.cpp
+  test_verdict_fixtures.cpp
+  test_verdicts.cpp
+  test_ranks.cpp
   test_world.cpp
   test_world_order.cpp)
 target_link_libraries(swarmbench_tests PRIVATE swarmbench_experiments swarmbench_analysis swarmbench_reference swarmbench_test_options)

@@ -1,0 +1,112 @@
+#include "analysis/ranks.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <tuple>
+
+#include <fmt/format.h>
+
+namespace swarmbench {
+namespace {
+
+// A run's world, across groups: (problem, n, m, v, run).
+using BlockKey = std::tuple<int, int, int, double, int>;
+
+BlockKey block_of(const RunSet& s, const RunRecord& r) {
+  const ConditionInfo& c = s.conditions[r.condition];
+  return {c.problem, c.robots, c.obstacles, c.speed, r.run};
+}
+
+bool same_stored_run(const RunRecord& a, const RunRecord& b) {
+  return a.tpd == b.tpd && a.autd == b.autd && a.steps == b.steps && a.success == b.success &&
+         a.box_blocked == b.box_blocked && a.box_swept == b.box_swept && a.robot_collisions == b.robot_collisions &&
+         a.wall == b.wall && a.evaluations == b.evaluations && a.screens == b.screens;
+}
+
+using Runs = std::map<BlockKey, const RunRecord*>;
+
+bool identical(const Runs& a, const Runs& b) {
+  if (a.size() != b.size()) return false;
+  for (const auto& [key, r] : a) {
+    const auto it = b.find(key);
+    if (it == b.end() || !same_stored_run(*r, *it->second)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+RankTest rank_treatments(const RunSet& s, Metric metric) {
+  RankTest t;
+  t.metric = metric;
+  const std::vector<std::string> groups = s.groups();
+  // runs[variant][group] by block
+  std::map<std::size_t, std::map<std::size_t, Runs>> runs;
+  for (const RunRecord& r : s.runs) {
+    const auto g = static_cast<std::size_t>(
+        std::find(groups.begin(), groups.end(), s.conditions[r.condition].group) - groups.begin());
+    runs[r.variant][g][block_of(s, r)] = &r;
+  }
+  std::vector<const Runs*> columns;
+  for (const auto& [variant, by_group] : runs) {
+    // Classes of identical groups, in group order.
+    std::vector<std::vector<std::size_t>> classes;
+    for (const auto& [g, rs] : by_group) {
+      const auto same = std::find_if(classes.begin(), classes.end(),
+                                     [&](const auto& c) { return identical(by_group.at(c.front()), rs); });
+      if (same == classes.end()) {
+        classes.push_back({g});
+      } else {
+        same->push_back(g);
+        ++t.merged;
+      }
+    }
+    for (const auto& c : classes) {
+      std::string label = s.variants[variant];
+      if (groups.size() > 1 && c.size() < groups.size()) {
+        std::string names;
+        for (const std::size_t g : c) names += (names.empty() ? "" : " = ") + groups[g];
+        label += " [" + names + "]";
+      }
+      t.treatments.push_back(label);
+      t.variant.push_back(variant);
+      columns.push_back(&by_group.at(c.front()));
+    }
+  }
+  // Units: the blocks joined by shared world seeds.
+  std::map<BlockKey, std::vector<std::uint64_t>> seeds;
+  for (const Runs* col : columns) {
+    for (const auto& [key, r] : *col) seeds[key].push_back(r->world_seed);
+  }
+  std::vector<BlockKey> keys;
+  std::vector<std::vector<std::uint64_t>> key_seeds;
+  for (auto& [key, w] : seeds) {
+    keys.push_back(key);
+    key_seeds.push_back(std::move(w));
+  }
+  std::vector<std::vector<double>> complete;
+  for (const auto& unit : units_of(key_seeds)) {
+    std::vector<double> row;
+    for (const Runs* col : columns) {
+      double sum = 0.0;
+      std::size_t count = 0;
+      for (const std::size_t i : unit) {
+        const auto it = col->find(keys[i]);
+        if (it == col->end()) continue;
+        sum += std::log(metric_value(*it->second, metric) + log_ratio_offset);
+        ++count;
+      }
+      if (count == 0) break;
+      row.push_back(sum / static_cast<double>(count));
+    }
+    if (row.size() == columns.size()) complete.push_back(std::move(row));
+  }
+  t.blocks = complete.size();
+  if (columns.size() < 2 || complete.size() < 2) return t;
+  t.friedman = stats::friedman(complete);
+  t.critical_difference = stats::nemenyi_critical_difference(static_cast<int>(columns.size()), complete.size());
+  return t;
+}
+
+}  // namespace swarmbench
