@@ -214,6 +214,8 @@ double shared_screen_cost(const RunSet& s) {
   return cost;
 }
 
+void add_note(ClaimResult& c, const std::string& note) { c.note += (c.note.empty() ? "" : "; ") + note; }
+
 // Each row's verdict from the adjusted p-values, then each claim's over its rows:
 // contradicted when any row is, supported when all are, negligible when any is.
 void decide(std::vector<ClaimResult>& rows, const VerdictSettings& v) {
@@ -235,6 +237,16 @@ void decide(std::vector<ClaimResult>& rows, const VerdictSettings& v) {
                       : any(Verdict::negligible) ? Verdict::negligible
                                                  : Verdict::inconclusive;
   }
+  // A contradicted claim names its strongest contradiction.
+  for (ClaimResult& c : rows) {
+    if (c.claim_verdict != Verdict::contradicted || !c.paired) continue;
+    const ClaimResult* strongest = nullptr;
+    for (const ClaimResult& o : rows) {
+      if (o.id != c.id || o.group != c.group || o.claim != c.claim || o.verdict != Verdict::contradicted) continue;
+      if (strongest == nullptr || o.paired->p_holm < strongest->paired->p_holm) strongest = &o;
+    }
+    add_note(c, fmt::format("strongest contradiction: against {} (Holm p = {})", strongest->rival, g3(strongest->paired->p_holm)));
+  }
 }
 
 // A claim supported with the free screen (screen_cost = 0) but not at equal accounting
@@ -249,9 +261,9 @@ void mark_free_screen_only(std::vector<ClaimResult>& claims, const std::vector<d
           claims[j].claim_verdict == Verdict::supported || claims[j].claim_verdict == Verdict::not_tested) {
         continue;
       }
-      claims[i].note = fmt::format("holds only with the free screen: {} at equal accounting (screen_cost=1)",
-                                   verdict_name(claims[j].claim_verdict));
-      claims[j].note = "supported only with the free screen (screen_cost=0)";
+      add_note(claims[i], fmt::format("holds only with the free screen: {} at equal accounting (screen_cost=1)",
+                                      verdict_name(claims[j].claim_verdict)));
+      add_note(claims[j], "supported only with the free screen (screen_cost=0)");
     }
   }
 }

@@ -38,7 +38,7 @@ TEST(Spec, ShippedSpecsParseWithTheirSizes) {
       {"table1", 375}, {"fig6", 240}, {"fig7", 300}, {"fig8", 1500}, {"fig9", 1500}, {"fig10", 300},
       {"fig11", 300}, {"hbmo-sweep", 1440}, {"aco-sweep", 1440}, {"pso-sweep", 1440}, {"velocity-sweep", 90},
       {"ablation", 1000}, {"fairness", 2250}, {"scaling", 60}, {"baselines", 750}, {"orca-sweep", 1440},
-      {"pagmo-sweep", 6690}, {"roster", 2500}, {"stress", 64}};
+      {"pagmo-sweep", 6690}, {"roster", 2500}, {"stress", 64}, {"table1-powered", 2250}};
   EXPECT_EQ(shipped_spec_names().size(), sizes.size());
   for (const auto& [name, tasks] : sizes) {
     const ExperimentSpec s = shipped_spec(name);
@@ -281,6 +281,7 @@ TEST(Spec, ShippedSpecsKeepTheirHashes) {
       {"scaling", "473e3e697190f743"},
       {"stress", "b2b8be996798c65a"},
       {"table1", "b2cc67ee2ecbab6d"},
+      {"table1-powered", "058c63921f93ff28"},
       {"velocity-sweep", "bf3ce1489ef41c40"},
   };
   EXPECT_EQ(shipped_spec_names().size(), pinned.size());
