@@ -41,6 +41,7 @@ add_executable(swarmbench_tests
   test_tabu_screen.cpp
   test_task_codec.cpp
   test_verdict_fixtures.cpp
+  test_verdict_tables.cpp
   test_verdicts.cpp
   test_ranks.cpp
   test_world.cpp
