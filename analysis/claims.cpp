@@ -310,7 +310,7 @@ std::vector<PairComparison> compare_all_pairs(const RunSet& all, const VerdictSe
       }
     }
   }
-  std::vector<PairedEffect*> family;
+  std::vector<Tested*> family;
   for (PairComparison& c : out) family.push_back(&c.effect);
   adjust_family(family);
   for (PairComparison& c : out) c.verdict = paired_verdict(c.effect, v);
@@ -344,27 +344,13 @@ std::vector<ClaimResult> judge_claims(const RunSet& all, const VerdictSettings& 
       out.push_back(std::move(c));
     }
   }
-  std::vector<PairedEffect*> paired;
-  std::vector<TrendEffect*> trends;
+  // One family: every claim row with a test, paired and trend alike.
+  std::vector<Tested*> family;
   for (ClaimResult& c : out) {
-    if (c.paired) paired.push_back(&*c.paired);
-    if (c.trend) trends.push_back(&*c.trend);
+    if (c.paired) family.push_back(&*c.paired);
+    if (c.trend) family.push_back(&*c.trend);
   }
-  // One family: Holm over the paired and the trend rows together.
-  std::vector<double> p;
-  std::vector<double> tost;
-  for (const auto* e : paired) p.push_back(e->p), tost.push_back(e->tost_p);
-  for (const auto* e : trends) p.push_back(e->p), tost.push_back(e->tost_p);
-  const std::vector<double> p_adjusted = stats::holm(p);
-  const std::vector<double> tost_adjusted = stats::holm(tost);
-  for (std::size_t i = 0; i < paired.size(); ++i) {
-    paired[i]->p_holm = p_adjusted[i];
-    paired[i]->tost_holm = tost_adjusted[i];
-  }
-  for (std::size_t i = 0; i < trends.size(); ++i) {
-    trends[i]->p_holm = p_adjusted[paired.size() + i];
-    trends[i]->tost_holm = tost_adjusted[paired.size() + i];
-  }
+  adjust_family(family);
   decide(out, v);
   mark_free_screen_only(out, screen_cost);
   return out;

@@ -1,10 +1,12 @@
 #include "analysis/verdicts.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <map>
 #include <numeric>
+#include <tuple>
 
 #include <boost/math/distributions/normal.hpp>
 
@@ -174,6 +176,21 @@ TrendEffect trend_effect(const std::vector<std::vector<double>>& unit_rows, std:
   const double nan = std::numeric_limits<double>::quiet_NaN();
   e.mde_rho = unit_rho.size() < 2 ? nan : power_shift(v) * sample_sd(unit_rho) / std::sqrt(static_cast<double>(unit_rho.size()));
   return e;
+}
+
+void adjust_family(const std::vector<Tested*>& family) {
+  std::vector<double> p;
+  std::vector<double> tost;
+  for (const Tested* e : family) {
+    p.push_back(e->p);
+    tost.push_back(e->tost_p);
+  }
+  const std::vector<double> p_adjusted = stats::holm(p);
+  const std::vector<double> tost_adjusted = stats::holm(tost);
+  for (std::size_t i = 0; i < family.size(); ++i) {
+    family[i]->p_holm = p_adjusted[i];
+    family[i]->tost_holm = tost_adjusted[i];
+  }
 }
 
 Verdict paired_verdict(const PairedEffect& e, const VerdictSettings& v) {

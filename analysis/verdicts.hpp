@@ -29,34 +29,35 @@ const char* verdict_name(Verdict v);
 
 // a against b over paired runs, from the units' values d (each the mean log-ratio of
 // its pairs, in unit order). Below 1 and below 0.5: a lower.
-struct PairedEffect {
+// The p-values of one row of a family: significance (two-sided) and equivalence (TOST:
+// the larger of its two one-sided p), raw and Holm-adjusted over the family.
+struct Tested {
+  double p = 1.0;
+  double tost_p = 1.0;
+  double p_holm = 1.0;  // set by adjust_family
+  double tost_holm = 1.0;
+};
+
+struct PairedEffect : Tested {
   std::size_t units = 0;
   std::size_t pairs = 0;
-  double z = 0.0;          // the signed-rank z of d: negative when a tends to be lower
-  double p = 1.0;          // two-sided; 1 when every d is 0
-  double tost_p = 1.0;     // equivalence within the margin: the larger one-sided p
+  double z = 0.0;          // the signed-rank z of d: negative when a tends to be lower; p is 1 when every d is 0
   stats::Interval ratio;   // exp(median d) and its 95% interval
   stats::Interval lower;   // P(a lower): the share of d < 0, ties half
   double mde_ratio = 0.0;  // the median ratio below 1 detected with 80% power (NaN for < 2 units)
   double mde_lower = 0.0;  // and the probability of superiority
-  double p_holm = 1.0;     // adjusted over the family (set by adjust_family)
-  double tost_holm = 1.0;
 };
 PairedEffect paired_effect(std::span<const double> d, std::size_t pairs, const VerdictSettings& v);
 
 // A trend of hbmo-tabu's measure along an axis, from the units' rows (each the mean of
 // its blocks' within-block mid-ranks, levels in the claimed order) and the units' mean
 // within-block Spearman rho (positive: the claimed direction).
-struct TrendEffect {
+struct TrendEffect : Tested {  // p: twice the smaller one-sided p of Page's test, at most 1
   std::size_t units = 0;
   std::size_t blocks = 0;
   double z = 0.0;        // Page's, of the claimed order
-  double p = 1.0;        // two-sided: twice the smaller one-sided p, at most 1
-  double tost_p = 1.0;   // |rho| within the margin
   stats::Interval rho;   // the mean over units and its 95% interval
   double mde_rho = 0.0;  // detected with 80% power (NaN for < 2 units)
-  double p_holm = 1.0;
-  double tost_holm = 1.0;
 };
 TrendEffect trend_effect(const std::vector<std::vector<double>>& unit_rows, std::span<const double> unit_rho,
                          std::size_t blocks, const VerdictSettings& v);
@@ -65,21 +66,7 @@ TrendEffect trend_effect(const std::vector<std::vector<double>>& unit_rows, std:
 double trend_rho(std::span<const double> values);
 
 // Holm over one family, of the significance p-values and, apart, of the TOST ones.
-template <typename Effect>
-void adjust_family(const std::vector<Effect*>& family) {
-  std::vector<double> p;
-  std::vector<double> tost;
-  for (const Effect* e : family) {
-    p.push_back(e->p);
-    tost.push_back(e->tost_p);
-  }
-  const std::vector<double> p_adjusted = stats::holm(p);
-  const std::vector<double> tost_adjusted = stats::holm(tost);
-  for (std::size_t i = 0; i < family.size(); ++i) {
-    family[i]->p_holm = p_adjusted[i];
-    family[i]->tost_holm = tost_adjusted[i];
-  }
-}
+void adjust_family(const std::vector<Tested*>& family);
 
 // The verdict on "a is lower than b" (supported: a lower; contradicted: a higher),
 // from the adjusted p-values (protocol §7.3).
