@@ -88,7 +88,7 @@ MpiRunSummary coordinate(const MpiSession& mpi, const ExperimentSpec& spec, Stor
   MpiRunSummary out;
   out.run.total = finished.size();
   out.run.stored_before = finished.size() - queue.size();
-  Progress progress(spec.name, out.run.total, out.run.stored_before, options.progress);
+  Progress progress(spec.name, task_weights(spec), finished, options.progress);
   std::exception_ptr first_error;
   int active = mpi.size() - 1;
   Backoff backoff;
@@ -121,7 +121,7 @@ MpiRunSummary coordinate(const MpiSession& mpi, const ExperimentSpec& spec, Stor
         r.plugin = find_algorithm(spec.variant_algorithm(r.task.variant)).plugin;  // loaded here as on the workers
         store.save(r);
         ++out.run.completed;
-        progress.tick();
+        progress.tick(r.task.id);
         break;
       }
       case failure: {

@@ -2,8 +2,10 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -17,14 +19,41 @@ std::string format_duration(double seconds) {
   return fmt::format("{}s", s);
 }
 
-Progress::Progress(std::string what, std::size_t total, std::size_t already, bool enabled, double period)
+std::vector<double> task_weights(const ExperimentSpec& spec) {
+  std::vector<double> per_condition(spec.condition_count());
+  for (std::size_t c = 0; c < per_condition.size(); ++c) {
+    const Condition k = spec.condition(c);
+    const double n = k.scenario.robots;
+    per_condition[c] = n * n * k.episode.problem.budget_per_robot * k.scenario.world.horizon;
+  }
+  std::vector<double> out(spec.task_count());
+  for (std::size_t id = 0; id < out.size(); ++id) out[id] = per_condition[spec.task(id).condition];
+  return out;
+}
+
+double eta_seconds(double done, double remaining, double elapsed) {
+  if (!(done > 0.0) || !(elapsed >= 0.0)) return INFINITY;
+  return elapsed * std::max(0.0, remaining - done) / done;
+}
+
+Progress::Progress(std::string what, std::vector<double> weights, const std::vector<bool>& stored, bool enabled,
+                   double period)
     : what_(std::move(what)),
-      total_(total),
-      already_(already),
-      enabled_(enabled && total > already),
+      weights_(std::move(weights)),
+      total_(weights_.size()),
+      enabled_(enabled),
       terminal_(isatty(STDERR_FILENO) == 1),
       period_(terminal_ ? 0.25 : period),
       start_(std::chrono::steady_clock::now()) {
+  if (stored.size() != weights_.size()) throw std::logic_error("Progress: a weight per task and a stored flag per task");
+  for (std::size_t id = 0; id < total_; ++id) {
+    if (stored[id]) {
+      ++already_;
+    } else {
+      remaining_weight_ += weights_[id];
+    }
+  }
+  enabled_ = enabled_ && total_ > already_;
   if (enabled_) thread_ = std::thread([this] { loop(); });
 }
 
@@ -55,7 +84,7 @@ void Progress::draw(bool final) {
   const std::size_t stored = already_ + now;
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   const double rate = elapsed > 0 ? static_cast<double>(now) / elapsed : 0.0;
-  const double eta = rate > 0 ? static_cast<double>(total_ - stored) / rate : INFINITY;
+  const double eta = eta_seconds(done_weight_.load(), remaining_weight_, elapsed);
   const std::string numbers = fmt::format("{}/{} runs, {:.2f} runs/s, {} {}", stored, total_, rate,
                                           final ? "took" : "ETA", final ? format_duration(elapsed) : format_duration(eta));
   if (terminal_) {

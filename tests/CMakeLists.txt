@@ -27,6 +27,7 @@ add_executable(swarmbench_tests
   test_outputs.cpp
   test_pagmo_roster.cpp
   test_perception.cpp
+  test_progress.cpp
   test_random.cpp
   test_registry.cpp
   test_replay.cpp
