@@ -121,7 +121,7 @@ MpiRunSummary coordinate(const MpiSession& mpi, const ExperimentSpec& spec, Stor
         r.plugin = find_algorithm(spec.variant_algorithm(r.task.variant)).plugin;  // loaded here as on the workers
         store.save(r);
         ++out.run.completed;
-        progress.tick(r.task.id);
+        progress.tick(r.task.id, r.wall_seconds);
         break;
       }
       case failure: {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -31,30 +32,62 @@ std::vector<double> task_weights(const ExperimentSpec& spec) {
   return out;
 }
 
-double eta_seconds(double done, double remaining, double elapsed) {
-  if (!(done > 0.0) || !(elapsed >= 0.0)) return INFINITY;
-  return elapsed * std::max(0.0, remaining - done) / done;
+double eta_seconds(const std::vector<SizeClass>& classes, double elapsed) {
+  double spent = 0.0;
+  for (const SizeClass& c : classes) spent += c.seconds;
+  if (!(spent > 0.0) || !(elapsed > 0.0)) return INFINITY;
+  double left = 0.0;
+  for (const SizeClass& c : classes) {
+    if (c.remaining == 0) continue;
+    double per_task = c.done > 0 ? c.seconds / static_cast<double>(c.done) : NAN;
+    if (c.done == 0) {
+      double nearest = INFINITY;
+      for (const SizeClass& d : classes) {
+        const double distance = std::abs(std::log(c.weight / d.weight));
+        if (d.done > 0 && d.seconds > 0.0 && distance < nearest) {
+          nearest = distance;
+          per_task = c.weight * d.seconds / (d.weight * static_cast<double>(d.done));
+        }
+      }
+      if (!std::isfinite(per_task)) return INFINITY;
+    }
+    left += per_task * static_cast<double>(c.remaining);
+  }
+  return left * elapsed / spent;
 }
 
 Progress::Progress(std::string what, std::vector<double> weights, const std::vector<bool>& stored, bool enabled,
                    double period)
     : what_(std::move(what)),
-      weights_(std::move(weights)),
-      total_(weights_.size()),
+      class_of_(weights.size()),
+      total_(weights.size()),
       enabled_(enabled),
       terminal_(isatty(STDERR_FILENO) == 1),
       period_(terminal_ ? 0.25 : period),
       start_(std::chrono::steady_clock::now()) {
-  if (stored.size() != weights_.size()) throw std::logic_error("Progress: a weight per task and a stored flag per task");
+  if (stored.size() != weights.size()) throw std::logic_error("Progress: a weight per task and a stored flag per task");
+  std::map<double, std::size_t> index;  // weight -> class
   for (std::size_t id = 0; id < total_; ++id) {
+    const auto [it, added] = index.try_emplace(weights[id], classes_.size());
+    if (added) classes_.push_back({weights[id], 0, 0, 0.0});
+    class_of_[id] = it->second;
     if (stored[id]) {
       ++already_;
     } else {
-      remaining_weight_ += weights_[id];
+      ++classes_[it->second].remaining;
     }
   }
   enabled_ = enabled_ && total_ > already_;
   if (enabled_) thread_ = std::thread([this] { loop(); });
+}
+
+void Progress::tick(std::size_t id, double seconds) {
+  done_.fetch_add(1);
+  std::lock_guard lock(classes_mutex_);
+  SizeClass& c = classes_.at(class_of_.at(id));
+  if (c.remaining > 0) --c.remaining;
+  ++c.done;
+  c.seconds += std::max(0.0, seconds);
 }
 
 Progress::~Progress() { finish(); }
@@ -84,7 +117,11 @@ void Progress::draw(bool final) {
   const std::size_t stored = already_ + now;
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   const double rate = elapsed > 0 ? static_cast<double>(now) / elapsed : 0.0;
-  const double eta = eta_seconds(done_weight_.load(), remaining_weight_, elapsed);
+  double eta = INFINITY;
+  {
+    std::lock_guard lock(classes_mutex_);
+    eta = eta_seconds(classes_, elapsed);
+  }
   const std::string numbers = fmt::format("{}/{} runs, {:.2f} runs/s, {} {}", stored, total_, rate,
                                           final ? "took" : "ETA", final ? format_duration(elapsed) : format_duration(eta));
   if (terminal_) {

@@ -1,9 +1,11 @@
 #pragma once
 // Progress of a long run on stderr: on a terminal, a bar redrawn in place with
 // done/total, rate and ETA; otherwise a plain line every `period` seconds and at the end.
-// The ETA weighs tasks by their expected cost (task_weights), since a spec's tasks can
-// differ in size by orders of magnitude (fig7's grow with n). tick() is thread-safe; the
-// drawing runs on a thread of its own.
+// Tasks differ in cost by orders of magnitude (fig7's grow with n), so the ETA counts
+// time, not tasks: each finished task's seconds, per size class (tasks of one weight,
+// task_weights), and for a class not seen yet its weight at the seconds per weight of the
+// nearest class seen (eta_seconds). tick() is thread-safe; the drawing runs on a thread
+// of its own.
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -17,6 +19,19 @@
 
 namespace swarmbench {
 
+// The tasks of one weight: how many are left, and the seconds of those done.
+struct SizeClass {
+  double weight = 0.0;
+  std::size_t remaining = 0;
+  std::size_t done = 0;
+  double seconds = 0.0;  // of the done ones, each on its own clock
+};
+// The wall seconds left after `elapsed`: every remaining task's expected seconds (its
+// class's mean, or its weight at the seconds per weight of the nearest class done, by
+// log weight), at the rate task seconds accrued so far (about the threads at work).
+// Infinity before any task is done.
+double eta_seconds(const std::vector<SizeClass>& classes, double elapsed);
+
 class Progress {
  public:
   // `weights`: every task's weight, by id; `stored`: the tasks finished before this run.
@@ -26,10 +41,8 @@ class Progress {
   Progress(const Progress&) = delete;
   Progress& operator=(const Progress&) = delete;
 
-  void tick(std::size_t id) {
-    done_.fetch_add(1);
-    done_weight_.fetch_add(weights_.at(id));
-  }
+  // Task `id` finished after `seconds` of its own (wall clock).
+  void tick(std::size_t id, double seconds);
   void finish();
 
  private:
@@ -37,15 +50,15 @@ class Progress {
   void draw(bool final);
 
   std::string what_;
-  std::vector<double> weights_;
+  std::vector<std::size_t> class_of_;  // by task id
+  std::vector<SizeClass> classes_;     // guarded by classes_mutex_
+  std::mutex classes_mutex_;
   std::size_t total_ = 0;
   std::size_t already_ = 0;
-  double remaining_weight_ = 0.0;  // of the tasks not stored when the run began
   bool enabled_;
   bool terminal_;
   double period_;
   std::atomic<std::size_t> done_{0};
-  std::atomic<double> done_weight_{0.0};
   std::chrono::steady_clock::time_point start_;
   std::mutex mutex_;
   std::condition_variable wake_;
@@ -53,13 +66,10 @@ class Progress {
   std::thread thread_;
 };
 
-// The seconds left when `done` of `remaining` weight took `elapsed` seconds, at that
-// rate; infinity before any weight is done.
-double eta_seconds(double done, double remaining, double elapsed);
-
 // Each task's expected cost, by id, for the progress ETA: robots^2 x budget per robot x
 // horizon. A step spends B = budget x robots evaluations, each about as dear as the
-// robots it moves; on fig7 the time per task grows about as n^2 (n = 5 to 25: x21).
+// robots it moves. Only a prior: on fig7 a task of n = 25 took 21 to 39 times one of
+// n = 5 (25 by the weights), so the ETA uses measured seconds where it has them.
 std::vector<double> task_weights(const ExperimentSpec& spec);
 
 // "1h02m", "3m05s", "12s"

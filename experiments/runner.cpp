@@ -68,9 +68,11 @@ RunSummary run_experiment(const ExperimentSpec& spec, Store& store, const RunOpt
           if (done[id]) continue;
           if (stop.load() || failed.load()) return;
           try {
+            // The task's time for the ETA includes storing it, a large part of a small task's.
+            const auto begun = std::chrono::steady_clock::now();
             store.save(run_task(spec, id, options.trajectories));
             completed.fetch_add(1);
-            progress.tick(id);
+            progress.tick(id, std::chrono::duration<double>(std::chrono::steady_clock::now() - begun).count());
           } catch (const std::exception& e) {
             const Task t = spec.task(id);
             const std::string what = e.what();

@@ -1,4 +1,4 @@
-// The progress ETA weighs tasks by their size (experiments/progress.hpp, task_weights).
+// The progress ETA counts time, not tasks (experiments/progress.hpp).
 #include "experiments/progress.hpp"
 
 #include <cmath>
@@ -11,29 +11,29 @@
 namespace swarmbench {
 namespace {
 
-TEST(Progress, EtaIsTheRemainingWeightAtTheRateSoFar) {
-  // Tasks whose time is their weight: 1, 1, 4, 4, 9, 9 seconds. After the first three
-  // (6 s), 22 s are left; counting tasks would say 6 s.
-  const std::vector<double> w{1, 1, 4, 4, 9, 9};
-  EXPECT_DOUBLE_EQ(eta_seconds(1 + 1 + 4, 28, 6.0), 4 + 9 + 9);
-  EXPECT_DOUBLE_EQ(eta_seconds(28, 28, 28.0), 0.0);
-  EXPECT_TRUE(std::isinf(eta_seconds(0, 28, 3.0)));  // nothing done yet: no rate
-  // Every prefix of such a run gets the ETA exactly, whatever the weights' order.
-  double done = 0, elapsed = 0;
-  for (std::size_t i = w.size(); i-- > 1;) {
-    done += w[i];
-    elapsed += w[i];
-    EXPECT_DOUBLE_EQ(eta_seconds(done, 28, elapsed), 28 - elapsed) << i;
-  }
+TEST(Progress, EtaIsTheRemainingTasksAtTheirClassesMeasuredSeconds) {
+  // Two threads (4 task seconds in 2 s of wall clock); small tasks take 1 s, large 3 s.
+  // Left: 2 small and 4 large = 14 task seconds = 7 s. Counting tasks would say 3 s.
+  std::vector<SizeClass> c{{1.0, 2, 1, 1.0}, {9.0, 4, 1, 3.0}};
+  EXPECT_DOUBLE_EQ(eta_seconds(c, 2.0), 7.0);
+  // A class not seen yet costs its weight at the nearest seen class's seconds per weight:
+  // with only small tasks done, a large one is expected to take 9 s.
+  c[1].done = 0;
+  c[1].seconds = 0.0;
+  EXPECT_DOUBLE_EQ(eta_seconds(c, 1.0), 2 * 1.0 + 4 * 9.0);
+  // The nearest by log weight: weight 4 is nearer 9 (x2.25) than 1 (x4).
+  const std::vector<SizeClass> three{{1.0, 0, 2, 2.0}, {4.0, 1, 0, 0.0}, {9.0, 0, 1, 18.0}};
+  EXPECT_DOUBLE_EQ(eta_seconds(three, 20.0), 4.0 * 2.0);
+  // Nothing done, or everything: no rate, or nothing left.
+  EXPECT_TRUE(std::isinf(eta_seconds({{1.0, 3, 0, 0.0}}, 5.0)));
+  EXPECT_DOUBLE_EQ(eta_seconds({{1.0, 0, 3, 3.0}}, 5.0), 0.0);
 }
 
 TEST(Progress, TaskWeightsGrowWithRobotsSquaredBudgetAndHorizon) {
   const ExperimentSpec fig7 = shipped_spec("fig7");  // n = 5 .. 25, three algorithms
   const std::vector<double> w = task_weights(fig7);
   ASSERT_EQ(w.size(), fig7.task_count());
-  const double first = w.front();
-  const double last = w.back();
-  EXPECT_DOUBLE_EQ(last / first, 25.0);  // (25 / 5)^2
+  EXPECT_DOUBLE_EQ(w.back() / w.front(), 25.0);  // (25 / 5)^2
   for (std::size_t id = 0; id < w.size(); ++id) {
     const Condition c = fig7.condition(fig7.task(id).condition);
     EXPECT_DOUBLE_EQ(w[id], double(c.scenario.robots) * c.scenario.robots * c.episode.problem.budget_per_robot *
