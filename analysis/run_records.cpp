@@ -21,6 +21,34 @@ double half_time(const std::vector<double>& utd, int horizon) {
   return horizon;
 }
 
+struct RobotRow {
+  double path_length = 0.0;
+  int capture_step = -1;  // -1: never captured
+};
+struct RobotMeans {
+  double capture_time = 0.0;
+  double move_per_v = 0.0;
+};
+
+// A run's per-robot means (RunRecord::robot_capture_time, move_per_v); a robot that
+// never moved (captured at step 0) counts in the capture time only.
+RobotMeans robot_means(const std::vector<RobotRow>& robots, int steps, int horizon, double speed) {
+  RobotMeans out;
+  double moved = 0;
+  for (const RobotRow& b : robots) {
+    const bool captured = b.capture_step >= 0;
+    out.capture_time += captured ? b.capture_step : horizon;
+    const int steps_moved = captured ? b.capture_step : steps;
+    if (steps_moved > 0 && speed > 0) {
+      out.move_per_v += b.path_length / (steps_moved * speed);
+      ++moved;
+    }
+  }
+  if (!robots.empty()) out.capture_time /= static_cast<double>(robots.size());
+  if (moved > 0) out.move_per_v /= moved;
+  return out;
+}
+
 }  // namespace
 
 std::string label_without(const std::string& label, std::initializer_list<std::string_view> keys,
@@ -142,6 +170,14 @@ RunSet load_runs(sql::Database& db, const std::map<long long, StepCurve>& curves
                          "WHERE path_length < ideal_path_length GROUP BY task_id");
     while (q.step()) below[q.integer(0)] = q.real(1);
   }
+  std::map<long long, std::vector<RobotRow>> robots;
+  {
+    sql::Statement q(db, "SELECT task_id, path_length, capture_step FROM robots ORDER BY task_id, robot");
+    while (q.step()) {
+      const bool captured = q.kind(2) != sql::Statement::Kind::null;
+      robots[q.integer(0)].push_back({q.real(1), captured ? static_cast<int>(q.integer(2)) : -1});
+    }
+  }
   sql::Statement q(db,
                    "SELECT tasks.condition, tasks.variant, tasks.run, tpd, autd, success, robots, steps, "
                    "collisions_box_blocked, collisions_box_swept, collisions_robot, collisions_wall, evaluations, "
@@ -172,6 +208,12 @@ RunSet load_runs(sql::Database& db, const std::map<long long, StepCurve>& curves
     const auto curve = curves.find(r.task);
     r.t50 = curve == curves.end() ? horizon : half_time(curve->second.utd, horizon);
     r.capture_time = r.success ? r.steps : horizon;
+    const auto of_run = robots.find(r.task);
+    if (of_run != robots.end()) {
+      const RobotMeans m = robot_means(of_run->second, r.steps, horizon, s.conditions[r.condition].speed);
+      r.robot_capture_time = m.capture_time;
+      r.move_per_v = m.move_per_v;
+    }
     const auto short_of_ideal = below.find(r.task);
     r.tpd_below_ideal = short_of_ideal == below.end() ? 0.0 : short_of_ideal->second;
     s.runs.push_back(r);

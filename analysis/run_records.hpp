@@ -38,6 +38,11 @@ struct RunRecord {
   double t50 = 0.0;
   // The team's capture time: the step the last goal was captured, censored at H.
   double capture_time = 0.0;
+  // The mean over robots of each one's capture step, censored at H when not captured.
+  double robot_capture_time = 0.0;
+  // The mean over robots of path length / (steps moved x v): 1 when every move is v
+  // long. A robot moves until its capture step, or the run's last step if never captured.
+  double move_per_v = 0.0;
   // The part of TPD from robots whose path was shorter than the ideal pursuer's:
   // the sum of P_ideal - L over them (TPD sums |L - P_ideal| over every robot).
   double tpd_below_ideal = 0.0;
