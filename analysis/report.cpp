@@ -11,8 +11,7 @@
 
 #include "analysis/claims.hpp"
 #include "analysis/figures.hpp"
-#include "analysis/paper_table1.hpp"
-#include "analysis/results_table.hpp"
+#include "analysis/report_tables.hpp"
 #include "analysis/text_table.hpp"
 #include "analysis/verdict_tables.hpp"
 #include "core/atomic_file.hpp"
@@ -24,134 +23,6 @@ namespace swarmbench {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string with_ci(const stats::Interval& i) { return fmt::format("{:.2f} [{:.2f}, {:.2f}]", i.estimate, i.lo, i.hi); }
-
-// The paper's Table 1 value of (problem, algorithm), or NaN.
-double paper_value(int problem, const std::string& algorithm, bool atpd) {
-  for (const PaperRow& row : paper_table1()) {
-    if (row.problem != problem) continue;
-    for (std::size_t a = 0; a < paper_algorithms.size(); ++a) {
-      if (algorithm == paper_algorithms[a]) return atpd ? row.atpd[a] : row.autd[a];
-    }
-  }
-  return std::nan("");
-}
-
-// The rule of `swarmbench table`: the paper's 25 problems with its three algorithms.
-bool is_table1_experiment(const RunSet& s) {
-  std::vector<int> problems;
-  for (const ConditionInfo& c : s.conditions) problems.push_back(c.problem);
-  return is_table1(problems, s.variants);
-}
-
-TextTable summary_table(const RunSet& s) {
-  const bool paper = is_table1_experiment(s);
-  TextTable t;
-  t.caption = fmt::format("{}: per condition and algorithm, the mean over runs with a 95% bootstrap interval; "
-                          "TPD below ideal: the share of TPD from robots whose path was shorter than the ideal pursuer's; "
-                          "collisions per run by kind; costs per planning step{}",
-                          s.experiment, paper ? "; * marks the lowest of a condition, ours and the paper's" : "");
-  t.header = {"condition", "algorithm", "runs", "ATPD", "ATPD per robot", "AUTD", "success", "TPD below ideal",
-              "box blocked", "box swept", "robot", "wall", "evaluations", "screen calls", "CPU ms"};
-  if (paper) t.header.insert(t.header.end(), {"paper ATPD", "paper AUTD"});
-  std::map<std::pair<std::size_t, std::size_t>, std::vector<const RunRecord*>> cells;
-  for (const RunRecord& r : s.runs) cells[{r.condition, r.variant}].push_back(&r);
-  for (std::size_t c = 0; c < s.conditions.size(); ++c) {
-    // The lowest mean ATPD of the condition, ours and the paper's, for the marks.
-    double best = INFINITY;
-    double best_paper = INFINITY;
-    for (std::size_t v = 0; v < s.variants.size(); ++v) {
-      const auto it = cells.find({c, v});
-      if (it == cells.end()) continue;
-      double sum = 0.0;
-      for (const RunRecord* r : it->second) sum += r->tpd;
-      best = std::min(best, sum / static_cast<double>(it->second.size()));
-      if (paper) best_paper = std::min(best_paper, paper_value(s.conditions[c].problem, s.variants[v], true));
-    }
-    for (std::size_t v = 0; v < s.variants.size(); ++v) {
-      const auto it = cells.find({c, v});
-      if (it == cells.end()) continue;
-      const auto& runs = it->second;
-      std::vector<double> tpd, per_robot, autd;
-      double success = 0, blocked = 0, swept = 0, robot = 0, wall = 0, steps = 0, evals = 0, screens = 0, cpu = 0;
-      double tpd_sum = 0, below = 0;
-      for (const RunRecord* r : runs) {
-        tpd.push_back(r->tpd);
-        per_robot.push_back(metric_value(*r, Metric::atpd_per_robot));
-        autd.push_back(r->autd);
-        success += r->success ? 1 : 0;
-        tpd_sum += r->tpd;
-        below += r->tpd_below_ideal;
-        blocked += r->box_blocked;
-        swept += r->box_swept;
-        robot += r->robot_collisions;
-        wall += r->wall;
-        steps += r->steps;
-        evals += r->evaluations;
-        screens += r->screens;
-        cpu += r->cpu_seconds;
-      }
-      const auto n = static_cast<double>(runs.size());
-      const std::uint64_t seed = 1 + c * s.variants.size() + v;  // fixed per cell: the same report every time
-      const stats::Interval atpd = stats::bootstrap_mean(tpd, 0.95, 2000, seed);
-      std::vector<std::string> row{s.conditions[c].label, s.variants[v], std::to_string(runs.size()),
-                                   with_ci(atpd) + (paper && atpd.estimate == best ? " *" : ""),
-                                   with_ci(stats::bootstrap_mean(per_robot, 0.95, 2000, seed)),
-                                   with_ci(stats::bootstrap_mean(autd, 0.95, 2000, seed)),
-                                   fmt::format("{:.0f}%", 100.0 * success / n),
-                                   tpd_sum > 0 ? fmt::format("{:.1f}%", 100.0 * below / tpd_sum) : "-", cell_fixed(blocked / n),
-                                   cell_fixed(swept / n),
-                                   cell_fixed(robot / n), cell_fixed(wall / n), cell_fixed(steps > 0 ? evals / steps : 0.0, 1),
-                                   cell_fixed(steps > 0 ? screens / steps : 0.0, 1),
-                                   cell_fixed(steps > 0 ? 1e3 * cpu / steps : 0.0, 3)};
-      if (paper) {
-        const double pa = paper_value(s.conditions[c].problem, s.variants[v], true);
-        row.push_back(cell_fixed(pa) + (pa == best_paper ? " *" : ""));
-        row.push_back(cell_fixed(paper_value(s.conditions[c].problem, s.variants[v], false)));
-      }
-      t.rows.push_back(std::move(row));
-    }
-  }
-  return t;
-}
-
-TextTable failures_table(const RunSet& s) {
-  TextTable t;
-  t.caption = s.failures.empty()
-                  ? fmt::format("{}: no task failed", s.experiment)
-                  : fmt::format("{}: {} tasks failed; rerunning the same command retries them", s.experiment,
-                                s.failures.size());
-  t.header = {"task", "condition", "algorithm", "run", "failed (UTC)", "message"};
-  for (const FailedTask& f : s.failures) {
-    t.rows.push_back({std::to_string(f.task), s.conditions.at(f.condition).label, s.variants.at(f.variant),
-                      std::to_string(f.run), f.failed_utc, f.message});
-  }
-  return t;
-}
-
-// Where every run came from: seeds, parameters, code version, host, compiler, plugin.
-TextTable provenance_table(const RunSet& s, sql::Database& db) {
-  TextTable t;
-  t.caption = fmt::format("{}: provenance of every run", s.experiment);
-  t.header = {"task", "condition", "algorithm", "run", "world seed", "optimizer seed", "parameters", "version",
-              "commit", "compiler", "build", "host", "finished (UTC)", "plugin"};
-  // A database written before plugins (or only read since) may lack plugin_runs.
-  const bool plugins = sql::has_table(db, "plugin_runs");
-  const std::string plugin = plugins ? "coalesce(p.plugin || ' ' || p.version || ' (sha256 ' || p.sha256 || ')', '-')" : "'-'";
-  const std::string join = plugins ? "LEFT JOIN plugin_runs p USING (task_id) " : "";
-  sql::Statement q(db,
-                   "SELECT task_id, conditions.label, variants.label, tasks.run, world_seed, optimizer_seed, "
-                   "params_json, swarmbench_version, git_describe, compiler, build_type, host, finished_utc, " + plugin +
-                       " FROM runs JOIN tasks USING (task_id) JOIN conditions USING (condition) JOIN variants USING "
-                       "(variant) " + join + "ORDER BY task_id");
-  while (q.step()) {
-    std::vector<std::string> row;
-    for (int c = 0; c < 14; ++c) row.push_back(c == 0 || c == 3 ? std::to_string(q.integer(c)) : q.text(c));
-    t.rows.push_back(std::move(row));
-  }
-  return t;
-}
 
 struct Written {
   std::vector<std::string> files;
@@ -180,35 +51,153 @@ struct Input {
   RunSet runs;
 };
 
+const char* const style =
+    "body{font-family:sans-serif;margin:2em;max-width:90em}table{border-collapse:collapse;margin:1em 0;"
+    "font-size:0.85em}caption{text-align:left;font-weight:bold;padding:0.3em 0}th,td{border:1px solid #bbb;"
+    "padding:0.2em 0.5em}td.n{text-align:right;font-variant-numeric:tabular-nums}th{background:#eee}"
+    ".figures{display:grid;grid-template-columns:repeat(2,minmax(0,1fr));gap:1.5em}figure{margin:0}"
+    "img{max-width:100%;border:1px solid #ddd}p.files{font-size:0.85em;margin:0.2em 0 1.5em}"
+    "nav li{margin:0.1em 0}";
+
+// A named table of the page: its file stem ("summary") and title.
+struct PageTable {
+  std::string stem;
+  std::string title;
+  TextTable table;
+};
+
+// The links of one set of files, as HTML (paths from DIR) and as Markdown (from the
+// experiment's folder).
+struct Links {
+  std::string html;
+  std::string markdown;
+};
+Links file_links(const std::string& folder, const std::vector<std::string>& names) {
+  Links out{"<p class=\"files\">files:", "files:"};
+  for (const std::string& n : names) {
+    out.html += fmt::format(" <a href=\"{}\">{}</a>", html_escape(folder + "/" + n), html_escape(n));
+    out.markdown += fmt::format(" [{0}]({0})", n);
+  }
+  out.html += "</p>\n";
+  out.markdown += "\n";
+  return out;
+}
+
+// One experiment's page, written as HTML (a section of DIR/index.html) and as Markdown
+// (DIR/<name>/index.md) side by side, so that both hold the same things in one order.
+class Page {
+ public:
+  Page(std::string name, const fs::path& folder, Written& w) : name_(std::move(name)), folder_(folder), w_(w) {}
+
+  // The experiment's title (its <section> carries the anchor), a section of the page
+  // with its heading, and a heading inside one; each in the table of contents.
+  void title(const std::string& text) {
+    html_ << "<h2>" << html_escape(text) << "</h2>\n";
+    md_ << "# " << text << "\n\n";
+    contents_.push_back({2, name_, text});
+  }
+  void open(const std::string& id, const std::string& text) {
+    html_ << "<section id=\"" << html_escape(name_ + "-" + id) << "\">\n<h3>" << html_escape(text) << "</h3>\n";
+    md_ << "## " << text << "\n\n";
+    contents_.push_back({3, name_ + "-" + id, text});
+  }
+  void close() { html_ << "</section>\n"; }
+  void heading(const std::string& id, const std::string& text) {
+    html_ << "<h4 id=\"" << html_escape(name_ + "-" + id) << "\">" << html_escape(text) << "</h4>\n";
+    md_ << "### " << text << "\n\n";
+    contents_.push_back({4, name_ + "-" + id, text});
+  }
+  void paragraph(const std::string& text) {
+    html_ << "<p>" << html_escape(text) << "</p>\n";
+    md_ << text << "\n\n";
+  }
+  void notes(const std::vector<std::string>& lines) {
+    if (lines.empty()) return;
+    html_ << "<ul class=\"notes\">\n";
+    for (const std::string& l : lines) {
+      html_ << "<li>" << html_escape(l) << "</li>\n";
+      md_ << "- " << l << "\n";
+    }
+    html_ << "</ul>\n";
+    md_ << "\n";
+  }
+  // The table on the page, and as STEM.md, .csv and .tex beside it, linked.
+  void table(const PageTable& t) {
+    write_file(folder_ / (t.stem + ".md"), render(t.table, &TextTable::write_markdown), w_);
+    write_file(folder_ / (t.stem + ".csv"), render(t.table, &TextTable::write_csv), w_);
+    write_file(folder_ / (t.stem + ".tex"), render(t.table, &TextTable::write_latex), w_);
+    html_ << render(t.table, &TextTable::write_html);
+    md_ << render(t.table, &TextTable::write_markdown) << "\n";
+    links({t.stem + ".md", t.stem + ".csv", t.stem + ".tex"});
+  }
+  // The figures, two to a row on the HTML page, each linked to every file of it that
+  // was written (the episode has only its SVG).
+  void figures(const std::vector<FigureFile>& figures) {
+    html_ << "<div class=\"figures\">\n";
+    for (const FigureFile& f : figures) {
+      std::vector<std::string> files;
+      for (const char* ext : {".svg", ".png", ".dat", ".gp"}) {
+        if (fs::is_regular_file(folder_ / (f.stem + ext))) files.push_back(f.stem + ext);
+      }
+      const Links l = file_links(name_, files);
+      html_ << "<figure id=\"" << html_escape(name_ + "-figure-" + f.stem) << "\"><img src=\""
+            << html_escape(name_ + "/" + f.stem) << ".svg\" alt=\"" << html_escape(f.caption) << "\"><figcaption>"
+            << html_escape(f.caption) << l.html << "</figcaption></figure>\n";
+      md_ << "![" << f.caption << "](" << f.stem << ".svg)\n\n" << f.caption << "; " << l.markdown << "\n";
+    }
+    html_ << "</div>\n";
+  }
+  void links(const std::vector<std::string>& names) {
+    const Links l = file_links(name_, names);
+    html_ << l.html;
+    md_ << l.markdown << "\n";
+  }
+
+  struct Entry {
+    int level;
+    std::string anchor;
+    std::string title;
+  };
+  const std::vector<Entry>& contents() const { return contents_; }
+  std::string html() const { return html_.str(); }
+  std::string markdown() const { return md_.str(); }
+
+ private:
+  std::string name_;
+  fs::path folder_;
+  Written& w_;
+  std::ostringstream html_;
+  std::ostringstream md_;
+  std::vector<Entry> contents_;
+};
+
+// The leaderboard's tables: "leaderboard" when there is one, else "leaderboard-1" .. "-N".
+std::vector<PageTable> leaderboard_tables(const Leaderboard& board) {
+  std::vector<PageTable> out;
+  for (std::size_t i = 0; i < board.tables.size(); ++i) {
+    const std::string stem = board.tables.size() == 1 ? "leaderboard" : fmt::format("leaderboard-{}", i + 1);
+    out.push_back({stem, stem, board.tables[i]});
+  }
+  return out;
+}
+
 // Writes the whole report into `stage`; its warnings name the files as they will be in `dir`.
 ReportSummary write_staged(std::vector<Input>& inputs, const fs::path& stage, const std::string& dir,
                            const VerdictSettings& settings, Written& w) {
   ReportSummary summary;
   std::map<std::string, int> seen;
   std::ostringstream index;
-  std::ostringstream html;
+  std::ostringstream contents;
+  std::ostringstream sections;
   index << "# swarmbench report\n\n";
-  html << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>swarmbench report</title>\n"
-       << "<style>body{font-family:sans-serif;margin:2em;max-width:90em}table{border-collapse:collapse;margin:1em 0;"
-          "font-size:0.85em}caption{text-align:left;font-weight:bold;padding:0.3em 0}th,td{border:1px solid #bbb;"
-          "padding:0.2em 0.5em}td.n{text-align:right;font-variant-numeric:tabular-nums}th{background:#eee}"
-          "figure{display:inline-block;margin:1em}img{max-width:45em;border:1px solid #ddd}</style></head><body>\n"
-       << "<h1>swarmbench report</h1>\n";
   for (Input& in : inputs) {
     const RunSet& s = in.runs;
     const int copies = seen[s.experiment]++;
     const std::string name = copies == 0 ? s.experiment : fmt::format("{}-{}", s.experiment, copies + 1);
     const fs::path folder = stage / name;
     fs::create_directories(folder);
-    const std::vector<std::pair<std::string, TextTable>> tables{{"claims", claims_table(s, settings)},
-                                                                 {"summary", summary_table(s)},
-                                                                 {"comparisons", comparisons_table(s, settings)},
-                                                                 {"ranks", ranks_table(s, settings)},
-                                                                 {"failures", failures_table(s)},
-                                                                 {"provenance", provenance_table(s, in.db)}};
     const std::vector<FigureFile> figures = draw_figures(s, in.curves, in.db, folder, w.inputs, w.files,
-                                                               summary.warnings);
-    std::ostringstream page;
+                                                         summary.warnings);
     const std::size_t missing = s.tasks - s.runs.size() - s.failures.size();
     std::string from = fmt::format("From {}: {} of {} tasks stored, {} failed, {} not run yet; {} conditions, {} algorithms.",
                                    in.path, s.runs.size(), s.tasks, s.failures.size(), missing,
@@ -219,36 +208,55 @@ ReportSummary write_staged(std::vector<Input>& inputs, const fs::path& stage, co
       summary.warnings.push_back(fmt::format("{}: {} of {} tasks failed and {} not run yet; see {}", s.experiment,
                                              s.failures.size(), s.tasks, missing, (fs::path(dir) / name / "failures.md").string()));
     }
-    page << "# " << s.experiment << "\n\n" << from << "\n";
-    html << "<section id=\"" << html_escape(name) << "\">\n<h2>" << html_escape(s.experiment) << "</h2>\n<p>"
-         << html_escape(from) << "</p>\n";
-    for (const auto& [stem, table] : tables) {
-      write_file(folder / (stem + ".md"), render(table, &TextTable::write_markdown), w);
-      write_file(folder / (stem + ".csv"), render(table, &TextTable::write_csv), w);
-      write_file(folder / (stem + ".tex"), render(table, &TextTable::write_latex), w);
-      page << "\n## " << stem << "\n\n" << render(table, &TextTable::write_markdown);
-      html << "<h3 id=\"" << html_escape(name + "-" + stem) << "\">" << html_escape(stem) << "</h3>\n"
-           << render(table, &TextTable::write_html);
-      if (stem == "claims") {
-        for (const FigureFile& f : figures) {
-          page << "\n![" << f.caption << "](" << f.stem << ".svg)\n";
-          html << "<figure><img src=\"" << html_escape(name + "/" + f.stem) << ".svg\" alt=\"" << html_escape(f.caption)
-               << "\"><figcaption>" << html_escape(f.caption) << " (data: " << html_escape(f.stem)
-               << ".dat, script: " << html_escape(f.stem) << ".gp)</figcaption></figure>\n";
-        }
-      }
+    // Provenance (every run's parameters as JSON) is long: CSV only, linked from the page.
+    write_file(folder / "provenance.csv", render(provenance_table(s, in.db), &TextTable::write_csv), w);
+
+    Page page(name, folder, w);
+    page.title(s.experiment);
+    page.paragraph(from);
+    // The answer first: which is best and how sure (the leaderboard), then the paper's claims.
+    const Leaderboard board = leaderboard(s, settings);
+    page.open("leaderboard", "Leaderboard");
+    for (const PageTable& t : leaderboard_tables(board)) page.table(t);
+    page.notes(board.notes);
+    page.close();
+    page.open("claims", "The paper's claims");
+    page.table({"claims", "claims", claims_table(s, settings)});
+    page.close();
+    page.open("figures", "Figures");
+    page.figures(figures);
+    page.close();
+    page.open("tables", "Tables");
+    for (const PageTable& t : {PageTable{"summary", "Summary", summary_table(s)},
+                               PageTable{"comparisons", "Pairwise comparisons", comparisons_table(s, settings)},
+                               PageTable{"ranks", "Ranks", ranks_table(s, settings)},
+                               PageTable{"failures", "Failed tasks", failures_table(s)}}) {
+      page.heading(t.stem, t.title);
+      page.table(t);
     }
-    write_file(folder / "index.md", page.str(), w);
+    page.heading("provenance", "Provenance");
+    page.paragraph("Every run's seeds, parameters, version, commit, compiler, host and finish time:");
+    page.links({"provenance.csv"});
+    page.close();
+    write_file(folder / "index.md", page.markdown(), w);
     index << "- [" << name << "](" << name << "/index.md): " << in.path << "\n";
-    html << "</section>\n";
+    sections << "<section id=\"" << html_escape(name) << "\" class=\"experiment\">\n" << page.html() << "</section>\n";
+    for (const Page::Entry& e : page.contents()) {
+      contents << std::string(static_cast<std::size_t>(2 * (e.level - 2)), ' ') << "<li class=\"toc" << e.level
+               << "\"><a href=\"#" << html_escape(e.anchor) << "\">" << html_escape(e.title) << "</a></li>\n";
+    }
   }
-  html << "</body></html>\n";
+  std::ostringstream html;
+  html << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>swarmbench report</title>\n"
+       << "<style>" << style << " li.toc3{margin-left:1.5em}li.toc4{margin-left:3em}</style></head><body>\n"
+       << "<h1>swarmbench report</h1>\n<nav id=\"contents\"><h2>Contents</h2>\n<ul>\n"
+       << contents.str() << "</ul>\n</nav>\n"
+       << sections.str() << "</body></html>\n";
   write_file(stage / "index.md", index.str(), w);
   write_file(stage / "index.html", html.str(), w);
   summary.files = std::move(w.files);
   return summary;
 }
-
 
 // Moves every staged file to its place under `dir`, after checking that none of them
 // would replace an input.
@@ -277,6 +285,7 @@ std::vector<std::string> publish(const std::vector<std::string>& staged, const f
 }  // namespace
 
 void print_claims(const std::string& database, const VerdictSettings& settings, std::ostream& out) {
+  validate(settings);
   sql::Database db = open_results(database);
   const RunSet s = load_runs(db);
   TextTable t;
@@ -286,8 +295,9 @@ void print_claims(const std::string& database, const VerdictSettings& settings, 
     t.rows.push_back({c.id, c.claim, c.group, verdict_name(c.verdict), tested ? cell_sci(c.statistic) : "-",
                       tested ? cell_sci(c.p_value) : "-", tested ? c.effect : c.test, c.note.empty() ? "-" : c.note});
   }
-  out << fmt::format("{}: the paper's claims at alpha = 0.05 ({} runs; tests and rows: swarmbench report)\n\n",
-                     s.experiment, s.runs.size());
+  out << fmt::format("{}: the paper's claims at alpha = {:g}, margin {:g} on the median ratio ({} runs; tests and "
+                     "rows: swarmbench report)\n\n",
+                     s.experiment, settings.alpha, settings.margin, s.runs.size());
   t.write_markdown(out);
 }
 
