@@ -193,6 +193,36 @@ int run_spec_mpi(const std::function<ExperimentSpec()>& load, const RunFlags& f)
   return print_outcome(*spec, db, m.run, details);
 }
 
+// What `report --help` lists under the options: every kind of file the report writes.
+const char* const report_contents = R"(The report writes, per experiment, a folder DIR/<experiment>/ (-2, -3 for a repeated name):
+  leaderboard    first on the page: Friedman mean ranks with the critical difference and each
+                 pair's verdict with its effect and interval (leaderboard.md/.csv/.tex, or
+                 leaderboard-1 .. -N when it has several tables)
+  claims         the paper's claims C1-C8 and their verdicts
+  summary        per condition and algorithm: ATPD, AUTD, steps to the last capture, robot
+                 capture time, move length over v, success, collisions by kind, costs
+  comparisons    every pair of algorithms; ranks: Friedman and Nemenyi; failures: failed tasks
+                 (each table as .md, .csv and .tex, LaTeX with booktabs)
+  provenance.csv every run's seeds, parameters, version, commit, compiler and host
+  figures        SVG and PNG drawn by gnuplot, each with its data (.dat) and script (.gp);
+                 Figure 5 (episode.svg) replayed from the database
+  index.md       the experiment's page in Markdown
+and DIR/index.html (every experiment, a table of contents, links to every file; offline) and
+DIR/index.md. The report is built in a hidden folder and moved into place whole.)";
+
+void add_margin_option(CLI::App* sub, VerdictSettings& settings) {
+  sub->add_option("--margin", settings.margin,
+                  "Practical margin on the median ratio: effects within [1/(1+m), 1+m] are negligible; in (0, 1)")
+      ->capture_default_str();
+}
+
+// Before anything is read or written: one line naming the flag and its range.
+void check_margin(const VerdictSettings& settings) {
+  if (!(settings.margin > 0.0 && settings.margin < 1.0)) {
+    throw Error(fmt::format("--margin: {} is out of range: must be in (0, 1)", settings.margin));
+  }
+}
+
 }  // namespace
 
 void add_experiments(CLI::App& app, int& exit_code) {
@@ -230,23 +260,37 @@ void add_experiments(CLI::App& app, int& exit_code) {
   struct ReportFlags {
     std::vector<std::string> dbs;
     std::string dir;
+    VerdictSettings settings;
   };
   auto rf = std::make_shared<ReportFlags>();
   CLI::App* report = app.add_subcommand(
-      "report", "Write the tables, comparisons and claims of results databases (Markdown, CSV, LaTeX) into a folder");
+      "report", "Write the report of results databases into a folder: index.html and Markdown pages, the tables "
+                "(Markdown, CSV, LaTeX) and the figures (SVG, PNG, with their gnuplot data and scripts)");
   report->add_option("db", rf->dbs, "Results databases")->required();
   add_plugin_option(report);
   report->add_option("-o,--output", rf->dir, "Folder to write into (made if missing)")->required();
+  add_margin_option(report, rf->settings);
+  report->footer(report_contents);
   report->callback([rf] {
-    const ReportSummary written = write_report(rf->dbs, rf->dir);
+    check_margin(rf->settings);
+    const ReportSummary written = write_report(rf->dbs, rf->dir, rf->settings);
     for (const std::string& w : written.warnings) fmt::print(stderr, "report: {}\n", w);
-    fmt::print("report: {} files in {} (start at {}/index.md)\n", written.files.size(), rf->dir, rf->dir);
+    fmt::print("report: {} files in {} (start at {}/index.html or {}/index.md)\n", written.files.size(), rf->dir,
+               rf->dir, rf->dir);
   });
 
-  auto claims_db = std::make_shared<std::string>();
+  struct ClaimsFlags {
+    std::string db;
+    VerdictSettings settings;
+  };
+  auto cf = std::make_shared<ClaimsFlags>();
   CLI::App* claims = app.add_subcommand("claims", "Print the verdicts on the paper's claims C1-C8 from a database");
-  claims->add_option("db", *claims_db, "Results database")->required();
-  claims->callback([claims_db] { print_claims(*claims_db, VerdictSettings{}, std::cout); });
+  claims->add_option("db", cf->db, "Results database")->required();
+  add_margin_option(claims, cf->settings);
+  claims->callback([cf] {
+    check_margin(cf->settings);
+    print_claims(cf->db, cf->settings, std::cout);
+  });
 
   struct TuneFlags {
     std::string db;

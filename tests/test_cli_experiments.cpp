@@ -50,11 +50,17 @@ TEST_F(CliExperiments, ReportWritesEveryTableAndFigureFromTheDatabaseAlone) {
   const std::string dir = path("report").string();
   const Result r = run("report " + db + " -o " + dir);
   ASSERT_EQ(r.code, 0) << r.err;
-  for (const char* stem : {"claims", "summary", "comparisons", "ranks", "provenance"}) {
+  // The leaderboard is one table (leaderboard) or several (leaderboard-1 ..).
+  const std::string board = std::filesystem::exists(path("report/killable/leaderboard.md")) ? "leaderboard" : "leaderboard-1";
+  for (const std::string& stem : {board, std::string("claims"), std::string("summary"), std::string("comparisons"),
+                                 std::string("ranks"), std::string("failures")}) {
     for (const char* ext : {".md", ".csv", ".tex"}) {
-      EXPECT_TRUE(std::filesystem::is_regular_file(path("report/killable/" + std::string(stem) + ext))) << stem << ext;
+      EXPECT_TRUE(std::filesystem::is_regular_file(path("report/killable/" + stem + ext))) << stem << ext;
     }
   }
+  // Provenance is CSV only, linked from the page, never inlined.
+  EXPECT_TRUE(std::filesystem::is_regular_file(path("report/killable/provenance.csv")));
+  EXPECT_FALSE(std::filesystem::exists(path("report/killable/provenance.md")));
   // The figures, each with its data and script beside it, and the page that shows them.
   for (const char* figure : {"tpd_box", "tpd_collisions", "utd", "capture"}) {
     for (const char* ext : {".svg", ".png", ".dat", ".gp"}) {
@@ -66,13 +72,24 @@ TEST_F(CliExperiments, ReportWritesEveryTableAndFigureFromTheDatabaseAlone) {
   const std::string html((std::istreambuf_iterator<char>(page)), std::istreambuf_iterator<char>());
   EXPECT_NE(html.find("<img src=\"killable/utd.svg\""), std::string::npos);
   EXPECT_EQ(html.find("http"), std::string::npos);  // nothing from the network
-  EXPECT_NE(html.find("provenance of every run"), std::string::npos);
+  EXPECT_NE(html.find("<a href=\"killable/provenance.csv\">"), std::string::npos);
+  EXPECT_EQ(html.find("{&quot;"), std::string::npos);  // no run's parameter JSON: that is in provenance.csv
+  // The page opens with the leaderboard, before the claims, the figures and the other tables.
+  const auto at = [&](const std::string& id) { return html.find("<section id=\"killable-" + id + "\">"); };
+  EXPECT_LT(html.find("<section id=\"killable\""), at("leaderboard"));
+  EXPECT_LT(at("leaderboard"), at("claims"));
+  EXPECT_LT(at("claims"), at("figures"));
+  EXPECT_LT(at("figures"), at("tables"));
+  EXPECT_NE(at("tables"), std::string::npos);
+  EXPECT_NE(html.find("<a href=\"#killable-leaderboard\">"), std::string::npos);  // the table of contents
   std::ifstream summary(path("report/killable/summary.csv"));
   std::string line;
   int rows = -1;  // the header
   while (std::getline(summary, line)) {
     if (rows++ == -1) {
-      EXPECT_NE(line.find("TPD below ideal"), std::string::npos) << line;
+      for (const char* column : {"TPD below ideal", "last capture", "robot capture", "move / v"}) {
+        EXPECT_NE(line.find(column), std::string::npos) << line;
+      }
     }
   }
   EXPECT_EQ(rows, 4);  // 2 conditions x 2 algorithms
@@ -83,6 +100,24 @@ TEST_F(CliExperiments, ReportWritesEveryTableAndFigureFromTheDatabaseAlone) {
   EXPECT_EQ(claims_printed.code, 0) << claims_printed.err;
   EXPECT_NE(claims_printed.out.find("| C8 | no obstacle is ever hit |"), std::string::npos) << claims_printed.out;
   EXPECT_EQ(run("claims " + path("none.db").string()).code, 1);
+  // --margin: in (0, 1), else one line naming it and nothing written.
+  const Result margin = run("claims " + db + " --margin 0.05");
+  EXPECT_EQ(margin.code, 0) << margin.err;
+  EXPECT_NE(margin.out.find("margin 0.05"), std::string::npos) << margin.out;
+  for (const char* bad : {"0", "1", "-0.1", "1.5"}) {
+    for (const std::string& command : {"claims " + db, "report " + db + " -o " + path("bad").string()}) {
+      const Result refused = run(command + " --margin " + bad);
+      EXPECT_EQ(refused.code, 1) << command << bad;
+      EXPECT_EQ(refused.err, fmt::format("swarmbench: error: --margin: {} is out of range: must be in (0, 1)\n", bad)) << refused.err;
+      EXPECT_FALSE(std::filesystem::exists(path("bad")));
+    }
+  }
+  const Result help = run("report --help");
+  EXPECT_EQ(help.code, 0);
+  for (const char* item : {"index.html", "Markdown", "CSV", "LaTeX", "SVG", "PNG", ".dat", ".gp", "leaderboard", "claims",
+                           "provenance.csv", "--margin"}) {
+    EXPECT_NE(help.out.find(item), std::string::npos) << item << "\n" << help.out;
+  }
   // Bad databases write nothing.
   const Result missing = run("report " + path("none.db").string() + " -o " + path("bad").string());
   EXPECT_EQ(missing.code, 1);
