@@ -3,10 +3,18 @@
 
 Runs a small experiment with hbmo-tabu, aco and pso over a grid of n and m, writes its
 report, and loads DIR/index.html in chromium with a checking script appended to a copy
-of the page. Every table of every experiment section must be present and laid out with
-a non-zero size, and every figure of the folder (every .svg) must be on the page,
-decoded (natural width > 0) and visible. A screenshot of the real page is kept as the
-test's artefact: WORK_DIR/report-screenshot.png. Exit 0 when all holds.
+of the page. It must hold that:
+- every table of every experiment section is present and laid out with a non-zero size,
+  and every figure of the folder (every .svg) is on the page, decoded and visible;
+- each experiment's first section, before any table or figure, is its leaderboard, and
+  the figures sit two to a row;
+- every href and src resolves: an anchor to an element of the page, a path to a file of
+  the report; nothing comes from the network;
+- no caption (of a figure or a table) names a file that the report did not write.
+The same checks then run on three broken copies of the page (leaderboard moved after
+the claims, a dead link, a caption naming a missing file), and each must be caught, so
+that the checks are known to fail when they should. A screenshot of the real page is
+kept as the test's artefact: WORK_DIR/report-screenshot.png. Exit 0 when all holds.
 
     browser_report.py SWARMBENCH_BINARY WORK_DIR
 """
@@ -32,17 +40,37 @@ name = "aco"
 [[algorithms]]
 name = "pso"
 """
-TABLES = ["claims", "summary", "comparisons", "ranks", "failures", "provenance"]
+TABLES = ["leaderboard", "claims", "summary", "comparisons", "ranks", "failures"]
+# A file name in a caption: "episode.dat", "sweep_atpd_pso.gp".
+FILE_NAME = re.compile(r"[\w.+-]+\.(?:dat|gp|svg|png|csv|md|tex|html)\b")
 
 CHECK = """
 <script>
 window.addEventListener('load', () => {
   const visible = (e) => { const r = e.getBoundingClientRect(); return r.width > 0 && r.height > 0; };
+  const before = (a, b) => (a.compareDocumentPosition(b) & Node.DOCUMENT_POSITION_FOLLOWING) !== 0;
   const out = {
     tables: [...document.querySelectorAll('table')].map(t => ({
-      id: t.previousElementSibling ? t.previousElementSibling.id : '', rows: t.rows.length, visible: visible(t)})),
+      id: (t.previousElementSibling && t.previousElementSibling.id) || (t.closest('section') || {}).id || '',
+      rows: t.rows.length, visible: visible(t), folder: (t.closest('section.experiment') || {}).id || '',
+      caption: t.caption ? t.caption.textContent : ''})),
     images: [...document.querySelectorAll('img')].map(i => ({
       src: i.getAttribute('src'), loaded: i.complete && i.naturalWidth > 0, visible: visible(i)})),
+    links: [...document.querySelectorAll('[href], [src]')].map(e => e.getAttribute('href') || e.getAttribute('src')),
+    ids: [...document.querySelectorAll('[id]')].map(e => e.id),
+    captions: [...document.querySelectorAll('figure')].map(f => ({
+      folder: (f.querySelector('img').getAttribute('src') || '').split('/')[0],
+      text: (f.querySelector('figcaption') || {textContent: ''}).textContent})),
+    experiments: [...document.querySelectorAll('section.experiment')].map(x => {
+      const first = x.querySelector('section');
+      const content = x.querySelector('table, figure');
+      const figures = [...x.querySelectorAll('figure')].slice(0, 2).map(f => f.getBoundingClientRect());
+      return {id: x.id, first: first ? first.id : '',
+              content_first: !!(first && content && first.contains(content)),
+              content_before: !!(first && content && !first.contains(content) && before(content, first)),
+              two_columns: figures.length < 2 || (Math.abs(figures[0].top - figures[1].top) < 1 &&
+                                                 figures[1].left > figures[0].right)};
+    }),
   };
   const pre = document.createElement('pre');
   pre.id = 'swarmbench-check';
@@ -69,29 +97,13 @@ def browse(browser, work, *args):
     return subprocess.run(command, capture_output=True, text=True, timeout=120)
 
 
-def main():
-    if len(sys.argv) != 3:
-        sys.exit(__doc__)
-    binary, work = sys.argv[1], sys.argv[2]
-    shutil.rmtree(work, ignore_errors=True)
-    os.makedirs(work)
-    spec = os.path.join(work, "browser.toml")
-    with open(spec, "w") as f:
-        f.write(SPEC)
-    db = os.path.join(work, "browser.db")
-    report = os.path.join(work, "report")
-    for args in (["run", spec, "--db", db, "--quiet"], ["report", db, "-o", report]):
-        done = subprocess.run([binary, *args], capture_output=True, text=True)
-        if done.returncode != 0:
-            sys.exit(f"browser_report: swarmbench {' '.join(args)} failed: {done.stderr.strip()}")
-
-    with open(os.path.join(report, "index.html")) as f:
-        page = f.read()
+def check(browser, work, report, page):
+    """Loads `page` (the text of DIR/index.html) in chromium; the DOM's facts and the failures."""
     checked = os.path.join(report, "checked.html")
     with open(checked, "w") as f:
         f.write(page.replace("</body>", CHECK + "</body>"))
-    browser = chromium()
     dumped = browse(browser, work, "--allow-file-access-from-files", "--dump-dom", "file://" + checked)
+    os.remove(checked)
     match = re.search(r'<pre id="swarmbench-check">(.*?)</pre>', dumped.stdout, re.S)
     if not match:
         sys.exit(f"browser_report: chromium ran no check (exit {dumped.returncode}): {dumped.stderr[-2000:]}")
@@ -114,7 +126,68 @@ def main():
     for i in result["images"]:
         if not i["loaded"] or not i["visible"]:
             failures.append(f"figure not shown: {i['src']} (decoded {i['loaded']}, visible {i['visible']})")
-    os.remove(checked)
+    if not result["experiments"]:
+        failures.append("no experiment section")
+    for x in result["experiments"]:
+        if x["first"] != x["id"] + "-leaderboard" or not x["content_first"] or x["content_before"]:
+            failures.append(f"{x['id']}: the first section is {x['first']!r}, not the leaderboard, or a table or "
+                            f"figure comes before it")
+        if not x["two_columns"]:
+            failures.append(f"{x['id']}: the first two figures are not side by side")
+    for link in result["links"]:
+        if link.startswith("#"):
+            if link[1:] not in result["ids"]:
+                failures.append(f"link {link} does not resolve: no such anchor")
+        elif "://" in link or link.startswith("//"):
+            failures.append(f"link {link} leaves the report")
+        elif not os.path.isfile(os.path.join(report, link)):
+            failures.append(f"link {link} does not resolve: no such file")
+    captions = [(c["folder"], c["text"]) for c in result["captions"]]
+    captions += [(t["folder"], t["caption"]) for t in result["tables"]]
+    for folder, text in captions:
+        for name in FILE_NAME.findall(text):
+            if not os.path.isfile(os.path.join(report, folder, name)):
+                failures.append(f"a caption names {name}, which {folder}/ does not have: {text[:120]}")
+    return result, failures
+
+
+def main():
+    if len(sys.argv) != 3:
+        sys.exit(__doc__)
+    binary, work = sys.argv[1], sys.argv[2]
+    shutil.rmtree(work, ignore_errors=True)
+    os.makedirs(work)
+    spec = os.path.join(work, "browser.toml")
+    with open(spec, "w") as f:
+        f.write(SPEC)
+    db = os.path.join(work, "browser.db")
+    report = os.path.join(work, "report")
+    for args in (["run", spec, "--db", db, "--quiet"], ["report", db, "-o", report]):
+        done = subprocess.run([binary, *args], capture_output=True, text=True)
+        if done.returncode != 0:
+            sys.exit(f"browser_report: swarmbench {' '.join(args)} failed: {done.stderr.strip()}")
+
+    with open(os.path.join(report, "index.html")) as f:
+        page = f.read()
+    browser = chromium()
+    result, failures = check(browser, work, report, page)
+
+    # The checks must catch a broken page: each break below has to give a failure.
+    first = re.search(r'<section id="browser-leaderboard">.*?</section>\n', page, re.S).group(0)
+    breaks = {
+        "leaderboard after the claims": (page.replace(first, "").replace(
+            '<section id="browser-figures">', first + '<section id="browser-figures">'), "first section"),
+        "a dead link": (page.replace('href="browser/summary.csv"', 'href="browser/no-such.csv"'), "does not resolve"),
+        "a caption naming a missing file": (page.replace("<figcaption>", "<figcaption>(data: episode.dat) ", 1),
+                                             "names episode.dat"),
+    }
+    for what, (broken, expected) in breaks.items():
+        if broken == page:
+            failures.append(f"could not break the page for the self-check: {what}")
+            continue
+        _, caught = check(browser, work, report, broken)
+        if not any(expected in c for c in caught):
+            failures.append(f"the checks missed {what} (they said: {caught})")
 
     screenshot = os.path.join(work, "report-screenshot.png")
     shot = browse(browser, work, "--window-size=1400,3000", "--screenshot=" + screenshot,
@@ -123,8 +196,8 @@ def main():
         failures.append(f"no screenshot (exit {shot.returncode}): {shot.stderr[-1000:]}")
 
     shutil.rmtree(os.path.join(work, "profile"), ignore_errors=True)
-    print(f"browser_report: {len(result['tables'])} tables, {len(result['images'])} figures checked; "
-          f"screenshot {screenshot}")
+    print(f"browser_report: {len(result['tables'])} tables, {len(result['images'])} figures, "
+          f"{len(result['links'])} links checked, {len(breaks)} broken pages caught; screenshot {screenshot}")
     if failures:
         print("\n".join("FAIL " + f for f in failures))
         return 1
