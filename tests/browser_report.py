@@ -173,7 +173,8 @@ def main():
     result, failures = check(browser, work, report, page)
 
     # The checks must catch a broken page: each break below has to give a failure.
-    first = re.search(r'<section id="browser-leaderboard">.*?</section>\n', page, re.S).group(0)
+    board = re.search(r'<section id="browser-leaderboard">.*?</section>\n', page, re.S)
+    first = board.group(0) if board else "<no leaderboard section>"
     breaks = {
         "leaderboard after the claims": (page.replace(first, "").replace(
             '<section id="browser-figures">', first + '<section id="browser-figures">'), "first section"),
@@ -181,12 +182,15 @@ def main():
         "a caption naming a missing file": (page.replace("<figcaption>", "<figcaption>(data: episode.dat) ", 1),
                                              "names episode.dat"),
     }
+    caught_breaks = 0
     for what, (broken, expected) in breaks.items():
         if broken == page:
             failures.append(f"could not break the page for the self-check: {what}")
             continue
         _, caught = check(browser, work, report, broken)
-        if not any(expected in c for c in caught):
+        if any(expected in c for c in caught):
+            caught_breaks += 1
+        else:
             failures.append(f"the checks missed {what} (they said: {caught})")
 
     screenshot = os.path.join(work, "report-screenshot.png")
@@ -197,7 +201,7 @@ def main():
 
     shutil.rmtree(os.path.join(work, "profile"), ignore_errors=True)
     print(f"browser_report: {len(result['tables'])} tables, {len(result['images'])} figures, "
-          f"{len(result['links'])} links checked, {len(breaks)} broken pages caught; screenshot {screenshot}")
+          f"{len(result['links'])} links checked, {caught_breaks} of {len(breaks)} broken pages caught; screenshot {screenshot}")
     if failures:
         print("\n".join("FAIL " + f for f in failures))
         return 1
