@@ -1,13 +1,12 @@
 #pragma once
 // `swarmbench report DB... -o DIR`: from results databases alone, per experiment a
-// folder DIR/<experiment>/ with the summary table (means with 95% bootstrap intervals,
-// per-robot ATPD, success, collisions by kind, costs per step; the paper's values beside
-// for Table 1), the pairwise comparisons (paired Wilcoxon, Holm, Vargha-Delaney A), the
-// Friedman ranks with Nemenyi's critical difference, the claims C1-C8 with their
-// verdicts, the failed tasks, and every run's provenance (seeds, parameters, version, host); each table
-// as Markdown, CSV and LaTeX; the figures of analysis/figures.hpp; an index.md per
-// experiment and for DIR, and DIR/index.html with the tables and the figures. Every
-// file is written whole or not at all (AtomicFile).
+// folder DIR/<experiment>/ and a page that answers first: the leaderboard (verdict_tables.hpp),
+// the claims C1-C8, the figures (analysis/figures.hpp), then the summary, the pairwise
+// comparisons, the ranks and the failed tasks (report_tables.hpp); each table as
+// Markdown, CSV and LaTeX, every run's provenance as CSV only; an index.md per
+// experiment and for DIR, and DIR/index.html with a table of contents and links to
+// every file. Every file is written whole or not at all (AtomicFile), and the report is
+// staged in a hidden folder and moved into place whole.
 #include <ostream>
 #include <string>
 #include <vector>
