@@ -32,10 +32,35 @@ std::vector<double> task_weights(const ExperimentSpec& spec) {
   return out;
 }
 
+namespace {
+
+// How per-task seconds grow with weight among the classes done: the least-squares slope
+// of log seconds on log weight, 1 (the weights' own guess) with fewer than two classes,
+// kept in [0, 2] so that two noisy classes cannot run away.
+double weight_exponent(const std::vector<SizeClass>& classes) {
+  double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (const SizeClass& c : classes) {
+    if (c.done == 0 || !(c.seconds > 0.0) || !(c.weight > 0.0)) continue;
+    const double x = std::log(c.weight);
+    const double y = std::log(c.seconds / static_cast<double>(c.done));
+    n += 1;
+    sx += x;
+    sy += y;
+    sxx += x * x;
+    sxy += x * y;
+  }
+  const double spread = n * sxx - sx * sx;
+  if (n < 2 || !(spread > 1e-12)) return 1.0;
+  return std::clamp((n * sxy - sx * sy) / spread, 0.0, 2.0);
+}
+
+}  // namespace
+
 double eta_seconds(const std::vector<SizeClass>& classes, double elapsed) {
   double spent = 0.0;
   for (const SizeClass& c : classes) spent += c.seconds;
   if (!(spent > 0.0) || !(elapsed > 0.0)) return INFINITY;
+  const double exponent = weight_exponent(classes);
   double left = 0.0;
   for (const SizeClass& c : classes) {
     if (c.remaining == 0) continue;
@@ -46,7 +71,7 @@ double eta_seconds(const std::vector<SizeClass>& classes, double elapsed) {
         const double distance = std::abs(std::log(c.weight / d.weight));
         if (d.done > 0 && d.seconds > 0.0 && distance < nearest) {
           nearest = distance;
-          per_task = c.weight * d.seconds / (d.weight * static_cast<double>(d.done));
+          per_task = d.seconds / static_cast<double>(d.done) * std::pow(c.weight / d.weight, exponent);
         }
       }
       if (!std::isfinite(per_task)) return INFINITY;

@@ -3,8 +3,7 @@
 // done/total, rate and ETA; otherwise a plain line every `period` seconds and at the end.
 // Tasks differ in cost by orders of magnitude (fig7's grow with n), so the ETA counts
 // time, not tasks: each finished task's seconds, per size class (tasks of one weight,
-// task_weights), and for a class not seen yet its weight at the seconds per weight of the
-// nearest class seen (eta_seconds). tick() is thread-safe; the drawing runs on a thread
+// task_weights), extrapolated to the classes not seen yet (eta_seconds). tick() is thread-safe; the drawing runs on a thread
 // of its own.
 #include <atomic>
 #include <chrono>
@@ -26,10 +25,11 @@ struct SizeClass {
   std::size_t done = 0;
   double seconds = 0.0;  // of the done ones, each on its own clock
 };
-// The wall seconds left after `elapsed`: every remaining task's expected seconds (its
-// class's mean, or its weight at the seconds per weight of the nearest class done, by
-// log weight), at the rate task seconds accrued so far (about the threads at work).
-// Infinity before any task is done.
+// The wall seconds left after `elapsed`: every remaining task's expected seconds, at
+// the rate task seconds accrued so far (about the threads at work). A task's expected
+// seconds are its class's mean; for a class not done yet, the mean of the nearest class
+// done (by log weight) scaled by (weight ratio)^b, b fitted on the classes done (log
+// seconds on log weight; 1 with fewer than two, at most 2). Infinity before any is done.
 double eta_seconds(const std::vector<SizeClass>& classes, double elapsed);
 
 class Progress {
@@ -68,8 +68,8 @@ class Progress {
 
 // Each task's expected cost, by id, for the progress ETA: robots^2 x budget per robot x
 // horizon. A step spends B = budget x robots evaluations, each about as dear as the
-// robots it moves. Only a prior: on fig7 a task of n = 25 took 21 to 39 times one of
-// n = 5 (25 by the weights), so the ETA uses measured seconds where it has them.
+// robots it moves. Only a prior: on fig7 a task of n = 25 took 14 to 39 times one of
+// n = 5 (25 by the weights), so the ETA uses measured seconds and their fitted growth.
 std::vector<double> task_weights(const ExperimentSpec& spec);
 
 // "1h02m", "3m05s", "12s"

@@ -16,14 +16,19 @@ TEST(Progress, EtaIsTheRemainingTasksAtTheirClassesMeasuredSeconds) {
   // Left: 2 small and 4 large = 14 task seconds = 7 s. Counting tasks would say 3 s.
   std::vector<SizeClass> c{{1.0, 2, 1, 1.0}, {9.0, 4, 1, 3.0}};
   EXPECT_DOUBLE_EQ(eta_seconds(c, 2.0), 7.0);
-  // A class not seen yet costs its weight at the nearest seen class's seconds per weight:
-  // with only small tasks done, a large one is expected to take 9 s.
+  // A class not seen yet, with one class done, costs its weight at that class's seconds
+  // per weight: with only small tasks done, a large one is expected to take 9 s.
   c[1].done = 0;
   c[1].seconds = 0.0;
   EXPECT_DOUBLE_EQ(eta_seconds(c, 1.0), 2 * 1.0 + 4 * 9.0);
-  // The nearest by log weight: weight 4 is nearer 9 (x2.25) than 1 (x4).
-  const std::vector<SizeClass> three{{1.0, 0, 2, 2.0}, {4.0, 1, 0, 0.0}, {9.0, 0, 1, 18.0}};
-  EXPECT_DOUBLE_EQ(eta_seconds(three, 20.0), 4.0 * 2.0);
+  // With two classes done, the growth is fitted: 1 s at weight 1, 8 s at weight 4 is
+  // seconds ~ weight^1.5, so weight 9 is expected at 8 x (9/4)^1.5 = 27 s, scaled from
+  // the nearest class (4) by log weight.
+  const std::vector<SizeClass> three{{1.0, 0, 2, 2.0}, {4.0, 0, 1, 8.0}, {9.0, 1, 0, 0.0}};
+  EXPECT_NEAR(eta_seconds(three, 10.0), 27.0, 1e-12);
+  // A fitted exponent is kept within [0, 2].
+  const std::vector<SizeClass> steep{{1.0, 0, 1, 1.0}, {2.0, 0, 1, 64.0}, {4.0, 1, 0, 0.0}};
+  EXPECT_NEAR(eta_seconds(steep, 65.0), 64.0 * 4.0, 1e-9);
   // Nothing done, or everything: no rate, or nothing left.
   EXPECT_TRUE(std::isinf(eta_seconds({{1.0, 3, 0, 0.0}}, 5.0)));
   EXPECT_DOUBLE_EQ(eta_seconds({{1.0, 0, 3, 3.0}}, 5.0), 0.0);
