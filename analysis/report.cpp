@@ -212,7 +212,7 @@ ReportSummary write_staged(std::vector<Input>& inputs, const fs::path& stage, co
     write_file(folder / "provenance.csv", render(provenance_table(s, in.db), &TextTable::write_csv), w);
 
     Page page(name, folder, w);
-    page.title(s.experiment);
+    page.title(name);  // "fig7-2" for a second fig7: the contents tell them apart
     page.paragraph(from);
     // The answer first: which is best and how sure (the leaderboard), then the paper's claims.
     const Leaderboard board = leaderboard(s, settings);
