@@ -56,7 +56,7 @@ RunSummary run_experiment(const ExperimentSpec& spec, Store& store, const RunOpt
 
   const int threads = options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(std::max(1, threads)));
-  Progress progress(spec.name, summary.total, summary.stored_before, options.progress);
+  Progress progress(spec.name, task_weights(spec), done, options.progress);
   std::atomic<std::size_t> completed{0};
   std::atomic<bool> failed{false};
   std::mutex error_mutex;
@@ -68,9 +68,11 @@ RunSummary run_experiment(const ExperimentSpec& spec, Store& store, const RunOpt
           if (done[id]) continue;
           if (stop.load() || failed.load()) return;
           try {
+            // The task's time for the ETA includes storing it, a large part of a small task's.
+            const auto begun = std::chrono::steady_clock::now();
             store.save(run_task(spec, id, options.trajectories));
             completed.fetch_add(1);
-            progress.tick();
+            progress.tick(id, std::chrono::duration<double>(std::chrono::steady_clock::now() - begun).count());
           } catch (const std::exception& e) {
             const Task t = spec.task(id);
             const std::string what = e.what();

@@ -27,9 +27,11 @@ add_executable(swarmbench_tests
   test_outputs.cpp
   test_pagmo_roster.cpp
   test_perception.cpp
+  test_progress.cpp
   test_random.cpp
   test_registry.cpp
   test_replay.cpp
+  test_run_records.cpp
   test_scenario_file.cpp
   test_spec.cpp
   test_statistics.cpp
