@@ -24,7 +24,7 @@ Figure cd_diagram(const RunSet& s, const FigureWriter& w, Metric metric) {
   const auto k = static_cast<double>(r.size());
   const double cd = ranks.critical_difference;
   std::ostringstream data;
-  data << fmt::format("# Friedman mean ranks of {} over {} blocks (1 = lowest); Nemenyi CD = {}\n",
+  data << fmt::format("# Friedman mean ranks of {} over {} worlds (1 = lowest), each distinct run once; Nemenyi CD = {}\n",
                       metric_name(metric), ranks.blocks, cd);
   for (const std::size_t v : order) data << fmt::format("{} \"{}\"\n", r[v], ranks.treatments[v]);
   w.write(stem + ".dat", data.str());
