@@ -35,19 +35,11 @@ class Reader {
 
   const toml::table& table(const toml::table& parent, const std::string& key,
                            const std::string& field) const {
-    const toml::table* t = parent[key].as_table();
-    if (t == nullptr) fail(field, "missing table");
+    const toml::node* n = parent.get(key);
+    if (n == nullptr) fail(field, "missing table");
+    const toml::table* t = n->as_table();
+    if (t == nullptr) fail(field, "expected a table, found " + toml_type_name(*n));
     return *t;
-  }
-
-  void only_keys(const toml::table& t, std::initializer_list<std::string_view> allowed,
-                 const std::string& field) const {
-    for (const auto& [key, node] : t) {
-      bool known = false;
-      for (const auto a : allowed) known = known || key.str() == a;
-      if (!known) fail(field.empty() ? std::string(key.str()) : field + "." + std::string(key.str()),
-                       "unknown key");
-    }
   }
 
   double number(const toml::table& t, const std::string& key, const std::string& field) const {
@@ -55,14 +47,14 @@ class Reader {
     if (n == nullptr) fail(field, "missing");
     if (const auto* f = n->as_floating_point()) return f->get();
     if (const auto* i = n->as_integer()) return static_cast<double>(i->get());
-    fail(field, "expected a number");
+    fail(field, "expected a number, found " + toml_type_name(*n));
   }
 
   std::int64_t integer(const toml::table& t, const std::string& key, const std::string& field) const {
     const toml::node* n = t.get(key);
     if (n == nullptr) fail(field, "missing");
     if (const auto* i = n->as_integer()) return i->get();
-    fail(field, "expected an integer");
+    fail(field, "expected an integer, found " + toml_type_name(*n));
   }
 
   Vec2 point(const toml::table& t, const std::string& key, const std::string& field) const {
@@ -102,6 +94,31 @@ class Reader {
  private:
   std::string source_;
 };
+
+const std::vector<std::string> top_keys{"format", "version", "provenance", "world", "robots", "boxes"};
+const std::vector<std::string> world_keys{"robots", "obstacles", "width", "robot_radius", "robot_speed",
+                                          "horizon", "sensing_range"};
+const std::vector<std::string> robot_keys{"start", "goal", "goal_velocity"};
+const std::vector<std::string> box_keys{"center", "side", "velocity"};
+
+// Every unknown key of the file, refused together before anything else is read.
+void refuse_unknown_keys(const toml::table& root, const std::string& source) {
+  std::vector<std::string> schema = top_keys;
+  for (const auto& k : world_keys) schema.push_back("world." + k);
+  for (const auto& k : robot_keys) schema.push_back("robots[]." + k);
+  for (const auto& k : box_keys) schema.push_back("boxes[]." + k);
+  UnknownKeys unknown("scenario", source, schema);
+  unknown.check(root, top_keys, "");
+  if (const toml::table* w = root["world"].as_table()) unknown.check(*w, world_keys, "world.");
+  for (const auto& [key, allowed] : {std::pair{"robots", &robot_keys}, std::pair{"boxes", &box_keys}}) {
+    const toml::array* list = root[key].as_array();
+    if (list == nullptr) continue;
+    for (std::size_t i = 0; i < list->size(); ++i) {
+      if (const toml::table* t = list->get(i)->as_table()) unknown.check(*t, *allowed, fmt::format("{}[{}].", key, i));
+    }
+  }
+  unknown.throw_if_any();
+}
 
 }  // namespace
 
@@ -143,7 +160,7 @@ void save_scenario(const World& world, const std::optional<ScenarioProvenance>& 
 World scenario_from_toml(const std::string& text, const std::string& source_name) {
   const toml::table root = parse_toml(text, "scenario", source_name);
   const Reader in(source_name);
-  in.only_keys(root, {"format", "version", "provenance", "world", "robots", "boxes"}, "");
+  refuse_unknown_keys(root, source_name);
   if (root["format"].value<std::string>() != format_name) {
     in.fail("format", fmt::format("expected \"{}\"", format_name));
   }
@@ -151,9 +168,6 @@ World scenario_from_toml(const std::string& text, const std::string& source_name
     in.fail("version", fmt::format("unsupported; this build reads version {}", format_version));
   }
   const toml::table& w = in.table(root, "world", "world");
-  in.only_keys(w, {"robots", "obstacles", "width", "robot_radius", "robot_speed", "horizon",
-                   "sensing_range"},
-               "world");
   WorldConfig config;
   config.width = in.number(w, "width", "world.width");
   config.robot_radius = in.number(w, "robot_radius", "world.robot_radius");
@@ -172,7 +186,6 @@ World scenario_from_toml(const std::string& text, const std::string& source_name
   for (std::size_t i = 0; i < robots.size(); ++i) {
     const toml::table& t = *robots.get(i)->as_table();
     const std::string f = fmt::format("robots[{}]", i);
-    in.only_keys(t, {"start", "goal", "goal_velocity"}, f);
     s.robots.push_back(in.point(t, "start", f + ".start"));
     s.goals.push_back({in.point(t, "goal", f + ".goal"),
                        in.point(t, "goal_velocity", f + ".goal_velocity")});
@@ -181,7 +194,6 @@ World scenario_from_toml(const std::string& text, const std::string& source_name
   for (std::size_t b = 0; b < boxes.size(); ++b) {
     const toml::table& t = *boxes.get(b)->as_table();
     const std::string f = fmt::format("boxes[{}]", b);
-    in.only_keys(t, {"center", "side", "velocity"}, f);
     s.boxes.push_back({in.point(t, "center", f + ".center"), in.number(t, "side", f + ".side"),
                        in.point(t, "velocity", f + ".velocity")});
   }

@@ -1,5 +1,6 @@
 #include "scenarios/toml_text.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -94,7 +95,17 @@ toml::table parse_toml(const std::string& text, const std::string& what, const s
 std::string read_text_file(const std::string& path, const std::string& field) {
   constexpr std::size_t limit = std::size_t{16} << 20;
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw Error(fmt::format("{}: cannot read {}: it is a directory", field, path));
+  const auto status = std::filesystem::status(path, ec);
+  if (!ec && status.type() != std::filesystem::file_type::regular) {
+    const auto type = status.type();
+    const char* kind = type == std::filesystem::file_type::directory ? "a directory"
+                       : type == std::filesystem::file_type::fifo    ? "a FIFO"
+                       : type == std::filesystem::file_type::socket  ? "a socket"
+                       : type == std::filesystem::file_type::character || type == std::filesystem::file_type::block
+                           ? "a device"
+                           : "not a regular file";
+    throw Error(fmt::format("{}: cannot read {}: it is {}; allowed a regular file", field, path, kind));
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(fmt::format("{}: cannot read {}: {}", field, path, std::strerror(errno)));
   std::string text;
@@ -105,6 +116,69 @@ std::string read_text_file(const std::string& path, const std::string& field) {
   }
   if (in.bad()) throw Error(fmt::format("{}: cannot read {}: {}", field, path, std::strerror(errno)));
   return text;
+}
+
+std::string toml_type_name(const toml::node& n) {
+  switch (n.type()) {
+    case toml::node_type::string: return "a string";
+    case toml::node_type::integer: return "an integer";
+    case toml::node_type::floating_point: return "a float";
+    case toml::node_type::boolean: return "a boolean";
+    case toml::node_type::table: return "a table";
+    case toml::node_type::array: return "an array";
+    case toml::node_type::date:
+    case toml::node_type::time:
+    case toml::node_type::date_time: return "a date or time";
+    default: return "a value of no type";
+  }
+}
+
+namespace {
+
+// The last part of a dotted field: "world.robots" -> "robots".
+std::string_view last_part(std::string_view field) {
+  const auto dot = field.rfind('.');
+  return dot == std::string_view::npos ? field : field.substr(dot + 1);
+}
+
+}  // namespace
+
+void UnknownKeys::check(const toml::table& t, const std::vector<std::string>& allowed, const std::string& prefix) {
+  for (const auto& [key, node] : t) {
+    const std::string k(key.str());
+    if (std::find(allowed.begin(), allowed.end(), k) != allowed.end()) continue;
+    const auto& at = node.source().begin;
+    lines_.push_back(fmt::format("{} {}:{}:{}: {}{}: unknown key; did you mean '{}'?", what_, source_, at.line,
+                                 at.column, prefix, k, suggestion(k, allowed)));
+  }
+}
+
+// Edit distance over the typo's own table, then the whole schema, except that a key the
+// typo begins or is a word of ("budget" of "budget_per_robot") counts as one edit: a
+// shortened key is a likelier slip than a short unrelated one. Ties go to the typo's own
+// table; a key of another table is named with its table ("planner.mode").
+std::string UnknownKeys::suggestion(const std::string& key, const std::vector<std::string>& allowed) const {
+  std::string best;
+  std::size_t best_score = ~std::size_t{0};
+  auto consider = [&](const std::string& name, const std::string& as) {
+    const bool shortened = key.size() >= 3 && (name.rfind(key, 0) == 0 || name.find("_" + key) != std::string::npos);
+    const std::size_t score = shortened ? 1 : edit_distance(key, name);
+    if (score < best_score) {
+      best_score = score;
+      best = as;
+    }
+  };
+  for (const auto& a : allowed) consider(a, a);
+  for (const auto& f : schema_) consider(std::string(last_part(f)), f);
+  return best;
+}
+
+void UnknownKeys::throw_if_any() const {
+  if (lines_.empty()) return;
+  if (lines_.size() == 1) throw Error(lines_.front());
+  std::string all = fmt::format("{} {}: {} unknown keys", what_, source_, lines_.size());
+  for (const auto& l : lines_) all += "\n  " + l;
+  throw Error(all);
 }
 
 }  // namespace swarmbench
