@@ -72,13 +72,9 @@ class Reader {
     fail(at.source(), field, what);
   }
 
-  void only_keys(const toml::table& t, const std::vector<std::string>& allowed, const std::string& prefix) const {
-    for (const auto& [key, node] : t) {
-      const std::string k(key.str());
-      if (std::find(allowed.begin(), allowed.end(), k) == allowed.end()) {
-        fail(node, prefix + k, fmt::format("unknown key; did you mean '{}'?", closest_name(k, allowed)));
-      }
-    }
+  // "expected <what>, found <type>": the key is there, its value of another type.
+  [[noreturn]] void wrong_type(const toml::node& n, const std::string& field, const std::string& what) const {
+    fail(n, field, fmt::format("expected {}, found {}", what, toml_type_name(n)));
   }
 
   Value scalar(const toml::node& n, const std::string& field) const {
@@ -99,7 +95,6 @@ class Reader {
       if (arr->empty()) fail(n, field, "empty list; give at least one value");
       for (const auto& e : *arr) a.values.push_back(scalar(e, field));
     } else if (const auto* t = n.as_table()) {
-      only_keys(*t, {"from", "to", "step"}, field + ".");
       const double from = number(*t, "from", field);
       const double to = number(*t, "to", field);
       const double step = number(*t, "step", field);
@@ -126,8 +121,9 @@ class Reader {
   double number(const toml::table& t, const std::string& key, const std::string& field) const {
     const toml::node* n = t.get(key);
     if (n == nullptr) fail(t.source(), field + "." + key, "missing");
+    if (!n->is_number()) wrong_type(*n, field + "." + key, "a finite number");
     const Value v = scalar(*n, field + "." + key);
-    if (v.is_text || !std::isfinite(v.number)) fail(*n, field + "." + key, "expected a finite number");
+    if (!std::isfinite(v.number)) fail(*n, field + "." + key, "expected a finite number");
     return v.number;
   }
 
@@ -332,12 +328,22 @@ std::vector<Axis> read_axes(const Reader& in, const toml::table* t, const std::v
                             const std::string& prefix) {
   std::vector<Axis> axes;
   if (t == nullptr) return axes;
-  std::vector<std::string> allowed = keys_of(settings);
-  allowed.emplace_back("zip");
-  in.only_keys(*t, allowed, prefix);
   for (const Setting& s : settings) {
     const toml::node* n = t->get(s.key);
     if (n == nullptr) continue;
+    const bool is_mode = std::string(s.key) == "mode";
+    auto check_type = [&](const toml::node& e) {
+      if (is_mode ? !e.is_string() : !e.is_number()) {
+        in.wrong_type(e, prefix + s.key, is_mode ? "a string, centralized or decentralized" : "a number");
+      }
+    };
+    long lo = 0;
+    long hi = 0;
+    if (const toml::array* list = n->as_array()) {
+      for (const auto& e : *list) check_type(e);
+    } else if (!n->is_table() && !(!is_mode && n->is_string() && integer_range(n->value_or(std::string{}), lo, hi))) {
+      check_type(*n);
+    }
     Axis a = in.axis(s.key, *n, prefix + s.key);
     a.setting = &s;
     for (const Value& v : a.values) {
@@ -346,6 +352,10 @@ std::vector<Axis> read_axes(const Reader& in, const toml::table* t, const std::v
         if (!v.is_text || (v.text != "centralized" && v.text != "decentralized")) {
           in.fail(a.where, field, fmt::format("'{}' is not allowed; allowed centralized, decentralized", v.str()));
         }
+      } else if (std::string(s.key) == "density" && !(v.number > 0.0 && v.number <= 1e6)) {
+        // Checked here too, not only by validation: nan or inf must not read "not finite"
+        // without the range, and 0 must not pass for unset.
+        in.fail(a.where, field, fmt::format("{} is out of range; allowed (0, 1000000]", v.str()));
       } else if (v.is_text || !std::isfinite(v.number)) {
         in.fail(a.where, field, fmt::format("'{}' is not a finite number", v.str()));
       } else if (s.integer && v.number != std::floor(v.number)) {
@@ -366,7 +376,8 @@ std::string condition_canonical(const Condition& c) {
       "box_side=[{},{}] box_speed_max_per_v={} goal_speed_max_per_v={} placement_border={} "
       "min_start_goal_distance={} min_start_spacing_per_r={} max_tries={} | mode={} budget_per_robot={} "
       "margin={} hard_penalty={} soft_penalty_per_v={} revisit_radius_per_v={} memory={} screen_cost={}",
-      c.problem, s.robots, s.obstacles, c.density, w.width, w.robot_radius, w.robot_speed, w.horizon, w.sensing_range,
+      // Unset is written 0, as before density was optional: the shipped specs' hashes stay.
+      c.problem, s.robots, s.obstacles, c.density.value_or(0.0), w.width, w.robot_radius, w.robot_speed, w.horizon, w.sensing_range,
       s.box_side_min, s.box_side_max, s.box_speed_max_per_v, s.goal_speed_max_per_v, s.placement_border,
       s.min_start_goal_distance, s.min_start_spacing_per_r, s.max_tries,
       c.episode.mode == PlanningMode::centralized ? "centralized" : "decentralized", p.budget_per_robot, p.margin,
@@ -398,8 +409,8 @@ Condition make_condition(const Assignment& a, bool with_label, const Reader* in 
                            value->str());
     }
   }
-  if (c.density != 0.0) {
-    c.scenario.world.width = 500.0 * std::sqrt(static_cast<double>(c.scenario.robots) / c.density);
+  if (c.density) {
+    c.scenario.world.width = 500.0 * std::sqrt(static_cast<double>(c.scenario.robots) / *c.density);
   }
   if (with_label) {
     c.label = label.empty() ? "default" : label;
@@ -412,7 +423,8 @@ Condition make_condition(const Assignment& a, bool with_label, const Reader* in 
 // validated, one at a time, so an error points at the spec line that set the field.
 void read_conditions(const Reader& in, const toml::table& root, SpecExpansion& out) {
   const toml::node* wn = root.get("world");
-  if (wn == nullptr || !wn->is_table()) in.fail(root.source(), "world", "missing table [world]");
+  if (wn == nullptr) in.fail(root.source(), "world", "missing table [world]");
+  if (!wn->is_table()) in.wrong_type(*wn, "world", "a table [world]");
   const toml::table& world = *wn->as_table();
   const toml::table* planner = root["planner"].as_table();
   if (root.get("planner") != nullptr && planner == nullptr) in.fail(*root.get("planner"), "planner", "expected a table");
@@ -438,7 +450,7 @@ void read_conditions(const Reader& in, const toml::table& root, SpecExpansion& o
     const Assignment a = grid.point(i);
     const Condition c = make_condition(a, false, &in);
     try {
-      if (c.density != 0.0) require_in_open_closed("world.density", c.density, 0.0, 1e6);
+      if (c.density) require_in_open_closed("world.density", *c.density, 0.0, 1e6);
       c.scenario.validate();
       c.episode.problem.validate();
     } catch (const Error& e) {
@@ -477,15 +489,25 @@ std::vector<VariantBlock> read_variants(const Reader& in, const toml::table& roo
   for (std::size_t k = 0; k < list->size(); ++k) {
     const toml::table& t = *list->get(k)->as_table();
     const std::string prefix = fmt::format("algorithms[{}].", k);
-    in.only_keys(t, {"name", "params", "zip"}, prefix);
-    const auto name = t["name"].value<std::string>();
-    if (!name) in.fail(t.source(), prefix + "name", "missing; a registered algorithm (swarmbench algorithms)");
+    const toml::node* nn = t.get("name");
+    if (nn == nullptr) in.fail(t.source(), prefix + "name", "missing; a registered algorithm (swarmbench algorithms)");
+    if (!nn->is_string()) in.wrong_type(*nn, prefix + "name", "a string, a registered algorithm's name");
+    const auto name = nn->value<std::string>();
     const AlgorithmInfo* info = nullptr;
-    try {
-      info = &find_algorithm(*name);
-    } catch (const Error& e) {
+    for (const auto& a : algorithms()) {
+      if (a.name == *name) info = &a;
+    }
+    if (info == nullptr) {
+      // The registry's own message names the CLI flag; a spec's error names the spec key.
+      std::vector<std::string> names;
+      std::string known;
+      for (const auto& a : algorithms()) {
+        names.push_back(a.name);
+        known += (known.empty() ? "" : ", ") + a.name;
+      }
       const std::string hint = plugins.empty() ? "" : "; the spec's plugins are not loaded here: give them with --plugin PATH";
-      in.fail(*t.get("name"), prefix + "name", e.what() + hint);
+      in.fail(*nn, prefix + "name", fmt::format("unknown algorithm '{}'; did you mean '{}'? known: {}{}", *name,
+                                                closest_name(*name, names), known, hint));
     }
     std::vector<Axis> axes;
     const toml::node* pn = t.get("params");
@@ -608,6 +630,52 @@ Task ExperimentSpec::task(std::size_t id) const {
   return t;
 }
 
+const std::vector<std::string> spec_top_keys{"name",        "description", "plugins", "runs",      "master_seed",
+                                             "table",       "world",       "planner", "algorithms"};
+const std::vector<std::string> range_keys{"from", "to", "step"};
+const std::vector<std::string> algorithm_keys{"name", "params", "zip"};
+
+// Every key of the spec format as a dotted field, for suggestions across tables.
+std::vector<std::string> spec_schema() {
+  std::vector<std::string> all = spec_top_keys;
+  for (const auto& k : keys_of(world_settings())) all.push_back("world." + k);
+  all.emplace_back("world.zip");
+  for (const auto& k : keys_of(planner_settings())) all.push_back("planner." + k);
+  all.emplace_back("planner.zip");
+  for (const auto& k : algorithm_keys) all.push_back("algorithms[]." + k);
+  return all;
+}
+
+// Every unknown key of the file, refused together before anything else is read, so one
+// run shows every typo. (An algorithm's parameters are checked by the algorithm.)
+void refuse_unknown_keys(const Reader& in, const toml::table& root) {
+  UnknownKeys unknown("spec", in.source(), spec_schema());
+  unknown.check(root, spec_top_keys, "");
+  auto ranges = [&](const toml::table& t, const std::string& prefix) {
+    for (const auto& [key, node] : t) {
+      if (const toml::table* r = node.as_table()) unknown.check(*r, range_keys, prefix + std::string(key.str()) + ".");
+    }
+  };
+  for (const auto& [table, settings] : {std::pair{"world", &world_settings()}, std::pair{"planner", &planner_settings()}}) {
+    const toml::table* t = root[table].as_table();
+    if (t == nullptr) continue;
+    std::vector<std::string> allowed = keys_of(*settings);
+    allowed.emplace_back("zip");
+    unknown.check(*t, allowed, std::string(table) + ".");
+    ranges(*t, std::string(table) + ".");
+  }
+  if (const toml::array* list = root["algorithms"].as_array()) {
+    for (std::size_t k = 0; k < list->size(); ++k) {
+      const toml::table* t = list->get(k)->as_table();
+      if (t == nullptr) continue;
+      const std::string prefix = fmt::format("algorithms[{}].", k);
+      unknown.check(*t, algorithm_keys, prefix);
+      if (const toml::table* params = (*t)["params"].as_table()) ranges(*params, prefix + "params.");
+    }
+  }
+  unknown.throw_if_any();
+}
+
 // `plugins = ["path.so", ...]`: the paths as written; with a base folder, each is loaded
 // (relative to it) before the algorithms are read.
 std::vector<std::string> read_plugins(const Reader& in, const toml::table& root, const std::filesystem::path* base) {
@@ -620,7 +688,8 @@ std::vector<std::string> read_plugins(const Reader& in, const toml::table& root,
     const toml::node& item = *list->get(i);
     const auto path = item.value<std::string>();
     const std::string field = fmt::format("plugins[{}]", i);
-    if (!path || path->empty()) in.fail(item, field, "expected a plugin's path (a shared library)");
+    if (!path) in.wrong_type(item, field, "a string, a plugin's path (a shared library)");
+    if (path->empty()) in.fail(item, field, "expected a plugin's path (a shared library)");
     out.push_back(*path);
     if (base == nullptr) continue;
     const std::filesystem::path p(*path);
@@ -659,30 +728,37 @@ ExperimentSpec parse_spec(const std::string& text, const std::string& source, st
                           const std::filesystem::path* plugin_base) {
   const toml::table root = parse_toml(text, "spec", source);
   const Reader in(source, max_tasks);
-  in.only_keys(root, {"name", "description", "plugins", "runs", "master_seed", "table", "world", "planner", "algorithms"},
-               "");
+  refuse_unknown_keys(in, root);
   ExperimentSpec spec;
   spec.source = source;
   spec.text = text;
   spec.plugins = read_plugins(in, root, plugin_base);
-  const auto name = root["name"].value<std::string>();
-  if (!name || name->empty()) in.fail(root.source(), "name", "missing; every spec has a name");
-  check_name(in, root, *name);
-  spec.name = *name;
-  spec.description = root["description"].value_or(std::string{});
+  const toml::node* nn = root.get("name");
+  if (nn == nullptr) in.fail(root.source(), "name", "missing; every spec has a name");
+  if (!nn->is_string()) in.wrong_type(*nn, "name", "a string (it names results/<name>.db)");
+  const std::string name = nn->value_or(std::string{});
+  check_name(in, root, name);
+  spec.name = name;
+  if (const toml::node* d = root.get("description")) {
+    if (!d->is_string()) in.wrong_type(*d, "description", "a string");
+    spec.description = d->value_or(std::string{});
+  }
   if (const toml::node* t = root.get("table")) {
     const auto view = t->value<std::string>();
-    if (!view || (*view != "conditions" && *view != "pooled")) {
+    if (!view) in.wrong_type(*t, "table", "a string, \"conditions\" or \"pooled\"");
+    if (*view != "conditions" && *view != "pooled") {
       in.fail(*t, "table", "not allowed; allowed \"conditions\" (one block per condition) or \"pooled\" (over problems)");
     }
     spec.pooled_table = *view == "pooled";
   }
   if (const toml::node* r = root.get("runs")) {
+    if (!r->is_integer()) in.wrong_type(*r, "runs", "an integer in [1, 100000]");
     const auto runs = r->value<std::int64_t>();
     if (!runs || *runs < 1 || *runs > 100000) in.fail(*r, "runs", "out of range; allowed [1, 100000], integer");
     spec.runs = static_cast<int>(*runs);
   }
   if (const toml::node* s = root.get("master_seed")) {
+    if (!s->is_integer()) in.wrong_type(*s, "master_seed", "an integer in [0, 9223372036854775807]");
     const auto seed = s->value<std::int64_t>();
     if (!seed || *seed < 0) in.fail(*s, "master_seed", "out of range; allowed [0, 9223372036854775807], integer");
     spec.master_seed = static_cast<std::uint64_t>(*seed);

@@ -18,6 +18,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,9 +32,9 @@ struct Condition {
   int problem = 0;  // the paper's number, or 0 for an explicit world (seeds, §8)
   ScenarioParams scenario;
   EpisodeOptions episode;
-  // Robots per 500 x 500 (`density`, 0: unset): the width is then 500 sqrt(n / density),
+  // Robots per 500 x 500 (`density`), if set: the width is then 500 sqrt(n / density),
   // so worlds of any n keep the paper's problem-25 crowding when density = 25.
-  double density = 0.0;
+  std::optional<double> density;
   std::string label;      // "problem=7" or "robots=5 obstacles=5 speed=4"
   std::string canonical;  // every setting, resolved
 };
