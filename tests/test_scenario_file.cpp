@@ -95,6 +95,25 @@ TEST(ScenarioFile, BadFieldsAreNamed) {
             std::string::npos);
 }
 
+TEST(ScenarioFile, WrongTypesAndEveryUnknownKeyAreNamed) {
+  auto replaced = [](std::string t, const std::string& from, const std::string& to) {
+    const auto at = t.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return t.replace(at, from.size(), to);
+  };
+  const std::string text = valid_text();
+  EXPECT_NE(load_error(replaced(text, "robot_speed = 16.0", "robot_speed = \"fast\""))
+                .find("world.robot_speed: expected a number, found a string"),
+            std::string::npos);
+  EXPECT_NE(load_error(replaced(text, "horizon = 150", "horizon = \"150\""))
+                .find("world.horizon: expected an integer, found a string"),
+            std::string::npos);
+  const std::string e = load_error(replaced(replaced(text, "side = ", "sides = "), "format = ", "formt = "));
+  EXPECT_EQ(e.rfind("scenario test.toml: 2 unknown keys\n", 0), 0U) << e;
+  EXPECT_NE(e.find("formt: unknown key; did you mean 'format'?"), std::string::npos) << e;
+  EXPECT_NE(e.find("boxes[0].sides: unknown key; did you mean 'side'?"), std::string::npos) << e;
+}
+
 TEST(ScenarioFile, MissingFileIsAnError) {
   EXPECT_THROW(load_scenario("/nonexistent/scenario.toml"), Error);
 }

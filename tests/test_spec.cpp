@@ -128,6 +128,10 @@ TEST(Spec, ErrorsNameTheLineColumnAndField) {
        "world.speed: 'nan' is not a finite number"},
       {std::string(minimal) + "[planner]\nmode = \"sideways\"\n", "allowed centralized, decentralized"},
       {"runs = 2\n[world]\nrobots = 3\n[[algorithms]]\nname = \"random\"\n", "name: missing"},
+      {"name = 5\n[world]\nrobots = 3\n[[algorithms]]\nname = \"random\"\n",
+       "t.toml:1:8: name: expected a string (it names results/<name>.db), found an integer"},
+      {std::string(minimal).replace(std::string(minimal).find("\"random\""), 8, "\"psoo\""),
+       "t.toml:7:8: algorithms[0].name: unknown algorithm 'psoo'; did you mean 'pso'?"},
       {"name = \"x\"\n[world]\nrobots = 3\n", "algorithms: missing"},
       {"name = \"x\"\n[[algorithms]]\nname = \"random\"\n", "missing table [world]"},
       {std::string(minimal).replace(std::string(minimal).find("obstacles = 2"), 13,
@@ -247,6 +251,32 @@ name = "random"
                                                             "obstacles = 2\ndensity = -1");
   EXPECT_NE(error_of(negative).find("world.density: -1 is out of range; allowed (0, 1000000]"), std::string::npos)
       << error_of(negative);
+}
+
+// 0 is not "unset": a density is positive, and an unset one keeps the world's width.
+TEST(Spec, DensityZeroIsRefusedAndUnsetKeepsTheWidth) {
+  for (const std::string value : {"0", "-0.0", "inf", "nan"}) {
+    const std::string text = std::string(minimal).replace(std::string(minimal).find("obstacles = 2"), 13,
+                                                          "obstacles = 2\ndensity = " + value);
+    EXPECT_NE(error_of(text).find("t.toml:6:11: world.density: "), std::string::npos) << value << ": " << error_of(text);
+    EXPECT_NE(error_of(text).find("is out of range; allowed (0, 1000000]"), std::string::npos) << error_of(text);
+  }
+  const ExperimentSpec unset = parse_spec(minimal, "m.toml");
+  EXPECT_FALSE(unset.condition(0).density.has_value());
+  EXPECT_EQ(unset.condition(0).scenario.world.width, Condition{}.scenario.world.width);
+  EXPECT_NE(unset.condition(0).canonical.find(" density=0 "), std::string::npos);  // as before: hashes kept
+}
+
+// Every unknown key at once, each suggestion searched over the whole format's keys.
+TEST(Spec, UnknownKeysAreReportedTogetherWithSuggestionsFromTheWholeFormat) {
+  const std::string text = std::string(minimal) + "[planner]\nbudget = 80\nrobots = 2\n";
+  const std::string e = error_of("nmae = \"x\"\n" + text);
+  EXPECT_EQ(e.rfind("spec t.toml: 3 unknown keys\n", 0), 0U) << e;
+  EXPECT_NE(e.find("\n  spec t.toml:1:1: nmae: unknown key; did you mean 'name'?"), std::string::npos) << e;
+  EXPECT_NE(e.find("\n  spec t.toml:10:1: planner.budget: unknown key; did you mean 'budget_per_robot'?"),
+            std::string::npos) << e;
+  EXPECT_NE(e.find("\n  spec t.toml:11:1: planner.robots: unknown key; did you mean 'world.robots'?"),
+            std::string::npos) << e;
 }
 
 TEST(Spec, UnknownShippedSpecSuggestsTheClosest) {
