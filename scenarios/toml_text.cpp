@@ -145,9 +145,10 @@ std::string_view last_part(std::string_view field) {
 
 void UnknownKeys::check(const toml::table& t, const std::vector<std::string>& allowed, const std::string& prefix) {
   for (const auto& [key, node] : t) {
+    (void)node;
     const std::string k(key.str());
     if (std::find(allowed.begin(), allowed.end(), k) != allowed.end()) continue;
-    const auto& at = node.source().begin;
+    const auto& at = key.source().begin;  // the key's place, not its value's
     lines_.push_back(fmt::format("{} {}:{}:{}: {}{}: unknown key; did you mean '{}'?", what_, source_, at.line,
                                  at.column, prefix, k, suggestion(k, allowed)));
   }

@@ -97,7 +97,8 @@ TEST_F(CliReliabilitySpecs, AKeyOfTheWrongTypeIsNamedWithItsLineAndTheTypeExpect
       {{"robots = 3", "robots = true"}, "spec.toml:4:10: world.robots: expected a number, found a boolean"},
       {{"robots = 3", "robots = [3, \"four\"]"}, "spec.toml:4:14: world.robots: expected a number, found a string"},
       {{"name = \"random\"", "name = 7"}, "spec.toml:8:8: algorithms[0].name: expected a string"},
-      {{"runs = 1\n[world]", "runs = 1\nworld = 3\n[planner]"}, "spec.toml:3:9: world: expected a table [world], found an integer"},
+      {{"[world]\nrobots = 3\nobstacles = 2\nhorizon = 20", "world = 3"},
+       "spec.toml:3:9: world: expected a table [world], found an integer"},
   };
   for (const auto& [edit, what] : cases) {
     const Result r = refused_run(spec_with(edit.first, edit.second), what);
@@ -109,7 +110,7 @@ TEST_F(CliReliabilitySpecs, AKeyOfTheWrongTypeIsNamedWithItsLineAndTheTypeExpect
 // Case 17: the registry's message names the CLI flag; in a spec the key is named.
 TEST_F(CliReliabilitySpecs, AnUnknownAlgorithmNamesTheSpecKeyNeverAFlag) {
   const Result r = refused_run(spec_with("name = \"pso\"", "name = \"psoo\""),
-                               "spec.toml:10:8: algorithms[1].name: unknown algorithm 'psoo'; did you mean 'pso'?");
+                               "spec.toml:11:8: algorithms[1].name: unknown algorithm 'psoo'; did you mean 'pso'?");
   EXPECT_EQ(r.err.find("--"), std::string::npos) << r.err;
   EXPECT_EQ(lines(r.err), 1) << r.err;
 }
@@ -137,7 +138,7 @@ TEST_F(CliReliabilitySpecs, EveryUnknownKeyOfASpecIsReportedAtOnce) {
   EXPECT_EQ(lines(r.err), 5) << r.err;
   for (const char* line :
        {"spec.toml:2:1: runz: unknown key; did you mean 'runs'?", "spec.toml:4:1: world.robtos: unknown key; did you mean 'robots'?",
-        "spec.toml:7:30: world.speed.stpe: unknown key; did you mean 'step'?",
+        "spec.toml:7:29: world.speed.stpe: unknown key; did you mean 'step'?",
         "spec.toml:12:1: algorithms[1].parms: unknown key; did you mean 'params'?"}) {
     EXPECT_NE(r.err.find(line), std::string::npos) << line << "\n" << r.err;
   }
