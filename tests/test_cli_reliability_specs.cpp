@@ -110,7 +110,7 @@ TEST_F(CliReliabilitySpecs, AKeyOfTheWrongTypeIsNamedWithItsLineAndTheTypeExpect
 // Case 17: the registry's message names the CLI flag; in a spec the key is named.
 TEST_F(CliReliabilitySpecs, AnUnknownAlgorithmNamesTheSpecKeyNeverAFlag) {
   const Result r = refused_run(spec_with("name = \"pso\"", "name = \"psoo\""),
-                               "spec.toml:11:8: algorithms[1].name: unknown algorithm 'psoo'; did you mean 'pso'?");
+                               "spec.toml:10:8: algorithms[1].name: unknown algorithm 'psoo'; did you mean 'pso'?");
   EXPECT_EQ(r.err.find("--"), std::string::npos) << r.err;
   EXPECT_EQ(lines(r.err), 1) << r.err;
 }
