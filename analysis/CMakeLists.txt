@@ -3,7 +3,7 @@
 swarmbench_embed(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/paper_data.cpp FUNCTION paper_data
                  FILES ${CMAKE_CURRENT_SOURCE_DIR}/data/table1.csv)
 add_library(swarmbench_analysis claims.cpp comparison_figures.cpp episode_svg.cpp export.cpp figures.cpp gnuplot.cpp
-            paper_figures.cpp paper_table1.cpp ranks.cpp report.cpp report_tables.cpp results_table.cpp verdict_tables.cpp
+            paper_figures.cpp paper_table1.cpp ranks.cpp report.cpp report_publish.cpp report_tables.cpp results_table.cpp verdict_tables.cpp
             verdicts.cpp
             run_records.cpp statistics.cpp text_table.cpp trajectory_csv.cpp tuning.cpp
             ${CMAKE_CURRENT_BINARY_DIR}/paper_data.cpp)

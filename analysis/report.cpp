@@ -1,6 +1,10 @@
 #include "analysis/report.hpp"
 
+#include <stdlib.h>
 #include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 
 #include <cmath>
 #include <filesystem>
@@ -11,6 +15,7 @@
 
 #include "analysis/claims.hpp"
 #include "analysis/figures.hpp"
+#include "analysis/report_publish.hpp"
 #include "analysis/report_tables.hpp"
 #include "analysis/text_table.hpp"
 #include "analysis/verdict_tables.hpp"
@@ -258,30 +263,6 @@ ReportSummary write_staged(std::vector<Input>& inputs, const fs::path& stage, co
   return summary;
 }
 
-// Moves every staged file to its place under `dir`, after checking that none of them
-// would replace an input.
-std::vector<std::string> publish(const std::vector<std::string>& staged, const fs::path& stage, const fs::path& dir,
-                                 const std::vector<fs::path>& inputs) {
-  std::vector<std::pair<fs::path, fs::path>> moves;
-  for (const std::string& f : staged) {
-    const fs::path target = dir / fs::relative(f, stage);
-    for (const fs::path& in : inputs) {
-      std::error_code ec;
-      if (fs::equivalent(target, in, ec)) {
-        throw Error(fmt::format("--output: {} is an input of the report; refusing to replace it", target.string()));
-      }
-    }
-    moves.emplace_back(f, target);
-  }
-  std::vector<std::string> out;
-  for (const auto& [from, to] : moves) {
-    fs::create_directories(to.parent_path());
-    fs::rename(from, to);
-    out.push_back(to.string());
-  }
-  return out;
-}
-
 // What an inconclusive row could have detected: the smallest effect with 80% power.
 std::string detectable(const ClaimResult& c) {
   if (c.verdict != Verdict::inconclusive) return "";
@@ -329,16 +310,24 @@ ReportSummary write_report(const std::vector<std::string>& databases, const std:
   if (error || !fs::is_directory(dir)) {
     throw Error(fmt::format("--output: cannot create {}: {}", dir, error ? error.message() : "not a directory"));
   }
-  // The report is made in a hidden folder beside its place and moved there whole, so a
-  // failure (gnuplot, a full disk) leaves the folder as it was.
-  const fs::path stage = fs::path(dir) / fmt::format(".swarmbench-report-{}", ::getpid());
-  fs::remove_all(stage, error);
+  // The report is made in a hidden folder of DIR and moved into place whole
+  // (report_publish.hpp), so a failure (gnuplot, a full disk, a file in the way) leaves
+  // DIR as it was.
+  std::string stage_name = (fs::path(dir) / ".swarmbench-report-XXXXXX").string();
+  if (::mkdtemp(stage_name.data()) == nullptr) {
+    throw Error(fmt::format("--output: cannot write in {}: {}", dir, std::strerror(errno)));
+  }
+  const fs::path stage = stage_name;
   try {
-    fs::create_directories(stage);
     ReportSummary summary = write_staged(inputs, stage, dir, settings, w);
-    summary.files = publish(summary.files, stage, dir, w.inputs);
-    fs::remove_all(stage);
+    publish_staged(stage, dir, w.inputs);
+    for (std::string& f : summary.files) f = (fs::path(dir) / fs::path(f).lexically_relative(stage)).string();
+    fs::remove_all(stage, error);
     return summary;
+  } catch (const fs::filesystem_error& e) {
+    // A folder that cannot be made or read: the user's disk, not a bug.
+    fs::remove_all(stage, error);
+    throw Error(fmt::format("--output: cannot write {}: {}", e.path1().string(), e.code().message()));
   } catch (...) {
     fs::remove_all(stage, error);
     throw;
