@@ -335,7 +335,12 @@ void add_experiments(CLI::App& app, int& exit_code) {
       return;
     }
     AtomicFile out(ex->output, "--output", database_files(ex->db));
-    export_table(db, ex->table, format, out.stream());
+    try {
+      export_table(db, ex->table, format, out.stream());
+    } catch (const Error&) {
+      out.check();  // a failed write (a full disk): the message names the file
+      throw;
+    }
     out.commit();
   });
 }
