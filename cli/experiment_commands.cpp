@@ -1,6 +1,8 @@
 // `run`, `reproduce`, `table` and `export`: experiments into the results database, and
 // tables and exports out of it.
+#include <cmath>
 #include <csignal>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <functional>
@@ -105,6 +107,12 @@ RunOptions run_options(const RunFlags& f) {
   options.threads = f.threads;
   options.trajectories = f.trajectories;
   options.progress = !f.quiet;
+  // For tests: a progress line without a 10-second wait (a positive number of seconds).
+  if (const char* period = std::getenv("SWARMBENCH_PROGRESS_PERIOD")) {
+    char* end = nullptr;
+    const double seconds = std::strtod(period, &end);
+    if (end != period && *end == '\0' && std::isfinite(seconds) && seconds > 0) options.progress_period = seconds;
+  }
   return options;
 }
 

@@ -88,7 +88,7 @@ MpiRunSummary coordinate(const MpiSession& mpi, const ExperimentSpec& spec, Stor
   MpiRunSummary out;
   out.run.total = finished.size();
   out.run.stored_before = finished.size() - queue.size();
-  Progress progress(spec.name, task_weights(spec), finished, options.progress);
+  Progress progress(spec.name, task_weights(spec), finished, options.progress, options.progress_period);
   std::exception_ptr first_error;
   int active = mpi.size() - 1;
   Backoff backoff;

@@ -125,19 +125,36 @@ void Progress::finish() {
   }
   wake_.notify_all();
   if (thread_.joinable()) thread_.join();
-  if (enabled_) draw(true);
+  if (enabled_ && !broken_.load()) safe_draw(true);
 }
 
 void Progress::loop() {
   std::unique_lock lock(mutex_);
   while (!wake_.wait_for(lock, std::chrono::duration<double>(period_), [this] { return stopping_; })) {
     lock.unlock();
-    draw(false);
+    safe_draw(false);
     lock.lock();
+    if (broken_.load()) return;  // stderr failed: no more lines, the run goes on
   }
 }
 
-void Progress::draw(bool final) {
+// Progress is a courtesy: nothing it does may end the run or change its exit code, so
+// any failure (stderr full or closed, an exception) only stops further lines.
+void Progress::safe_draw(bool final) noexcept {
+  try {
+    if (!write_line(draw(final))) broken_.store(true);
+  } catch (...) {
+    broken_.store(true);
+  }
+}
+
+bool Progress::write_line(const std::string& line) noexcept {
+  std::clearerr(stderr);
+  const bool written = std::fwrite(line.data(), 1, line.size(), stderr) == line.size();
+  return std::fflush(stderr) == 0 && written && std::ferror(stderr) == 0;
+}
+
+std::string Progress::draw(bool final) {
   const std::size_t now = done_.load();
   const std::size_t stored = already_ + now;
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
@@ -152,12 +169,10 @@ void Progress::draw(bool final) {
   if (terminal_) {
     constexpr int width = 30;
     const int filled = total_ > 0 ? static_cast<int>(width * stored / total_) : width;
-    fmt::print(stderr, "\r{} [{}{}] {}\x1b[K{}", what_, std::string(static_cast<std::size_t>(filled), '#'),
-               std::string(static_cast<std::size_t>(width - filled), '.'), numbers, final ? "\n" : "");
-  } else {
-    fmt::print(stderr, "{}: {}\n", what_, numbers);
+    return fmt::format("\r{} [{}{}] {}\x1b[K{}", what_, std::string(static_cast<std::size_t>(filled), '#'),
+                       std::string(static_cast<std::size_t>(width - filled), '.'), numbers, final ? "\n" : "");
   }
-  std::fflush(stderr);
+  return fmt::format("{}: {}\n", what_, numbers);
 }
 
 }  // namespace swarmbench

@@ -4,7 +4,8 @@
 // Tasks differ in cost by orders of magnitude (fig7's grow with n), so the ETA counts
 // time, not tasks: each finished task's seconds, per size class (tasks of one weight,
 // task_weights), extrapolated to the classes not seen yet (eta_seconds). tick() is thread-safe; the drawing runs on a thread
-// of its own.
+// of its own. Nothing here throws out of that thread or out of finish(): a failed write
+// to stderr (2>/dev/full) only stops the lines, never the run.
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -47,7 +48,9 @@ class Progress {
 
  private:
   void loop();
-  void draw(bool final);
+  void safe_draw(bool final) noexcept;
+  std::string draw(bool final);  // the line, not yet written
+  static bool write_line(const std::string& line) noexcept;
 
   std::string what_;
   std::vector<std::size_t> class_of_;  // by task id
@@ -59,6 +62,7 @@ class Progress {
   bool terminal_;
   double period_;
   std::atomic<std::size_t> done_{0};
+  std::atomic<bool> broken_{false};  // a write to stderr failed: no more lines
   std::chrono::steady_clock::time_point start_;
   std::mutex mutex_;
   std::condition_variable wake_;

@@ -56,7 +56,7 @@ RunSummary run_experiment(const ExperimentSpec& spec, Store& store, const RunOpt
 
   const int threads = options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(std::max(1, threads)));
-  Progress progress(spec.name, task_weights(spec), done, options.progress);
+  Progress progress(spec.name, task_weights(spec), done, options.progress, options.progress_period);
   std::atomic<std::size_t> completed{0};
   std::atomic<bool> failed{false};
   std::mutex error_mutex;

@@ -19,6 +19,7 @@ struct RunOptions {
   int threads = 0;            // 0: every core
   bool trajectories = false;  // also store every frame of every run
   bool progress = true;       // on stderr
+  double progress_period = 10.0;  // seconds between lines when stderr is not a terminal
 };
 
 struct RunSummary {
