@@ -1,6 +1,8 @@
 // `replay`: re-runs stored tasks from their database's own spec and compares every
 // reproducible value bit for bit (experiments/replay.hpp).
 #include <algorithm>
+#include <charconv>
+#include <cstdint>
 #include <cmath>
 #include <memory>
 #include <string>
@@ -20,8 +22,8 @@ namespace {
 
 struct ReplayFlags {
   std::string db;
+  std::string task_text;  // as given: an error shows it so, never clamped or wrapped
   std::size_t task = 0;
-  bool has_task = false;
   bool all = false;
   std::string trajectory;
   std::string svg;
@@ -41,14 +43,14 @@ std::size_t replay_one(sql::Database& db, const ReplayFlags& f) {
   }
   const ReplayReport rep = replay_task(db, f.task);
   fmt::print("swarmbench replay: task {} of {} ({})\n", rep.task_id, db.path(), rep.label);
-  const auto shown = [](const ReplayedValue& v) { return v.name.rfind("runs.", 0) == 0 || !v.equal; };
+  const auto shown = [](const ReplayedValue& v) { return v.name.rfind("runs.", 0) == 0 || v.text || !v.equal; };
   std::size_t width = 28;  // the longest name shown: trajectory and collision names are long
   for (const ReplayedValue& v : rep.values) width = shown(v) ? std::max(width, v.name.size()) : width;
   fmt::print("  {:<{}} {:>24} {:>24}\n", "value", width, "stored", "replayed");
   for (const ReplayedValue& v : rep.values) {
     if (!shown(v)) continue;
-    fmt::print("  {:<{}} {:>24} {:>24}  {}\n", v.name, width, shown_value(v.stored), shown_value(v.replayed),
-               v.equal ? "equal" : "DIFFERS");
+    fmt::print("  {:<{}} {:>24} {:>24}  {}\n", v.name, width, v.text ? v.stored_text : shown_value(v.stored),
+               v.text ? v.replayed_text : shown_value(v.replayed), v.equal ? "equal" : "DIFFERS");
   }
   const std::size_t differ = rep.differing();
   fmt::print("  {} of {} values bitwise equal (runs, every robot, every step{})\n", rep.values.size() - differ,
@@ -87,6 +89,29 @@ std::size_t replay_all(sql::Database& db) {
   return differ;
 }
 
+// The task id as given; a negative, overflowing or out-of-range one is refused with the
+// text the user typed and the database's range.
+std::size_t task_id(sql::Database& db, const std::string& text) {
+  std::int64_t tasks = 0;
+  {
+    sql::Statement q(db, "SELECT count(*) FROM tasks");
+    if (q.step()) tasks = q.integer(0);
+  }
+  const std::string range = tasks > 0 ? fmt::format("allowed [0, {}]", tasks - 1) : "it has no tasks";
+  const std::string digits = !text.empty() && (text[0] == '-' || text[0] == '+') ? text.substr(1) : text;
+  if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos) {
+    throw Error(fmt::format("replay: task '{}' is not a task id (a whole number); {}", text, range));
+  }
+  std::uint64_t id = 0;
+  const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), id);
+  const bool negative = text[0] == '-' && id != 0;
+  if (ec != std::errc() || end != digits.data() + digits.size() || negative ||
+      id >= static_cast<std::uint64_t>(tasks)) {
+    throw Error(fmt::format("replay: task {} of {} is out of range; {}", text, db.path(), range));
+  }
+  return static_cast<std::size_t>(id);
+}
+
 }  // namespace
 
 void add_replay(CLI::App& app, int& exit_code) {
@@ -95,7 +120,7 @@ void add_replay(CLI::App& app, int& exit_code) {
       "replay", "Re-run stored tasks from the database's spec and compare every stored value bit for bit");
   add_plugin_option(sub);
   sub->add_option("db", f->db, "Results database")->required();
-  auto* task = sub->add_option("task", f->task, "Task id (export's task_id)");
+  auto* task = sub->add_option("task", f->task_text, "Task id (export's task_id)");
   auto* all = sub->add_flag("--all", f->all, "Replay every stored task");
   task->excludes(all);
   sub->add_option("--trajectory", f->trajectory, "Write the replayed run's frames as CSV (one task)")->excludes(all);
@@ -103,6 +128,7 @@ void add_replay(CLI::App& app, int& exit_code) {
   sub->callback([f, task, &exit_code] {
     if (!f->all && task->count() == 0) throw Error("replay: give a task id or --all");
     sql::Database db = open_results(f->db);
+    if (!f->all) f->task = task_id(db, f->task_text);
     const std::size_t differ = f->all ? replay_all(db) : replay_one(db, *f);
     if (differ > 0) throw Error(fmt::format("replay: {} values differ from the stored run", differ));
     exit_code = 0;

@@ -187,8 +187,25 @@ ReplayReport replay_task(sql::Database& db, std::size_t task_id) {
   }
   rep.result = run_task(spec, task_id, /*trajectories=*/true);
   auto add = [&rep](std::string name, double stored, double replayed) {
-    rep.values.push_back({std::move(name), stored, replayed, same_bits(stored, replayed)});
+    rep.values.push_back({std::move(name), stored, replayed, same_bits(stored, replayed), false, {}, {}});
   };
+  // The stored seeds against the ones the run derived: a task row whose seed was edited
+  // would otherwise label runs with seeds that did not make them.
+  const auto add_text = [&rep](std::string name, std::string stored, std::string replayed) {
+    const bool equal = stored == replayed;
+    rep.values.push_back({std::move(name), null_value, null_value, equal, true, std::move(stored), std::move(replayed)});
+  };
+  {
+    sql::Statement seeds(db, "SELECT world_seed, optimizer_seed FROM tasks WHERE task_id = ?");
+    seeds.bind(1, id);
+    const bool have = seeds.step();
+    const auto stored = [&](int c) { return !have ? std::string("(no task row)") : seeds.is_null(c) ? "NULL" : seeds.text(c); };
+    add_text("tasks.world_seed", stored(0), fmt::format("{:016x}", rep.result.world_seed));
+    add_text("tasks.optimizer_seed", stored(1), fmt::format("{:016x}", rep.result.optimizer_seed));
+    sql::Statement master(db, "SELECT master_seed FROM experiment WHERE id = 1");
+    add_text("experiment.master_seed", master.step() && !master.is_null(0) ? master.text(0) : "NULL",
+             std::to_string(spec.master_seed));
+  }
   const auto replayed_runs = reproducible_run_values(rep.result);
   for (int c = 0; c < static_cast<int>(replayed_runs.size()); ++c) {
     add("runs." + replayed_runs[static_cast<std::size_t>(c)].first, column_value(run, c),

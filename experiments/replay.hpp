@@ -1,6 +1,6 @@
 #pragma once
 // Replaying a stored run: the task is run again from the database's own spec and every
-// reproducible value it stored (the run's metrics and costs, each robot's, each step's,
+// reproducible value it stored (its seeds, the run's metrics and costs, each robot's, each step's,
 // and when it was stored with them every trajectory value and collision) is compared
 // with the new one bit for bit; a missing or extra row is a difference. Any task of any
 // spec can be replayed, explicit worlds included, because a task is a pure function of
@@ -16,11 +16,17 @@ namespace swarmbench {
 
 struct ReplayedValue {
   // "runs.tpd", "robots[3].path_length", "steps[17].utd", "trajectories[t=17].robot[3].x",
-  // "collisions[step=5].robot[1].box_blocked[2].blocked" (the row's blocked flag), ".count"s
+  // "collisions[step=5].robot[1].box_blocked[2].blocked" (the row's blocked flag), ".count"s,
+// "tasks.world_seed", "tasks.optimizer_seed", "experiment.master_seed"
   std::string name;
   double stored = 0.0;
   double replayed = 0.0;
   bool equal = false;  // bitwise (both NULL counts as equal; NULL is stored as NaN here)
+  // Seeds are compared as their stored text (a double cannot hold 64 bits): then these
+  // are set, `text` is true and the doubles are NaN.
+  bool text = false;
+  std::string stored_text;
+  std::string replayed_text;
 };
 
 struct ReplayReport {

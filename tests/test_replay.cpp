@@ -117,8 +117,8 @@ TEST_F(Replay, EveryStoredTaskReproducesBitForBit) {
   for (std::size_t id = 0; id < 8; ++id) {
     const ReplayReport rep = replay_task(db, id);
     EXPECT_EQ(rep.differing(), 0U) << rep.label;
-    // runs (17), robots (3 x 7 + count), steps (31 x 3 + count)
-    EXPECT_EQ(rep.values.size(), 17U + 22U + 94U) << rep.label;
+    // seeds (3), runs (17), robots (3 x 7 + count), steps (31 x 3 + count)
+    EXPECT_EQ(rep.values.size(), 3U + 17U + 22U + 94U) << rep.label;
     EXPECT_FALSE(rep.trajectories);  // stored without them
     ASSERT_TRUE(rep.result.recording.has_value());
   }
@@ -167,9 +167,9 @@ TEST_F(ReplayTrajectories, EveryStoredFrameAndCollisionReproducesBitForBit) {
     const Recording& rec = *rep.result.recording;
     ASSERT_GE(rec.collisions.size(), 3U) << "the test needs a run with collisions";
     const std::size_t rows = rec.frames.size() * (4 + 4 + 12);
-    // runs, robots (4 x 7 + count), steps (3 per frame + count), 10 per trajectory row
-    // and a count, one per collision and a count
-    EXPECT_EQ(rep.values.size(), 17U + 29U + (3 * rec.frames.size() + 1) + (10 * rows + 1) + (rec.collisions.size() + 1))
+    // seeds, runs, robots (4 x 7 + count), steps (3 per frame + count), 10 per
+    // trajectory row and a count, one per collision and a count
+    EXPECT_EQ(rep.values.size(), 3U + 17U + 29U + (3 * rec.frames.size() + 1) + (10 * rows + 1) + (rec.collisions.size() + 1))
         << rep.label;
   }
 }
