@@ -220,9 +220,11 @@ RunSet load_runs(sql::Database& db, const std::map<long long, StepCurve>& curves
   }
   s.failures = load_failures(db);
   if (s.runs.empty()) {
-    const std::string name = s.experiment.empty() ? std::string("the experiment") : s.experiment;
-    if (s.failures.empty()) throw Error(name + ": has no stored runs");
-    throw Error(fmt::format("{}: has no stored runs; {} of its {} tasks failed, the first (task {}) with: {}", name,
+    // The file, not only the experiment: several databases may hold one experiment.
+    const std::string name =
+        s.experiment.empty() ? db.path() : fmt::format("{} (experiment '{}')", db.path(), s.experiment);
+    if (s.failures.empty()) throw Error(name + " has no stored runs");
+    throw Error(fmt::format("{} has no stored runs; {} of its {} tasks failed, the first (task {}) with: {}", name,
                             s.failures.size(), s.tasks, s.failures.front().task, s.failures.front().message));
   }
   return s;
