@@ -1,6 +1,7 @@
 // swarmbench: the command-line entry point. Sits above experiments/ and analysis/.
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <iostream>
@@ -25,6 +26,20 @@ int checked_stdout(int code) {
   std::cerr << "swarmbench: error: cannot write standard output: "
             << (err != 0 ? std::strerror(err) : "a write failed (a full disk, or a closed file or pipe)") << '\n';
   return code != 0 ? code : 1;
+}
+
+// Under `mpirun ... --mpi` every rank parses the same command line, so a bad one would
+// print the same error once per rank: rank 0 alone says it (ranks from the launcher's
+// environment, since MPI is not started before the command line is read).
+bool quiet_mpi_rank(int argc, char** argv) {
+  bool mpi = false;
+  for (int i = 1; i < argc; ++i) mpi = mpi || std::strcmp(argv[i], "--mpi") == 0;
+  if (!mpi) return false;
+  for (const char* name : {"OMPI_COMM_WORLD_RANK", "PMIX_RANK", "PMI_RANK"}) {
+    const char* rank = std::getenv(name);
+    if (rank != nullptr && *rank != '\0') return std::strcmp(rank, "0") != 0;
+  }
+  return false;
 }
 
 }  // namespace
@@ -55,12 +70,12 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return checked_stdout(app.exit(e));
   } catch (const CLI::ParseError& e) {
-    std::cerr << "swarmbench: error: " << e.what() << " (see --help)\n";
+    if (!quiet_mpi_rank(argc, argv)) std::cerr << "swarmbench: error: " << e.what() << " (see --help)\n";
     return 2;
   } catch (const swarmbench::Error& e) {
     std::cout.flush();
     std::fflush(stdout);
-    std::cerr << "swarmbench: error: " << e.what() << '\n';
+    if (!quiet_mpi_rank(argc, argv)) std::cerr << "swarmbench: error: " << e.what() << '\n';
     return 1;
   } catch (const std::exception& e) {
     std::cerr << "swarmbench: internal error: " << e.what() << '\n';
