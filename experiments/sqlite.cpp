@@ -1,8 +1,13 @@
 #include "experiments/sqlite.hpp"
 
+#include <fcntl.h>
 #include <sqlite3.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <cctype>
+#include <map>
+#include <mutex>
 #include <utility>
 
 #include <fmt/format.h>
@@ -27,6 +32,35 @@ std::string immutable_uri(const std::string& path) {
   return uri + "?immutable=1";
 }
 
+// This process's open connections per database file (device, inode).
+std::mutex open_files_mutex;
+std::map<std::pair<unsigned long long, unsigned long long>, int> open_files;
+
+// SQLite's unix VFS holds a read lock on this byte of the -shm while it has the file
+// mapped (UNIX_SHM_DMS = (22 + 8) * 4 + 8), and takes its write lock only as the sole user.
+constexpr off_t shm_dead_man_byte = 128;
+
+// Removes `shm` when no connection of any process has it: an OFD write lock on the
+// dead-man byte conflicts with every other process's lock and with this one's POSIX
+// locks too. Only called with no other connection of this process open on the database,
+// so closing the descriptor drops no lock SQLite holds.
+void remove_unused_shm(const std::string& shm) noexcept {
+  const int fd = ::open(shm.c_str(), O_RDWR | O_CLOEXEC | O_NOFOLLOW);
+  if (fd < 0) return;
+  struct flock l {};
+  l.l_type = F_WRLCK;
+  l.l_whence = SEEK_SET;
+  l.l_start = shm_dead_man_byte;
+  l.l_len = 1;
+  struct stat opened {};
+  struct stat named {};
+  if (::fcntl(fd, F_OFD_SETLK, &l) == 0 && ::fstat(fd, &opened) == 0 && ::lstat(shm.c_str(), &named) == 0 &&
+      opened.st_dev == named.st_dev && opened.st_ino == named.st_ino) {
+    ::unlink(shm.c_str());
+  }
+  ::close(fd);
+}
+
 }  // namespace
 
 Database::Database(const std::string& path, Mode mode) : path_(path) {
@@ -44,19 +78,46 @@ Database::Database(const std::string& path, Mode mode) : path_(path) {
     throw Error(fmt::format("--db: cannot open {}: {}", path, msg));
   }
   sqlite3_busy_timeout(db_, 10000);
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0) {
+    device_ = st.st_dev;
+    inode_ = st.st_ino;
+    const std::lock_guard lock(open_files_mutex);
+    ++open_files[{device_, inode_}];
+  }
 }
 
-Database::~Database() { sqlite3_close(db_); }
+void Database::close() noexcept {
+  if (db_ == nullptr) return;
+  const bool closed = sqlite3_close(db_) == SQLITE_OK;  // not while a statement is open
+  db_ = nullptr;
+  if (!closed || (device_ == 0 && inode_ == 0)) return;
+  const std::lock_guard lock(open_files_mutex);
+  const auto it = open_files.find({device_, inode_});
+  const bool last = it != open_files.end() && --it->second == 0;
+  if (last) open_files.erase(it);
+  if (last && remove_shm_) remove_unused_shm(path_ + "-shm");
+}
+
+Database::~Database() { close(); }
 
 int Database::error_code() const { return sqlite3_extended_errcode(db_); }
 
-Database::Database(Database&& other) noexcept : db_(other.db_), path_(std::move(other.path_)) { other.db_ = nullptr; }
+Database::Database(Database&& other) noexcept
+    : db_(std::exchange(other.db_, nullptr)),
+      path_(std::move(other.path_)),
+      remove_shm_(other.remove_shm_),
+      device_(other.device_),
+      inode_(other.inode_) {}
 
 Database& Database::operator=(Database&& other) noexcept {
   if (this != &other) {
-    sqlite3_close(db_);
+    close();
     db_ = std::exchange(other.db_, nullptr);
     path_ = std::move(other.path_);
+    remove_shm_ = other.remove_shm_;
+    device_ = other.device_;
+    inode_ = other.inode_;
   }
   return *this;
 }

@@ -28,10 +28,22 @@ class Database {
   int error_code() const;  // SQLite's extended result code of the last failure
   const std::string& path() const { return path_; }
   [[noreturn]] void fail(const std::string& what) const;
+  // A reader that had SQLite create the -shm beside a database no writer holds: once
+  // closed, the -shm is removed if no connection of any process still uses it (its
+  // dead-man byte can be write-locked). It holds only an index of the -wal, rebuilt by
+  // whoever opens the database next; the -wal itself is never touched.
+  void remove_shm_when_closed() { remove_shm_ = true; }
 
  private:
+  void close() noexcept;
+
   sqlite3* db_ = nullptr;
   std::string path_;
+  bool remove_shm_ = false;
+  // The database file, for the count of this process's connections to it: closing a
+  // descriptor would drop SQLite's POSIX locks on a -shm another connection here holds.
+  unsigned long long device_ = 0;
+  unsigned long long inode_ = 0;
 };
 
 class Statement {

@@ -391,9 +391,12 @@ sql::Database open_results(const std::string& path) {
   // A database in WAL mode with no log to merge and no writer (a copy, or one whose run
   // was killed before it wrote) is read as immutable: a reader would otherwise leave an
   // empty -wal and -shm behind it, which it cannot remove.
-  const bool quiet = in_wal_mode(path) && !nonempty_file(path + "-wal") && !std::filesystem::exists(path + "-shm", ec) &&
-                     !WriterLock::held(path);
+  const bool unused = in_wal_mode(path) && !std::filesystem::exists(path + "-shm", ec) && !WriterLock::held(path);
+  const bool quiet = unused && !nonempty_file(path + "-wal");
   sql::Database db(path, quiet ? sql::Database::Mode::read_only_immutable : sql::Database::Mode::read_only);
+  // A log that holds runs must be read, which needs a -shm: the one SQLite creates goes
+  // again when this reader closes, if nobody else has come to use it.
+  if (unused && !quiet) db.remove_shm_when_closed();
   bool tables = false;
   try {
     tables = has_tables(db);
