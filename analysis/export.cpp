@@ -84,6 +84,19 @@ std::string real_text(double v, ExportFormat format) {
   return std::isnan(v) ? "nan" : v > 0 ? "inf" : "-inf";
 }
 
+// Seeds are 16 hex digits, some of which read as numbers ("95134509366734e0" is a
+// float to a CSV reader): always a quoted string in CSV, a string in JSON.
+bool is_seed(const std::string& column) { return column == "world_seed" || column == "optimizer_seed"; }
+
+std::string seed_cell(const sql::Statement& q, int c, ExportFormat format) {
+  if (q.kind(c) == sql::Statement::Kind::null) return format == ExportFormat::json ? "null" : "";
+  const std::string text = q.text(c);
+  if (format == ExportFormat::json) return json_string(text);
+  std::string out = "\"";
+  for (const char ch : text) out += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+  return out + "\"";
+}
+
 std::string cell(const sql::Statement& q, int c, ExportFormat format) {
   switch (q.kind(c)) {
     case sql::Statement::Kind::null: return format == ExportFormat::json ? "null" : "";
@@ -99,7 +112,14 @@ void export_table(sql::Database& db, const std::string& table, ExportFormat form
   sql::Statement q(db, query_for(db, table));
   const int n = q.columns();
   std::vector<std::string> names;
-  for (int c = 0; c < n; ++c) names.push_back(q.column_name(c));
+  std::vector<bool> seeds;
+  for (int c = 0; c < n; ++c) {
+    names.push_back(q.column_name(c));
+    seeds.push_back(is_seed(names.back()));
+  }
+  const auto value = [&](int c) {
+    return seeds[static_cast<std::size_t>(c)] ? seed_cell(q, c, format) : cell(q, c, format);
+  };
   if (format == ExportFormat::csv) {
     for (int c = 0; c < n; ++c) out << (c ? "," : "") << csv_field(names[static_cast<std::size_t>(c)]);
     out << '\n';
@@ -109,13 +129,13 @@ void export_table(sql::Database& db, const std::string& table, ExportFormat form
   bool first = true;
   while (q.step()) {
     if (format == ExportFormat::csv) {
-      for (int c = 0; c < n; ++c) out << (c ? "," : "") << cell(q, c, format);
+      for (int c = 0; c < n; ++c) out << (c ? "," : "") << value(c);
       out << '\n';
     } else {
       out << (first ? "\n  {" : ",\n  {");
       for (int c = 0; c < n; ++c) {
         const std::string& name = names[static_cast<std::size_t>(c)];
-        out << (c ? ", " : "") << json_string(name) << ": " << cell(q, c, format);
+        out << (c ? ", " : "") << json_string(name) << ": " << value(c);
       }
       out << "}";
     }
