@@ -62,7 +62,8 @@ target_link_libraries(swarmbench_quality_tests PRIVATE swarmbench_algorithms swa
 gtest_discover_tests(swarmbench_quality_tests DISCOVERY_TIMEOUT 120 PROPERTIES LABELS quality)
 
 # The command line as a user meets it: exit codes, one-line errors, files left behind.
-add_executable(swarmbench_cli_tests test_cli.cpp test_cli_experiments.cpp test_cli_reliability.cpp)
+add_executable(swarmbench_cli_tests test_cli.cpp test_cli_experiments.cpp test_cli_reliability.cpp
+               test_cli_reliability_runtime.cpp)
 target_link_libraries(swarmbench_cli_tests PRIVATE swarmbench_experiments swarmbench_test_options)
 add_dependencies(swarmbench_cli_tests swarmbench)
 # The million-condition spec: 0.2 s and 6 MB in release; under ASan 5 s and 570 MB (its own
@@ -107,6 +108,10 @@ if(SWARMBENCH_HAVE_MPI)
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/mpi_sweep.py $<TARGET_FILE:swarmbench>
                    ${CMAKE_CURRENT_BINARY_DIR}/mpi)
   set_tests_properties(mpi_sweep PROPERTIES LABELS long)
+  # A bad command line under mpirun is reported once, by rank 0 (a few seconds).
+  add_test(NAME mpi_errors
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/mpi_errors.py $<TARGET_FILE:swarmbench>
+                   ${CMAKE_CURRENT_BINARY_DIR}/mpi_errors)
 else()
   add_test(NAME mpi_unavailable COMMAND swarmbench run ${PROJECT_SOURCE_DIR}/experiments/specs/fig6.toml --mpi)
   set_tests_properties(mpi_unavailable PROPERTIES PASS_REGULAR_EXPRESSION "--mpi: this build of swarmbench has no MPI")
@@ -115,5 +120,6 @@ endif()
 # precompiled header it also reports false -Wstringop-overflow and -Warray-bounds there,
 # so the command-line tests do without it.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  set_source_files_properties(test_cli_experiments.cpp test_cli_reliability.cpp PROPERTIES COMPILE_OPTIONS -Wno-restrict)
+  set_source_files_properties(test_cli_experiments.cpp test_cli_reliability.cpp test_cli_reliability_runtime.cpp
+                              PROPERTIES COMPILE_OPTIONS -Wno-restrict)
 endif()
