@@ -107,7 +107,7 @@ std::size_t task_id(sql::Database& db, const std::string& text) {
   const bool negative = text[0] == '-' && id != 0;
   if (ec != std::errc() || end != digits.data() + digits.size() || negative ||
       id >= static_cast<std::uint64_t>(tasks)) {
-    throw Error(fmt::format("replay: task {} of {} is out of range; {}", text, db.path(), range));
+    throw Error(fmt::format("replay: task {} is out of range; {} (the tasks of {})", text, range, db.path()));
   }
   return static_cast<std::size_t>(id);
 }
