@@ -6,8 +6,10 @@
 
 #include <fcntl.h>
 
+#include <algorithm>
 #include <chrono>
 #include <functional>
+#include <map>
 #include <thread>
 #include <vector>
 
@@ -44,6 +46,32 @@ class CliExperiments : public Cli {
   void SetUp() override {
     Cli::SetUp();
     std::ofstream(path("spec.toml")) << spec_text;
+  }
+
+  // Every regular file under the scratch folder, by path, with its bytes.
+  std::map<std::string, std::string> snapshot() const {
+    std::map<std::string, std::string> files;
+    for (const auto& e : fs::recursive_directory_iterator(dir_)) {
+      if (e.is_regular_file() && !e.is_symlink()) files[e.path().string()] = slurp(e.path());
+    }
+    return files;
+  }
+
+  // A complete run of spec.toml into `name`; its path.
+  std::string complete_db(const std::string& name = "r.db") const {
+    const std::string db = path(name).string();
+    EXPECT_EQ(run("run " + path("spec.toml").string() + " --db " + db + " --quiet").code, 0);
+    return db;
+  }
+
+  // Raw SQL on a database, for tampering in tests.
+  void execute(const std::string& db, const std::string& sql) const {
+    Database d(db, Database::Mode::read_write_create);
+    d.exec(sql);
+  }
+
+  static bool one_error_line(const std::string& err) {
+    return std::count(err.begin(), err.end(), '\n') == 1 && err.rfind("swarmbench: error: ", 0) == 0;
   }
 
   // Rows of `runs` (-1 while the database cannot be read yet).

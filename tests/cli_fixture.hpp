@@ -40,9 +40,11 @@ class Cli : public ::testing::Test {
 
   fs::path path(const std::string& name) const { return dir_ / name; }
 
-  Result run(const std::string& args) const {
-    const std::string cmd = std::string(SWARMBENCH_BIN) + " " + args + " >" +
-                            path("stdout").string() + " 2>" + path("stderr").string() + " </dev/null";
+  Result run(const std::string& args) const { return shell(std::string(SWARMBENCH_BIN) + " " + args); }
+
+  // A shell command line, its output captured, no input.
+  Result shell(const std::string& line) const {
+    const std::string cmd = line + " >" + path("stdout").string() + " 2>" + path("stderr").string() + " </dev/null";
     const int status = std::system(cmd.c_str());
     Result r;
     r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128;

@@ -18,19 +18,6 @@ namespace {
 
 class CliReliability : public CliExperiments {
  protected:
-  // Every regular file under the scratch folder, by path, with its bytes.
-  std::map<std::string, std::string> snapshot() const {
-    std::map<std::string, std::string> files;
-    for (const auto& e : fs::recursive_directory_iterator(dir_)) {
-      if (e.is_regular_file() && !e.is_symlink()) files[e.path().string()] = slurp(e.path());
-    }
-    return files;
-  }
-
-  static bool one_error_line(const std::string& err) {
-    return std::count(err.begin(), err.end(), '\n') == 1 && err.rfind("swarmbench: error: ", 0) == 0;
-  }
-
   // Refused: non-zero exit, one error line naming `what`, every file byte-identical.
   void expect_refused_untouched(const std::string& args, const std::string& what) const {
     const auto before = snapshot();
@@ -58,17 +45,6 @@ class CliReliability : public CliExperiments {
     const std::string bin = SWARMBENCH_BIN;
     if (::geteuid() != 0) return bin + " " + args;
     return "setpriv --reuid=nobody --regid=nogroup --clear-groups " + bin + " " + args;
-  }
-
-  std::string complete_db(const std::string& name = "r.db") const {
-    const std::string db = path(name).string();
-    EXPECT_EQ(run("run " + path("spec.toml").string() + " --db " + db + " --quiet").code, 0);
-    return db;
-  }
-
-  void execute(const std::string& db, const std::string& sql) const {
-    Database d(db, Database::Mode::read_write_create);
-    d.exec(sql);
   }
 };
 

@@ -55,18 +55,8 @@ class CliFiles : public CliExperiments {
     }
   }
 
-  Result shell(const std::string& line) const {
-    const std::string cmd = "cd " + dir_.string() + " && " + line + " >" + path("stdout").string() + " 2>" +
-                            path("stderr").string() + " </dev/null";
-    const int status = std::system(cmd.c_str());
-    Result r;
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
-    r.out = slurp(path("stdout"));
-    r.err = slurp(path("stderr"));
-    fs::remove(path("stdout"));
-    fs::remove(path("stderr"));
-    return r;
-  }
+  // A command line run in the scratch folder.
+  Result shell(const std::string& line) const { return Cli::shell("cd " + dir_.string() + " && " + line); }
 
   // A user's error: exit 1, one line naming `what`.
   static void expect_user_error(const Result& r, const std::string& what, const std::string& args) {

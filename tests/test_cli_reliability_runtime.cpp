@@ -13,33 +13,10 @@ namespace {
 
 class CliRuntime : public CliExperiments {
  protected:
-  std::map<std::string, std::string> snapshot() const {
-    std::map<std::string, std::string> files;
-    for (const auto& e : fs::recursive_directory_iterator(dir_)) {
-      if (e.is_regular_file() && !e.is_symlink()) files[e.path().string()] = slurp(e.path());
-    }
-    return files;
-  }
-
-  static bool one_error_line(const std::string& err) {
-    return std::count(err.begin(), err.end(), '\n') == 1 && err.rfind("swarmbench: error: ", 0) == 0;
-  }
-
   // A shell command line in the scratch folder; stdout and stderr as the line says.
   int shell(const std::string& line) const {
     const int status = std::system(("cd " + dir_.string() + " && " + line + " </dev/null").c_str());
     return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
-  }
-
-  std::string complete_db(const std::string& name = "r.db") const {
-    const std::string db = path(name).string();
-    EXPECT_EQ(run("run " + path("spec.toml").string() + " --db " + db + " --quiet").code, 0);
-    return db;
-  }
-
-  void execute(const std::string& db, const std::string& sql) const {
-    Database d(db, Database::Mode::read_write_create);
-    d.exec(sql);
   }
 };
 
