@@ -21,6 +21,7 @@ option(SWARMBENCH_FUZZ "Build the libFuzzer targets (clang) instead of the progr
 # Shared libraries, so that the CLI and the plugins it loads share one registry and one
 # copy of the core (docs/extending.md); the fuzzer links statically.
 option(SWARMBENCH_SHARED "Build the libraries as shared libraries" ON)
+option(SWARMBENCH_PYTHON "Build the Python module when python3-dev and pybind11-dev are present" ON)
 if(SWARMBENCH_SHARED AND NOT SWARMBENCH_FUZZ)
   set(BUILD_SHARED_LIBS ON)
 endif()
@@ -98,6 +99,9 @@ if(SWARMBENCH_FUZZ)
   return()
 endif()
 add_subdirectory(cli)
+if(SWARMBENCH_PYTHON AND NOT SWARMBENCH_SANITIZE)  # a sanitized module would need libasan preloaded into python3
+  add_subdirectory(python)
+endif()
 if(SWARMBENCH_BUILD_TESTS OR SWARMBENCH_BUILD_BENCH)
   add_subdirectory(tests/reference)
 endif()

@@ -124,3 +124,11 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
                               test_cli_reliability_runtime.cpp test_cli_reliability_specs.cpp
                               PROPERTIES COMPILE_OPTIONS -Wno-restrict)
 endif()
+
+# The Python module (python/) against the command line, with Debian's pytest.
+if(TARGET swarmbench_python)
+  add_test(NAME python_module COMMAND ${SWARMBENCH_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
+           ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python_module PROPERTIES ENVIRONMENT
+                       "PYTHONPATH=${SWARMBENCH_PYTHON_MODULE_DIR};SWARMBENCH_BIN=$<TARGET_FILE:swarmbench>")
+endif()

@@ -42,6 +42,17 @@ def main():
     expect(os.path.isfile(os.path.join(stage, "lib", "cmake", "swarmbench", "swarmbenchConfig.cmake")),
            "the install holds swarmbenchConfig.cmake")
 
+    # The Python module, where the build made one, imports from the staged prefix alone.
+    modules = [os.path.join(d, f) for d, _, fs in os.walk(stage) for f in fs if f.startswith("swarmbench.cpython")]
+    if os.path.isdir(os.path.join(build, "python")) and any(f.startswith("swarmbench.") for f in os.listdir(os.path.join(build, "python"))):
+        expect(len(modules) == 1, "the install holds the Python module")
+        r = run(["/usr/bin/python3", "-c", "import swarmbench; e = swarmbench.simulate(problem=2, run=1, algorithm='pso');"
+                 " print(swarmbench.__file__); print(repr(e.tpd))"],
+                env=dict(os.environ, PYTHONPATH=os.path.dirname(modules[0])), cwd=work)
+        expect(r.returncode == 0 and r.stdout.startswith(stage), "the staged Python module imports and runs", r)
+        cli = run([exe, "simulate", "--problem", "2", "--run", "1", "--algorithm", "pso"])
+        expect(r.stdout.split()[1] in cli.stdout, "the staged module's TPD is the staged CLI's", cli)
+
     example = os.path.join(work, "example")
     shutil.copytree(os.path.join(source, "examples", "custom-optimizer"), example)
     r = run(["cmake", "-S", example, "-B", os.path.join(example, "build"), "-G", "Ninja",
