@@ -64,13 +64,16 @@ RankTest rank_treatments(const RunSet& s, Metric metric) {
     }
     for (const auto& c : classes) {
       std::string label = s.variants[variant];
+      std::vector<std::string> names;
+      for (const std::size_t g : c) names.push_back(groups[g]);
       if (groups.size() > 1 && c.size() < groups.size()) {
-        std::string names;
-        for (const std::size_t g : c) names += (names.empty() ? "" : " = ") + groups[g];
-        label += " [" + names + "]";
+        std::string joined;
+        for (const std::string& n : names) joined += (joined.empty() ? "" : " = ") + n;
+        label += " [" + joined + "]";
       }
       t.treatments.push_back(label);
       t.variant.push_back(variant);
+      t.groups.push_back(std::move(names));
       columns.push_back(&by_group.at(c.front()));
     }
   }

@@ -19,6 +19,7 @@ struct RankTest {
   std::size_t blocks = 0;               // units where every treatment ran
   std::vector<std::string> treatments;  // "aco", or "hbmo-tabu [screen_cost=1]"
   std::vector<std::size_t> variant;     // per treatment
+  std::vector<std::vector<std::string>> groups;  // per treatment: the groups whose runs it stands for
   std::size_t merged = 0;               // combinations counted once with an identical one
   stats::Friedman friedman;             // mean_ranks per treatment (1 = lowest)
   double critical_difference = 0.0;     // Nemenyi, at alpha = 0.05

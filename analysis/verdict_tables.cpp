@@ -40,23 +40,12 @@ std::string winner(const RunSet& s, const PairComparison& c) {
   return "-";
 }
 
-// The treatment of variant v in `group`: the one whose label names the group, else the
-// variant's merged one.
-std::size_t treatment_of(const RankTest& r, const RunSet& s, std::size_t v, const std::string& group) {
-  std::size_t found = r.treatments.size();
+// The treatment that stands for variant v's runs in `group`.
+std::size_t treatment_of(const RankTest& r, std::size_t v, const std::string& group) {
   for (std::size_t t = 0; t < r.treatments.size(); ++t) {
-    if (r.variant[t] != v) continue;
-    const std::string& label = r.treatments[t];
-    const std::size_t open = label.find(" [");
-    if (open == std::string::npos) {
-      found = t;
-      continue;
-    }
-    const std::string names = " = " + label.substr(open + 2, label.size() - open - 3) + " = ";
-    if (names.find(" = " + group + " = ") != std::string::npos) return t;
+    if (r.variant[t] == v && std::find(r.groups[t].begin(), r.groups[t].end(), group) != r.groups[t].end()) return t;
   }
-  (void)s;
-  return found;
+  return r.treatments.size();
 }
 
 }  // namespace
@@ -161,8 +150,8 @@ Leaderboard leaderboard(const RunSet& s, const VerdictSettings& v) {
       verdicts.rows.push_back({c.group, s.variants[c.a], s.variants[c.b], comparison_verdict_name(c.verdict), winner(s, c),
                                interval(c.effect.ratio), interval(c.effect.lower), cell_sci(c.effect.p_holm)});
       // Where the CD and the paired test disagree, say so and why.
-      const std::size_t ta = treatment_of(r, s, c.a, c.group);
-      const std::size_t tb = treatment_of(r, s, c.b, c.group);
+      const std::size_t ta = treatment_of(r, c.a, c.group);
+      const std::size_t tb = treatment_of(r, c.b, c.group);
       if (ta >= r.treatments.size() || tb >= r.treatments.size()) continue;
       const double gap = std::abs(r.friedman.mean_ranks[ta] - r.friedman.mean_ranks[tb]);
       const bool ranks_differ = gap > r.critical_difference;
