@@ -34,8 +34,9 @@ std::string json_string(const std::string& s) {
   return q + "\"";
 }
 
-// The query for a table: runs with one column per parameter name in the database.
-std::string query_for(sql::Database& db, const std::string& table) {
+}  // namespace
+
+std::string export_query(sql::Database& db, const std::string& table) {
   const std::string keys =
       "tasks.task_id AS task_id, tasks.condition AS condition, tasks.variant AS variant, tasks.run AS run, "
       "conditions.label AS condition_label, conditions.problem AS problem, conditions.robots AS n_robots, "
@@ -76,6 +77,8 @@ std::string query_for(sql::Database& db, const std::string& table) {
          " ORDER BY task_id";
 }
 
+namespace {
+
 // A stored double as the shortest text that reads back to the same bits. JSON has no
 // infinities or NaN: there they are null (docs/results.md); CSV writes inf, -inf, nan.
 std::string real_text(double v, ExportFormat format) {
@@ -83,10 +86,6 @@ std::string real_text(double v, ExportFormat format) {
   if (format == ExportFormat::json) return "null";
   return std::isnan(v) ? "nan" : v > 0 ? "inf" : "-inf";
 }
-
-// Seeds are 16 hex digits, some of which read as numbers ("95134509366734e0" is a
-// float to a CSV reader): always a quoted string in CSV, a string in JSON.
-bool is_seed(const std::string& column) { return column == "world_seed" || column == "optimizer_seed"; }
 
 std::string seed_cell(const sql::Statement& q, int c, ExportFormat format) {
   if (q.kind(c) == sql::Statement::Kind::null) return format == ExportFormat::json ? "null" : "";
@@ -108,14 +107,16 @@ std::string cell(const sql::Statement& q, int c, ExportFormat format) {
 
 }  // namespace
 
+bool is_seed_column(const std::string& column) { return column == "world_seed" || column == "optimizer_seed"; }
+
 void export_table(sql::Database& db, const std::string& table, ExportFormat format, std::ostream& out) {
-  sql::Statement q(db, query_for(db, table));
+  sql::Statement q(db, export_query(db, table));
   const int n = q.columns();
   std::vector<std::string> names;
   std::vector<bool> seeds;
   for (int c = 0; c < n; ++c) {
     names.push_back(q.column_name(c));
-    seeds.push_back(is_seed(names.back()));
+    seeds.push_back(is_seed_column(names.back()));
   }
   const auto value = [&](int c) {
     return seeds[static_cast<std::size_t>(c)] ? seed_cell(q, c, format) : cell(q, c, format);

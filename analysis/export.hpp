@@ -14,6 +14,14 @@ namespace swarmbench {
 
 enum class ExportFormat { csv, json };
 
+// The query behind a table (runs, steps or robots), whose column names are the export's:
+// runs has one param_<name> column per parameter name in the database. Throws Error
+// naming --table for another table.
+std::string export_query(sql::Database& db, const std::string& table);
+// Seeds are 16 hex digits, some of which read as numbers ("95134509366734e0" is a float
+// to a CSV reader): always text, a quoted string in CSV, a string in JSON.
+bool is_seed_column(const std::string& column);
+
 void export_table(sql::Database& db, const std::string& table, ExportFormat format, std::ostream& out);
 
 }  // namespace swarmbench

@@ -1,9 +1,16 @@
 #pragma once
 // Each subcommand registers its options and its callback on the app; a callback
 // throws swarmbench::Error for bad input, which main() prints as one line.
+#include <string>
+
 #include <CLI/CLI.hpp>
 
 namespace swarmbench::cli {
+
+// `swarmbench ARGS...`: parses argv, runs the command and returns its exit code (0; 1 for
+// bad input or a failed check; 2 for a bad command line; 3 for an internal error; 130
+// after Ctrl-C). An error's one line goes to *error when given, else to stderr.
+int run_command_line(int argc, char** argv, std::string* error = nullptr);
 
 void add_simulate(CLI::App& app);
 void add_listings(CLI::App& app);  // `algorithms`, `problems`, `specs`

@@ -39,21 +39,26 @@ extern "C" void on_interrupt(int signal) {
   std::signal(signal, SIG_DFL);
 }
 
-// Installs on_interrupt for SIGINT and SIGTERM while it lives.
+// Installs on_interrupt for SIGINT and SIGTERM while it lives, then puts back what was
+// there (Python's own handler, when the run came from `swarmbench.run`).
 class InterruptScope {
  public:
   InterruptScope() {
     interrupted.store(false);
     interrupt_signal.store(0);
-    std::signal(SIGINT, on_interrupt);
-    std::signal(SIGTERM, on_interrupt);
+    previous_int_ = std::signal(SIGINT, on_interrupt);
+    previous_term_ = std::signal(SIGTERM, on_interrupt);
   }
   ~InterruptScope() {
-    std::signal(SIGINT, SIG_DFL);
-    std::signal(SIGTERM, SIG_DFL);
+    std::signal(SIGINT, previous_int_ == SIG_ERR ? SIG_DFL : previous_int_);
+    std::signal(SIGTERM, previous_term_ == SIG_ERR ? SIG_DFL : previous_term_);
   }
   InterruptScope(const InterruptScope&) = delete;
   InterruptScope& operator=(const InterruptScope&) = delete;
+
+ private:
+  void (*previous_int_)(int) = SIG_DFL;
+  void (*previous_term_)(int) = SIG_DFL;
 };
 
 // results/<name>.db; the spec's name is a plain file name (parse_spec checks it).

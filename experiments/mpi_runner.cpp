@@ -89,7 +89,8 @@ MpiRunSummary coordinate(const MpiSession& mpi, const ExperimentSpec& spec, Stor
   out.run.total = finished.size();
   out.run.stored_before = finished.size() - queue.size();
   Progress progress(spec.name, task_weights(spec), finished, options.progress, options.progress_period);
-  std::exception_ptr first_error;
+  std::string first_failure;  // the first failed task reported, and how many failed
+  std::size_t failures = 0;
   int active = mpi.size() - 1;
   Backoff backoff;
   while (active > 0) {
@@ -108,7 +109,7 @@ MpiRunSummary coordinate(const MpiSession& mpi, const ExperimentSpec& spec, Stor
         int wanted = 0;
         if (bytes.size() == sizeof wanted) std::memcpy(&wanted, bytes.data(), sizeof wanted);
         std::vector<std::uint64_t> ids;
-        while (!stop.load() && !first_error && !queue.empty() && static_cast<int>(ids.size()) < wanted) {
+        while (!stop.load() && !queue.empty() && static_cast<int>(ids.size()) < wanted) {
           ids.push_back(queue.front());
           queue.pop_front();
         }
@@ -128,11 +129,11 @@ MpiRunSummary coordinate(const MpiSession& mpi, const ExperimentSpec& spec, Stor
         const std::vector<std::string> f = split(bytes, 3);  // id, host, message
         const std::size_t id = std::stoull(f[0]);
         store.save_failure(id, f[2], f[1]);
-        if (!first_error) {
+        if (failures++ == 0) {
           const Task t = spec.task(id);
-          first_error = std::make_exception_ptr(Error(fmt::format("task {} ({}, {}, run {}) on rank {} ({}): {}", t.id,
-                                                                  spec.condition(t.condition).label,
-                                                                  spec.variant(t.variant).label, t.run, from, f[1], f[2])));
+          first_failure = fmt::format("task {} ({}, {}, run {}) on rank {} ({}): {}", t.id,
+                                      spec.condition(t.condition).label, spec.variant(t.variant).label, t.run, from,
+                                      f[1], f[2]);
         }
         break;
       }
@@ -151,7 +152,7 @@ MpiRunSummary coordinate(const MpiSession& mpi, const ExperimentSpec& spec, Stor
   out.coordinator_cpu_seconds = process_cpu_seconds() - cpu_start;
   out.run.interrupted = out.run.stored_before + out.run.completed < out.run.total;
   out.run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (first_error) std::rethrow_exception(first_error);
+  if (failures > 0) throw Error(failed_tasks_message(first_failure, failures));
   return out;
 }
 

@@ -1,5 +1,7 @@
 #include "experiments/replay.hpp"
 
+#include <algorithm>
+
 #include <array>
 #include <bit>
 #include <cmath>
@@ -129,17 +131,20 @@ ExperimentSpec stored_spec(sql::Database& db) {
 
 }  // namespace
 
-void require_algorithms(sql::Database& db, const std::string& command) {
+void require_algorithms(sql::Database& db, const std::string& command, const std::vector<std::string>& only) {
   std::vector<std::string> missing;
+  bool python = false;  // a missing algorithm was registered from Python
   sql::Statement q(db, "SELECT algorithm FROM variants GROUP BY algorithm ORDER BY min(variant)");
   while (q.step()) {
     const std::string algorithm = q.text(0);
+    if (!only.empty() && std::find(only.begin(), only.end(), algorithm) == only.end()) continue;
     const std::vector<PluginId> made_by = recorded_plugins(db, algorithm);
     const AlgorithmInfo* here = nullptr;
     for (const AlgorithmInfo& a : algorithms()) {
       if (a.name == algorithm) here = &a;
     }
     if (here == nullptr) {
+      python = python || (!made_by.empty() && made_by.front().name.rfind("python:", 0) == 0);
       missing.push_back(made_by.empty()
                             ? fmt::format("algorithm '{}', which is not registered here (a plugin's?)", algorithm)
                             : fmt::format("plugin '{}' {} (sha256 {}) for algorithm '{}'", made_by.front().name,
@@ -156,7 +161,10 @@ void require_algorithms(sql::Database& db, const std::string& command) {
   if (missing.empty()) return;
   std::string all;
   for (const std::string& m : missing) all += (all.empty() ? "" : "; ") + m;
-  throw Error(fmt::format("{}: {} needs {}; load it with --plugin PATH", command, db.path(), all));
+  throw Error(fmt::format("{}: {} needs {}; load it with --plugin PATH{}", command, db.path(), all,
+                          python ? ", or register a python: one with swarmbench.register_algorithm and use "
+                                   "swarmbench.replay (docs/python.md)"
+                                 : ""));
 }
 
 std::size_t ReplayReport::differing() const {

@@ -6,9 +6,12 @@
 // §8), never from a shared engine, so results are bitwise identical whatever the thread
 // count or the order in which tasks finish (wall and planning times aside). Tasks
 // already in the store are skipped, which is all resuming needs. When `stop` becomes
-// true (Ctrl-C) no new task starts; tasks in flight finish and are stored.
+// true (Ctrl-C) no new task starts; tasks in flight finish and are stored. A task that
+// throws is recorded as failed (Store::save_failure) and the others go on; the run then
+// throws Error naming the first and the count. A run that cannot be stored ends it all.
 #include <atomic>
 #include <cstddef>
+#include <string>
 
 #include "experiments/spec.hpp"
 #include "experiments/store.hpp"
@@ -29,6 +32,9 @@ struct RunSummary {
   bool interrupted = false;
   double seconds = 0.0;
 };
+
+// The error of a run in which `failed` tasks failed, `first` naming the first of them.
+std::string failed_tasks_message(const std::string& first, std::size_t failed);
 
 TaskResult run_task(const ExperimentSpec& spec, std::size_t id, bool trajectories);
 

@@ -196,27 +196,30 @@ name = "random"
     const Result r = run(command);
     EXPECT_EQ(r.code, 1);
     EXPECT_NE(r.err.find("task 2 (robots=120, random, run 1): scenario.placement"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("(and 1 more failed tasks;"), std::string::npos) << r.err;  // the run went on
   }
   {
     Database d(db, Database::Mode::read_only);
-    Statement q(d, "SELECT task_id, message FROM failures");
-    ASSERT_TRUE(q.step());
-    EXPECT_EQ(q.integer(0), 2);
-    EXPECT_NE(q.text(1).find("no valid start and goal"), std::string::npos);
+    Statement q(d, "SELECT task_id, message FROM failures ORDER BY task_id");
+    for (const int task : {2, 3}) {  // both runs of the crowded condition
+      ASSERT_TRUE(q.step());
+      EXPECT_EQ(q.integer(0), task);
+      EXPECT_NE(q.text(1).find("no valid start and goal"), std::string::npos);
+    }
     EXPECT_FALSE(q.step());
   }
   const Result table = run("table " + db);
   EXPECT_EQ(table.code, 0);
-  EXPECT_NE(table.out.find("1 tasks failed and are in no cell"), std::string::npos) << table.out;
+  EXPECT_NE(table.out.find("2 tasks failed and are in no cell"), std::string::npos) << table.out;
   const Result report = run("report " + db + " -o " + path("report").string());
   ASSERT_EQ(report.code, 0) << report.err;
-  EXPECT_NE(report.err.find("crowded: 1 of 4 tasks failed and 1 not run yet"), std::string::npos) << report.err;
+  EXPECT_NE(report.err.find("crowded: 2 of 4 tasks failed"), std::string::npos) << report.err;
   std::ifstream failures(path("report/crowded/failures.md"));
   const std::string text((std::istreambuf_iterator<char>(failures)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("| 2 | robots=120 | random | 1 |"), std::string::npos) << text;
   std::ifstream page(path("report/crowded/index.md"));
   const std::string index((std::istreambuf_iterator<char>(page)), std::istreambuf_iterator<char>());
-  EXPECT_NE(index.find("2 of 4 tasks stored, 1 failed, 1 not run yet"), std::string::npos) << index;
+  EXPECT_NE(index.find("2 of 4 tasks stored, 2 failed"), std::string::npos) << index;
   // No hidden staging folder is left behind.
   for (const auto& e : std::filesystem::directory_iterator(path("report"))) {
     EXPECT_NE(e.path().filename().string().front(), '.') << e.path();

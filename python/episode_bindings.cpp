@@ -1,6 +1,6 @@
-// The `swarmbench` Python module: the algorithm listing and one episode, the same
-// engine as `swarmbench algorithms` and `swarmbench simulate` (experiments/simulate.hpp),
-// with the trajectory as NumPy arrays. The GIL is released while an episode runs.
+// swarmbench.algorithms() and swarmbench.simulate(): the same engine as `swarmbench
+// algorithms` and `swarmbench simulate` (experiments/simulate.hpp), with the trajectory as
+// NumPy arrays. The GIL is released while an episode runs.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -16,7 +16,7 @@
 #include "experiments/simulate.hpp"
 #include "scenarios/generator.hpp"
 #include "scenarios/paper_problems.hpp"
-#include "swarmbench/version.hpp"
+#include "python/bindings.hpp"
 
 namespace py = pybind11;
 
@@ -143,13 +143,8 @@ py::array_t<T> array_of(const std::vector<T>& v) {
 }
 
 }  // namespace
-}  // namespace swarmbench
 
-PYBIND11_MODULE(swarmbench, m) {
-  using namespace swarmbench;
-  m.doc() = "swarmbench: swarm optimizers planning a robot team's moves among moving boxes (docs/python.md)";
-  m.attr("__version__") = SWARMBENCH_VERSION;
-  py::register_exception<Error>(m, "Error", PyExc_ValueError);
+void python::bind_episodes(py::module_& m) {
 
   py::class_<Episode>(m, "Episode", "One episode: its metrics as attributes, its trajectory as NumPy arrays")
       .def_property_readonly("algorithm", [](const Episode& e) { return e.algorithm; })
@@ -196,3 +191,5 @@ PYBIND11_MODULE(swarmbench, m) {
         py::arg("params") = py::dict(), py::arg("screen_cost") = py::none(), py::arg("budget_per_robot") = py::none(),
         py::arg("mode") = "centralized");
 }
+
+}  // namespace swarmbench
