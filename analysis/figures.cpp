@@ -10,7 +10,6 @@
 #include "analysis/episode_svg.hpp"
 #include "analysis/paper_figures.hpp"
 #include "analysis/statistics.hpp"
-#include "algorithms/registry.hpp"
 #include "core/error.hpp"
 #include "experiments/replay.hpp"
 
@@ -130,33 +129,13 @@ Figure capture_curves(const RunSet& s, sql::Database& db, const FigureWriter& w)
           gp_terminals("capture", plot)};
 }
 
-// The variants' algorithms, by variant.
-std::vector<std::string> variant_algorithms(sql::Database& db) {
-  std::vector<std::string> out;
-  sql::Statement q(db, "SELECT algorithm FROM variants ORDER BY variant");
-  while (q.step()) out.push_back(q.text(0));
-  return out;
-}
-
-// See episode_algorithm().
-std::size_t episode_variant(const RunSet& s, sql::Database& db) {
-  const std::size_t hbmo = s.variant("hbmo-tabu");
-  if (hbmo < s.variants.size()) return hbmo;
-  const std::vector<std::string> names = variant_algorithms(db);
-  for (std::size_t v = 0; v < names.size(); ++v) {
-    for (const AlgorithmInfo& a : algorithms()) {
-      if (a.name == names[v]) return v;
-    }
-  }
-  return 0;
-}
-
-// The paper's Figure 5, one episode's picture: the run of median TPD of
-// episode_variant(), replayed from the database's own spec (a task is a pure function
+// The paper's Figure 5, one episode's picture: hbmo-tabu's (or the first algorithm's)
+// run of median TPD, replayed from the database's own spec (a task is a pure function
 // of spec and id, and the replay is checked bit for bit against what was stored).
 std::vector<FigureFile> episode_figure(const RunSet& s, sql::Database& db, const FigureWriter& w,
                                        std::vector<std::string>& warnings) {
-  const std::size_t shown = episode_variant(s, db);
+  std::size_t shown = s.variant("hbmo-tabu");
+  if (shown == s.variants.size()) shown = 0;
   std::vector<const RunRecord*> runs;
   for (const RunRecord& r : s.runs) {
     if (r.variant == shown) runs.push_back(&r);
@@ -204,12 +183,6 @@ std::vector<FigureFile> draw_figures(const RunSet& s, const std::map<long long, 
     out.push_back(f.file);
   }
   return out;
-}
-
-std::string episode_algorithm(const RunSet& runs, sql::Database& db) {
-  const std::vector<std::string> names = variant_algorithms(db);
-  const std::size_t v = episode_variant(runs, db);
-  return v < names.size() ? names[v] : std::string();
 }
 
 }  // namespace swarmbench

@@ -28,9 +28,4 @@ std::vector<FigureFile> draw_figures(const RunSet& runs, const std::map<long lon
                                      const std::vector<std::filesystem::path>& inputs,
                                      std::vector<std::string>& files, std::vector<std::string>& warnings);
 
-// The algorithm whose run Figure 5 replays: that of the variant labelled hbmo-tabu, else
-// of the first variant whose algorithm is registered here, else of the first variant.
-// The report needs it registered, and no other (its numbers come from the database).
-std::string episode_algorithm(const RunSet& runs, sql::Database& db);
-
 }  // namespace swarmbench

@@ -301,11 +301,9 @@ ReportSummary write_report(const std::vector<std::string>& databases, const std:
   for (const std::string& path : databases) {
     for (const auto& f : database_files(path)) w.inputs.push_back(f);
     Input& in = inputs.emplace_back(Input{path, open_results(path), {}, {}});
+    require_algorithms(in.db, "report");  // Figure 5 replays a run: never left out for want of a plugin
     in.curves = load_step_curves(in.db);
     in.runs = load_runs(in.db, in.curves);
-    // Figure 5 replays a run: never left out for want of its algorithm (a plugin's, or
-    // one registered from Python), which alone the report needs.
-    require_algorithms(in.db, "report", {episode_algorithm(in.runs, in.db)});
   }
   std::error_code error;
   fs::create_directories(dir, error);

@@ -1,7 +1,5 @@
 #include "experiments/replay.hpp"
 
-#include <algorithm>
-
 #include <array>
 #include <bit>
 #include <cmath>
@@ -131,13 +129,12 @@ ExperimentSpec stored_spec(sql::Database& db) {
 
 }  // namespace
 
-void require_algorithms(sql::Database& db, const std::string& command, const std::vector<std::string>& only) {
+void require_algorithms(sql::Database& db, const std::string& command) {
   std::vector<std::string> missing;
   bool python = false;  // a missing algorithm was registered from Python
   sql::Statement q(db, "SELECT algorithm FROM variants GROUP BY algorithm ORDER BY min(variant)");
   while (q.step()) {
     const std::string algorithm = q.text(0);
-    if (!only.empty() && std::find(only.begin(), only.end(), algorithm) == only.end()) continue;
     const std::vector<PluginId> made_by = recorded_plugins(db, algorithm);
     const AlgorithmInfo* here = nullptr;
     for (const AlgorithmInfo& a : algorithms()) {
@@ -162,8 +159,8 @@ void require_algorithms(sql::Database& db, const std::string& command, const std
   std::string all;
   for (const std::string& m : missing) all += (all.empty() ? "" : "; ") + m;
   throw Error(fmt::format("{}: {} needs {}; load it with --plugin PATH{}", command, db.path(), all,
-                          python ? ", or register a python: one with swarmbench.register_algorithm and use "
-                                   "swarmbench.replay (docs/python.md)"
+                          python ? "; a python: one is registered by its file: python3 -m swarmbench --load FILE.py "
+                                   + command + " ... (docs/python.md)"
                                  : ""));
 }
 

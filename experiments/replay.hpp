@@ -44,9 +44,8 @@ struct ReplayReport {
 ReplayReport replay_task(sql::Database& db, std::size_t task_id);
 
 // Throws Error("<command>: DB needs plugin 'p' 1.0 (sha256 ...) for algorithm 'a'; load
-// it with --plugin PATH") when an algorithm of the database (of `only`, when given) is
-// not registered here; notes on stderr a plugin loaded here that is another build than
-// the one recorded.
-void require_algorithms(sql::Database& db, const std::string& command, const std::vector<std::string>& only = {});
+// it with --plugin PATH") when an algorithm of the database is not registered here;
+// notes on stderr a plugin loaded here that is another build than the one recorded.
+void require_algorithms(sql::Database& db, const std::string& command);
 
 }  // namespace swarmbench

@@ -21,7 +21,7 @@ set_target_properties(swarmbench_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUT
 target_link_libraries(swarmbench_python PRIVATE swarmbench_cli swarmbench_toml swarmbench_options)
 # Each file keeps its own anonymous namespace.
 set_target_properties(swarmbench_python PROPERTIES UNITY_BUILD OFF)
-set(swarmbench_python_sources __init__.py _algorithms.py _results.py)
+set(swarmbench_python_sources __init__.py __main__.py _algorithms.py _results.py)
 foreach(f ${swarmbench_python_sources})
   configure_file(swarmbench/${f} ${swarmbench_package_dir}/${f} COPYONLY)
   list(APPEND swarmbench_python_files ${CMAKE_CURRENT_SOURCE_DIR}/swarmbench/${f})

@@ -49,7 +49,12 @@ add_executable(swarmbench_tests
   test_world.cpp
   test_world_order.cpp)
 target_link_libraries(swarmbench_tests PRIVATE swarmbench_experiments swarmbench_analysis swarmbench_reference swarmbench_test_options)
-gtest_discover_tests(swarmbench_tests DISCOVERY_TIMEOUT 120)
+# The culling's equivalence on 400-robot worlds: 2 s in release, 27 s under ASan, over
+# the code the smaller worlds of its suite run under the sanitizers. Label "long".
+set(swarmbench_long_unit_tests "StepProblemCulling.EqualsTheReferenceOnDenseWorldsUpTo400Robots")
+gtest_discover_tests(swarmbench_tests DISCOVERY_TIMEOUT 120 TEST_FILTER "-${swarmbench_long_unit_tests}")
+gtest_discover_tests(swarmbench_tests DISCOVERY_TIMEOUT 120 TEST_FILTER "${swarmbench_long_unit_tests}"
+                     PROPERTIES LABELS long)
 # GoogleTest, Eigen and fmt parsed once per build, not once per test file.
 target_precompile_headers(swarmbench_tests PRIVATE <gtest/gtest.h> <Eigen/Core> <fmt/format.h> <vector> <string>)
 
@@ -66,9 +71,11 @@ add_executable(swarmbench_cli_tests test_cli.cpp test_cli_experiments.cpp test_c
                test_cli_reliability_files.cpp test_cli_reliability_runtime.cpp test_cli_reliability_specs.cpp)
 target_link_libraries(swarmbench_cli_tests PRIVATE swarmbench_experiments swarmbench_test_options)
 add_dependencies(swarmbench_cli_tests swarmbench)
-# The million-condition spec: 0.2 s and 6 MB in release; under ASan 5 s and 570 MB (its own
-# quarantine and shadow), past the bound the test asserts. Label "long": release only.
-set(swarmbench_long_cli_tests "CliReliability.AMillionConditionsFitInLittleMemory")
+# Label "long", release only: the million-condition spec (0.2 s and 6 MB in release; under
+# ASan 5 s and 570 MB, its own quarantine and shadow, past the bound the test asserts), and
+# the tests that kill or interrupt runs (what they check is the processes' and the
+# database's behaviour, over code the other CLI tests run under the sanitizers; 75 s there).
+set(swarmbench_long_cli_tests "CliReliability.AMillionConditionsFitInLittleMemory:CliExperiments.AKillWhileGrowingLeavesTheOldDatabase:CliReliability.KillsAndTermsMidRunResumeToTheSameResults:CliExperiments.CtrlCStopsCleanlyWithEverythingFinishedStored")
 gtest_discover_tests(swarmbench_cli_tests DISCOVERY_TIMEOUT 120 TEST_FILTER "-${swarmbench_long_cli_tests}")
 gtest_discover_tests(swarmbench_cli_tests DISCOVERY_TIMEOUT 120 TEST_FILTER "${swarmbench_long_cli_tests}"
                      PROPERTIES LABELS long)
@@ -101,6 +108,9 @@ add_test(NAME installed_plugin
 set_tests_properties(installed_plugin PROPERTIES LABELS long)
 # The contract, over every registered algorithm (no list of names kept here).
 add_test(NAME check_all_algorithms COMMAND swarmbench check --all)
+# 13 s in release, 75 s under ASan, over the algorithms' code that the unit tests
+# (Algorithms.*, PagmoRoster.*) run under the sanitizers. Label "long".
+set_tests_properties(check_all_algorithms PROPERTIES LABELS long)
 # Distributed sweeps under mpirun -np 3: the local run's values, kill -9 of any rank then
 # a rerun. Label "long". A build without MPI checks instead that --mpi says so.
 if(SWARMBENCH_HAVE_MPI)
@@ -125,10 +135,16 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
                               PROPERTIES COMPILE_OPTIONS -Wno-restrict)
 endif()
 
-# The Python module (python/) against the command line, with Debian's pytest.
+# The Python package (python/) against the command line, with Debian's pytest: the
+# module's API (tests/python), and examples/python as a user runs them (label "long":
+# Table 1's 25 worlds x 2 runs and a sweep, 40 s).
 if(TARGET swarmbench_python)
+  set(swarmbench_python_env "PYTHONPATH=${SWARMBENCH_PYTHON_MODULE_DIR};SWARMBENCH_BIN=$<TARGET_FILE:swarmbench>"
+      "SWARMBENCH_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
   add_test(NAME python_module COMMAND ${SWARMBENCH_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
            ${CMAKE_CURRENT_SOURCE_DIR}/python)
-  set_tests_properties(python_module PROPERTIES ENVIRONMENT
-                       "PYTHONPATH=${SWARMBENCH_PYTHON_MODULE_DIR};SWARMBENCH_BIN=$<TARGET_FILE:swarmbench>")
+  add_test(NAME python_examples COMMAND ${SWARMBENCH_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
+           ${CMAKE_CURRENT_SOURCE_DIR}/python_examples)
+  set_tests_properties(python_module python_examples PROPERTIES ENVIRONMENT "${swarmbench_python_env}")
+  set_tests_properties(python_examples PROPERTIES LABELS long)
 endif()

@@ -5,8 +5,8 @@
    CMake project, finds it with find_package(swarmbench) and builds its DE plugin.
 2. The installed swarmbench lists the plugin's algorithm, passes it through `check`,
    runs the example's spec on Table 1's worlds, records the plugin in every run of it,
-   and replays its runs bit for bit with --plugin; without the plugin, replay fails with
-   one line that names it, and report, which replays only hbmo-tabu's run, still works.
+   and replays its runs bit for bit with --plugin; without the plugin, replay and report
+   fail with one line that names it.
 3. Plugins that break a rule are caught: `check` fails the clause each breaks (warm
    start, determinism), and the loader refuses a taken name and another ABI.
 
@@ -87,14 +87,12 @@ def main():
 
     r = run([exe, "replay", db, str(de_task), "--plugin", plugin])
     expect(r.returncode == 0 and "values bitwise equal" in r.stdout, "a run of de replays bit for bit with --plugin", r)
-    r = run([exe, "replay", db, str(de_task)])
-    lines = r.stderr.strip().splitlines()
-    expect(r.returncode == 1 and len(lines) == 1 and "needs plugin 'custom-de' 1.0" in lines[0],
-           "replay without the plugin fails with one line naming it", r)
-    # The report's numbers come from the database; its one replay (Figure 5) is hbmo-tabu's.
-    r = run([exe, "report", db, "-o", os.path.join(work, "report")])
-    expect(r.returncode == 0 and os.path.isfile(os.path.join(work, "report", "table1-de", "episode.svg")),
-           "report without the plugin reads the database and replays hbmo-tabu's run for Figure 5", r)
+    for command in (["replay", db, str(de_task)], ["report", db, "-o", os.path.join(work, "report")]):
+        r = run([exe] + command)
+        lines = r.stderr.strip().splitlines()
+        expect(r.returncode == 1 and len(lines) == 1 and "needs plugin 'custom-de' 1.0" in lines[0],
+               f"{command[0]} without the plugin fails with one line naming it", r)
+    expect(not os.path.exists(os.path.join(work, "report")), "report without the plugin writes nothing")
 
     r = run([exe, "algorithms", "--plugin", os.path.join(example, "build")])
     expect(r.returncode == 1 and r.stderr.strip().endswith("is not a file; give the plugin's shared library (.so)")

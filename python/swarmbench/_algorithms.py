@@ -2,6 +2,7 @@
 import hashlib
 import inspect
 import math
+import os
 import sys
 
 import numpy as np
@@ -47,12 +48,15 @@ def _identity(factory):
     SHA-256 of the file that defines it (replay refuses a database made by another)."""
     target = getattr(factory, "make", factory) if isinstance(factory, AskTell) else factory
     module = getattr(target, "__module__", None) or "__main__"
-    name = f"python:{module}.{getattr(target, '__qualname__', type(target).__name__)}"
     try:
-        with open(inspect.getsourcefile(target), "rb") as f:
+        source = inspect.getsourcefile(target)
+        with open(source, "rb") as f:
             digest = hashlib.sha256(f.read()).hexdigest()
     except (TypeError, OSError):
-        digest = ""  # defined where no file holds it (python3 -c, a REPL)
+        source, digest = None, ""  # defined where no file holds it (python3 -c, a REPL)
+    # A script's classes are named by its file, as `python3 -m swarmbench --load` names them.
+    shown = os.path.splitext(os.path.basename(source))[0] if module == "__main__" and source else module
+    name = f"python:{shown}.{getattr(target, '__qualname__', type(target).__name__)}"
     version = str(getattr(sys.modules.get(module), "__version__", "0"))
     return name, version, digest
 

@@ -195,18 +195,12 @@ def test_the_evaluator_is_read_only_and_dies_with_its_decision():
         kept["ev"].evaluate(np.zeros((2, 1)))
 
 
-def test_report_needs_only_the_algorithm_figure_5_replays(tmp_path):
+def test_report_runs_in_process_and_the_plain_cli_names_what_it_needs(tmp_path):
     import subprocess
     db = swarmbench.run(spec("seeded", "py-seeded"), db=tmp_path / "a.db", quiet=True)
     out = tmp_path / "report"
     r = subprocess.run([os.environ["SWARMBENCH_BIN"], "report", db, "-o", out], capture_output=True, text=True)
-    assert r.returncode == 1 and "swarmbench.register_algorithm" in r.stderr and not out.exists(), r.stderr
-    swarmbench.command("report", db, "-o", out)  # in-process, with the registration
+    assert r.returncode == 1 and "python:test_optimizers.Seeded" in r.stderr and "--load FILE.py" in r.stderr
+    assert not out.exists()
+    swarmbench.command("report", db, "-o", out)  # in-process, with the registration: Figure 5 replays py-seeded
     assert (out / "seeded" / "episode.svg").is_file()
-    # Beside a shipped algorithm, Figure 5 is that one's and the command line reads it all.
-    both = dict(spec("mixed", "py-seeded"), algorithms=[{"name": "py-seeded"}, {"name": "pso"}])
-    db = swarmbench.run(both, db=tmp_path / "b.db", quiet=True)
-    r = subprocess.run([os.environ["SWARMBENCH_BIN"], "report", db, "-o", tmp_path / "r2"], capture_output=True,
-                       text=True)
-    assert r.returncode == 0, r.stderr
-    assert "py-seeded" in (tmp_path / "r2" / "mixed" / "index.md").read_text()
