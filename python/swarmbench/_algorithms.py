@@ -11,6 +11,9 @@ from . import _core
 from ._core import Error
 
 
+REGISTERED = set()  # the names registered from Python in this process
+
+
 class Param:
     """One parameter of a Python algorithm: its default, and what it may be.
 
@@ -84,6 +87,7 @@ def register_algorithm(name, factory, params=None, description=None, version=Non
         description = doc.strip().splitlines()[0] if doc.strip() else f"a Python optimizer ({identity})"
     _core.register_python_algorithm(name, factory, declared, description, identity,
                                     str(version) if version is not None else module_version, digest)
+    REGISTERED.add(name)
 
 
 class AskTell:

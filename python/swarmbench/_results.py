@@ -8,6 +8,7 @@ import tomllib
 import numpy as np
 
 from . import _core
+from ._algorithms import REGISTERED
 from ._core import Error
 
 
@@ -27,12 +28,16 @@ def command(*args):
 
 
 def _spec_file(spec, folder):
-    """The spec's path: a path as given, or a dict written as TOML into `folder`."""
+    """The spec's path (a path as given, or a dict written as TOML into `folder`), its
+    name, and the names of its algorithms."""
     if isinstance(spec, (str, os.PathLike)):
         path = os.fspath(spec)
-        with builtins.open(path, "rb") as f:
-            name = tomllib.load(f).get("name")
-        return path, name
+        try:
+            with builtins.open(path, "rb") as f:
+                table = tomllib.load(f)
+        except (OSError, tomllib.TOMLDecodeError):
+            return path, None, []  # the command line says what is wrong with it
+        return path, table.get("name"), _algorithm_names(table)
     if not isinstance(spec, dict):
         raise Error(f"spec: a {type(spec).__name__}; expected a spec file's path or a dict with its structure")
     spec = dict(spec)
@@ -42,20 +47,31 @@ def _spec_file(spec, folder):
     path = os.path.join(folder, f"{name if isinstance(name, str) and name else 'spec'}.toml")
     with builtins.open(path, "w") as f:
         f.write(_core.spec_toml(spec))
-    return path, name
+    return path, name, _algorithm_names(spec)
+
+
+def _algorithm_names(table):
+    blocks = table.get("algorithms")
+    return [b.get("name") for b in blocks if isinstance(b, dict)] if isinstance(blocks, list) else []
 
 
 def run(spec, db=None, threads=None, quiet=False, trajectories=False):
     """Runs an experiment's missing tasks into a results database, as `swarmbench run`
     does (the same tasks, seeds and bytes), with its progress on stderr. `spec` is a spec
     file's path, or a dict with the TOML file's structure. Returns the database's path
-    (by default results/<spec name>.db). A task that fails is stored as failed and the
-    others go on; then Error names the first and the count."""
+    (by default results/<spec name>.db). `threads` defaults to every core, or to one when
+    the spec names an algorithm registered from Python (docs/python.md). A task that
+    fails is stored as failed and the others go on; then Error names the first and the
+    count."""
     with tempfile.TemporaryDirectory(prefix="swarmbench-spec-") as folder:
-        path, name = _spec_file(spec, folder)
+        path, name, algorithms = _spec_file(spec, folder)
         args = ["run", path]
         if db is not None:
             args += ["--db", os.fspath(db)]
+        if threads is None and any(a in REGISTERED for a in algorithms):
+            # Python code runs under the GIL: more threads overlap only the C++ evaluations,
+            # and their contention inflates every run's thread CPU time (docs/python.md).
+            threads = 1
         if threads is not None:
             args += ["--threads", int(threads)]
         if quiet:

@@ -204,3 +204,50 @@ def test_report_runs_in_process_and_the_plain_cli_names_what_it_needs(tmp_path):
     assert not out.exists()
     swarmbench.command("report", db, "-o", out)  # in-process, with the registration: Figure 5 replays py-seeded
     assert (out / "seeded" / "episode.svg").is_file()
+
+
+def test_a_screen_call_is_charged_screen_cost_and_check_budget_is_asked():
+    charges = {}
+
+    class Screens:
+        def __init__(self, batch):
+            self.batch = batch
+
+        def check_budget(self, budget):
+            if self.batch > budget:
+                raise ValueError(f"py-screens.batch: {self.batch} is out of range for a budget of {budget}")
+
+        def minimize(self, ev, warm, rng):
+            before = (ev.remaining, ev.used, ev.screened)
+            tabu = ev.is_tabu(warm[:, 0])
+            charges[ev.screen_cost] = (before, (ev.remaining, ev.used, ev.screened), type(tabu))
+            ev.evaluate(warm)
+
+    swarmbench.register_algorithm("py-screens", Screens, params={"batch": swarmbench.Param(1, range=(1, 10**6))})
+    for cost in (0, 1):
+        swarmbench.simulate(problem=3, run=1, algorithm="py-screens", screen_cost=cost)
+    (r0, u0, s0), (r1, u1, s1), kind = charges[1]
+    assert (r1, u1, s1) == (r0 - 1, u0, s0 + 1) and kind is bool  # one evaluation's worth, at cost 1
+    (r0, u0, s0), (r1, u1, s1), _ = charges[0]
+    assert (r1, u1, s1) == (r0, u0, s0 + 1)  # free at cost 0, and still counted
+    with pytest.raises(swarmbench.Error, match="py-screens.batch: 100000 is out of range for a budget of 80"):
+        swarmbench.simulate(problem=3, run=1, algorithm="py-screens", params={"batch": 100000})
+
+
+def test_check_holds_python_optimizers_to_the_contract(capfd):
+    swarmbench.command("check", "py-seeded")
+    assert "5 of 5 checks passed" in capfd.readouterr().out
+
+    class GlobalRandom:
+        """Draws from NumPy's global state, not from rng: not replayable."""
+
+        def minimize(self, ev, warm, rng):
+            ev.evaluate(warm)
+            while ev.remaining > 0:
+                ev.evaluate(np.random.uniform(ev.lower[:, None], ev.upper[:, None], size=(ev.dimension, 4)))
+
+    swarmbench.register_algorithm("py-global-random", GlobalRandom)
+    with pytest.raises(swarmbench.Error, match="check"):
+        swarmbench.command("check", "py-global-random")
+    out = capfd.readouterr().out
+    assert "FAIL  determinism" in out or "fail  determinism" in out, out

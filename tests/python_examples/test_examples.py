@@ -56,6 +56,12 @@ def test_the_command_line_reads_it_with_the_registration(random_search, tmp_path
     assert not (tmp_path / "plain").exists()
 
 
+@pytest.mark.parametrize("example,algorithm", [("random_search.py", "np-random-search"), ("de.py", "np-de")])
+def test_the_examples_pass_the_contract_check(example, algorithm):
+    r = python("-m", "swarmbench", "--load", os.path.join(EXAMPLES, example), "check", algorithm)
+    assert r.returncode == 0 and "5 of 5 checks passed" in r.stdout, r.stdout + r.stderr
+
+
 def test_de_through_ask_tell(tmp_path):
     r = python(os.path.join(EXAMPLES, "de.py"))
     assert r.returncode == 0, r.stderr
