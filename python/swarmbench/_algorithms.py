@@ -5,7 +5,6 @@ import math
 import os
 import sys
 
-import numpy as np
 
 from . import _core
 from ._core import Error
@@ -115,6 +114,7 @@ class _AskTellSearch:
         self.make, self.params = make, params
 
     def minimize(self, evaluator, warm_start, rng):
+        import numpy as np  # only where arrays are made: `import swarmbench` works without NumPy
         opt = self.make(evaluator.lower, evaluator.upper, rng, **self.params)
         if warm_start.shape[1] > 0:
             f = evaluator.evaluate(warm_start)

@@ -5,7 +5,6 @@ import sys
 import tempfile
 import tomllib
 
-import numpy as np
 
 from . import _core
 from ._algorithms import REGISTERED
@@ -90,6 +89,7 @@ def replay(db, task=None):
 
 
 def _structured(names, columns):
+    import numpy as np  # only where arrays are made: `import swarmbench` works without NumPy
     out = np.empty(len(columns[0]) if columns else 0, dtype=[(n, c.dtype) for n, c in zip(names, columns)])
     for n, c in zip(names, columns):
         out[n] = c

@@ -5,6 +5,7 @@ SWARMBENCH_BIN at the built CLI."""
 import os
 import re
 import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -75,3 +76,14 @@ def test_bad_input_names_the_field():
         swarmbench.simulate(algorithm="hbmo-tabu", params={"alpha": 7})
     with pytest.raises(swarmbench.Error, match="screen_cost"):
         swarmbench.simulate(screen_cost=2)
+
+
+def test_import_and_metrics_need_no_numpy():
+    # A python3 without NumPy (a pyenv or venv one) still imports the package and runs
+    # episodes; only the arrays need NumPy.
+    code = ("import sys; sys.modules['numpy'] = None; import swarmbench; "
+            "print(repr(swarmbench.simulate(problem=7, run=2, algorithm='hbmo-tabu').tpd))")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.strip() == cli_metric(cli("simulate", "--problem", "7", "--run", "2", "--algorithm", "hbmo-tabu"),
+                                          "TPD")
