@@ -148,3 +148,11 @@ if(TARGET swarmbench_python)
   set_tests_properties(python_module python_examples PROPERTIES ENVIRONMENT "${swarmbench_python_env}")
   set_tests_properties(python_examples PROPERTIES LABELS long)
 endif()
+
+# A fresh build has no timing data: ctest would start these last and wait on them alone.
+# Their COST (about their seconds in release) starts them first, beside the short tests.
+foreach(t audit_trajectory installed_plugin mpi_sweep python_examples browser_report check_all_algorithms)
+  if(TEST ${t})
+    set_tests_properties(${t} PROPERTIES COST 50)
+  endif()
+endforeach()
