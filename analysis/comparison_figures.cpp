@@ -224,11 +224,11 @@ std::vector<Figure> sweep_heat_maps(const RunSet& s, sql::Database& db, const Fi
   std::vector<Figure> out;
   for (const auto& [algorithm, settings] : by_algorithm) {
     if (settings.size() < 3) continue;
-    // Swept: parameters every setting has, with more than one value.
     // Swept: parameters every setting has, with more than one value; the two with the
     // most values span the map.
     std::vector<std::pair<std::size_t, std::string>> counted;
-    for (const auto& [name, value] : settings.front().params) {
+    for (const auto& entry : settings.front().params) {
+      const std::string& name = entry.first;  // not a structured binding: clang 14 cannot capture one
       const bool everywhere = std::all_of(settings.begin(), settings.end(),
                                           [&](const Setting& st) { return st.params.contains(name); });
       const std::size_t values = everywhere ? values_of(settings, name).size() : 0;

@@ -53,8 +53,11 @@ RankTest rank_treatments(const RunSet& s, Metric metric) {
     // Classes of identical groups, in group order.
     std::vector<std::vector<std::size_t>> classes;
     for (const auto& [g, rs] : by_group) {
+      // References, not the bindings: clang 14 cannot capture structured bindings.
+      const auto& variant_runs = by_group;
+      const auto& these = rs;
       const auto same = std::find_if(classes.begin(), classes.end(),
-                                     [&](const auto& c) { return identical(by_group.at(c.front()), rs); });
+                                     [&](const auto& c) { return identical(variant_runs.at(c.front()), these); });
       if (same == classes.end()) {
         classes.push_back({g});
       } else {

@@ -19,8 +19,6 @@ pybind11_add_module(swarmbench_python MODULE NO_EXTRAS module.cpp episode_bindin
                     results_bindings.cpp)  # no LTO: a quicker build
 set_target_properties(swarmbench_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${swarmbench_package_dir})
 target_link_libraries(swarmbench_python PRIVATE swarmbench_cli swarmbench_toml swarmbench_options)
-# Each file keeps its own anonymous namespace.
-set_target_properties(swarmbench_python PROPERTIES UNITY_BUILD OFF)
 set(swarmbench_python_sources __init__.py __main__.py _algorithms.py _results.py)
 foreach(f ${swarmbench_python_sources})
   configure_file(swarmbench/${f} ${swarmbench_package_dir}/${f} COPYONLY)

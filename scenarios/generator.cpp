@@ -17,6 +17,15 @@ Vec2 random_velocity(Rng& rng, double max_speed) {
   return speed * Vec2(std::cos(heading), std::sin(heading));
 }
 
+// A point uniform in [lo, hi)^2. The draws are sequenced, y first: as arguments of one
+// call their order would be the compiler's (GCC drew y first, clang x), and so would
+// every world.
+Vec2 uniform_in_square(Rng& rng, double lo, double hi) {
+  const double y = rng.uniform(lo, hi);
+  const double x = rng.uniform(lo, hi);
+  return Vec2(x, y);
+}
+
 }  // namespace
 
 void ScenarioParams::validate() const {
@@ -45,13 +54,13 @@ World generate_world(const ScenarioParams& p, std::uint64_t seed) {
     MovingBox box;
     box.side = rng.uniform(p.box_side_min, p.box_side_max);
     const double half = 0.5 * box.side;
-    box.center = Vec2(rng.uniform(half, w - half), rng.uniform(half, w - half));
+    box.center = uniform_in_square(rng, half, w - half);
     box.velocity = random_velocity(rng, p.box_speed_max_per_v * v);
     s.boxes.push_back(box);
   }
   const double lo = p.placement_border * w;
   const double hi = (1.0 - p.placement_border) * w;
-  auto uniform_point = [&] { return Vec2(rng.uniform(lo, hi), rng.uniform(lo, hi)); };
+  auto uniform_point = [&] { return uniform_in_square(rng, lo, hi); };
   for (int i = 0; i < p.robots; ++i) {
     bool placed = false;
     for (int attempt = 0; attempt < p.max_tries && !placed; ++attempt) {

@@ -100,6 +100,15 @@ TEST(Generator, SameSeedSameWorldOtherRunOtherWorld) {
   EXPECT_NE(a.state().robots, c.state().robots);
 }
 
+TEST(Generator, AWorldIsTheSameBitsWhateverTheCompiler) {
+  // Pinned from the GCC build that made every stored result; the sanitizer pass builds
+  // with clang, where draws passed as arguments of one call were made in the other order.
+  const World a = seeded_world(paper_problem(12), 1, 12, 3);
+  EXPECT_EQ(a.state().boxes[0].center, Vec2(0x1.369f5102b0a05p+8, 0x1.1248d3aae2b3ep+5));
+  EXPECT_EQ(a.state().robots[0], Vec2(0x1.4f0c8ad89ca2ap+6, 0x1.e7bf79345c48ap+7));
+  EXPECT_EQ(a.state().goals[0].position, Vec2(0x1.9bdb78dd9c4f6p+8, 0x1.8a0ea28c19e36p+7));
+}
+
 TEST(Generator, ImpossiblePlacementFailsFastWithTheParameters) {
   ScenarioParams p;
   p.robots = 1000;  // 4r spacing cannot fit 1000 starts in 450 x 450
