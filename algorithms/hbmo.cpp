@@ -202,7 +202,7 @@ namespace {
 
 void require_order(const std::string& algorithm, const char* low, double lo, const char* high, double hi) {
   if (hi < lo) {
-    throw Error(fmt::format("{}.{}: {} is out of range; allowed [{} = {}, ...]", algorithm, high, hi, low, lo));
+    throw Error(out_of_range(fmt::format("{}.{}", algorithm, high), fmt::format("{}", hi), fmt::format("[{} = {}, ...]", low, lo)));
   }
 }
 
@@ -213,12 +213,12 @@ HbmoOptimizer::HbmoOptimizer(hbmo::Settings settings) : settings_(std::move(sett
   require_order(s.name, "speed_min", s.speed_min, "speed_max", s.speed_max);
   require_order(s.name, "energy_min", s.energy_min, "energy_max", s.energy_max);
   if (s.energy_threshold >= s.energy_min) {
-    throw Error(fmt::format("{}.energy_threshold: {} is out of range; allowed (0, energy_min = {})", s.name,
-                            s.energy_threshold, s.energy_min));
+    throw Error(out_of_range(s.name + ".energy_threshold", fmt::format("{}", s.energy_threshold),
+                             fmt::format("(0, energy_min = {})", s.energy_min)));
   }
   if (s.random_drones > s.drones) {
-    throw Error(fmt::format("{}.random_drones: {} is out of range; allowed [0, drones = {}]", s.name,
-                            s.random_drones, s.drones));
+    throw Error(out_of_range(s.name + ".random_drones", fmt::format("{}", s.random_drones),
+                             fmt::format("[0, drones = {}]", s.drones)));
   }
 }
 
@@ -227,9 +227,11 @@ void HbmoOptimizer::check_budget(std::size_t budget) const {
   const auto need = static_cast<std::size_t>(settings_.drones + settings_.spermatheca);
   if (need > budget) {
     const long most = static_cast<long>(budget) - settings_.drones;
-    throw Error(fmt::format("{}.spermatheca: {} is out of range for a budget of {} evaluations with {} "
-                            "drones; allowed [1, {}] (or fewer drones)",
-                            name(), settings_.spermatheca, budget, settings_.drones, std::max(0L, most)));
+    throw Error(BadValue{name() + ".spermatheca", fmt::format("{}", settings_.spermatheca),
+                         fmt::format("[1, {}]", std::max(0L, most)),
+                         fmt::format("{{value}} is out of range for a budget of {} evaluations with {} drones; allowed "
+                                     "{{allowed}} (or fewer drones)",
+                                     budget, settings_.drones)});
   }
 }
 

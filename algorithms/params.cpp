@@ -51,8 +51,9 @@ double ParamSpec::parse(const std::string& algorithm, const std::string& text) c
   }
   double v = 0.0;
   if (!parse_number(text, v)) {
-    throw Error(fmt::format("{}.{}: '{}' is not {}; allowed {}", algorithm, name, text,
-                            kind == ParamKind::choice ? "a choice" : "a number", range_text()));
+    throw Error(BadValue{algorithm + "." + name, text, range_text(),
+                         kind == ParamKind::choice ? "'{value}' is not a choice; allowed {allowed}"
+                                                   : "'{value}' is not a number; allowed {allowed}"});
   }
   return v;
 }
@@ -61,11 +62,17 @@ const ParamSpec& find_param(const std::string& algorithm, const std::vector<Para
                             const std::string& name) {
   const auto spec = std::find_if(specs.begin(), specs.end(), [&](const auto& s) { return s.name == name; });
   if (spec != specs.end()) return *spec;
-  if (specs.empty()) throw Error(fmt::format("{}: unknown parameter '{}'; {} has no parameters", algorithm, name, algorithm));
+  // The field is the algorithm, whose parameters the name was looked up in; the value is
+  // the name.
+  if (specs.empty()) {
+    throw Error(BadValue{algorithm, name, "",
+                         "unknown parameter '{value}'; " + literal_text(algorithm) + " has no parameters"});
+  }
   std::vector<std::string> names;
   for (const auto& s : specs) names.push_back(s.name);
-  throw Error(fmt::format("{}: unknown parameter '{}'; did you mean '{}'? parameters: {}", algorithm, name,
-                          closest_name(name, names), joined(names)));
+  throw Error(BadValue{algorithm, name, joined(names),
+                       "unknown parameter '{value}'; did you mean '" + literal_text(closest_name(name, names)) +
+                           "'? parameters: {allowed}"});
 }
 
 Params::Params(std::string algorithm, const std::vector<ParamSpec>& specs, const ParamValues& given)
@@ -74,7 +81,7 @@ Params::Params(std::string algorithm, const std::vector<ParamSpec>& specs, const
   for (const auto& [name, value] : given) {
     const ParamSpec& spec = find_param(algorithm_, specs, name);
     if (!spec.admits(value)) {
-      throw Error(fmt::format("{}.{}: {} is out of range; allowed {}", algorithm_, name, value, spec.range_text()));
+      throw Error(out_of_range(algorithm_ + "." + name, fmt::format("{}", value), spec.range_text()));
     }
     values_[name] = value;
   }
@@ -89,8 +96,9 @@ double Params::operator[](std::string_view name) const {
 void require_within_budget(const std::string& algorithm, const char* parameter, int value, int minimum,
                            std::size_t budget) {
   if (value < 0 || static_cast<std::size_t>(value) > budget) {
-    throw Error(fmt::format("{}.{}: {} is out of range for a budget of {} evaluations; allowed [{}, {}]", algorithm,
-                            parameter, value, budget, minimum, budget));
+    throw Error(BadValue{fmt::format("{}.{}", algorithm, parameter), fmt::format("{}", value),
+                         fmt::format("[{}, {}]", minimum, budget),
+                         fmt::format("{{value}} is out of range for a budget of {} evaluations; allowed {{allowed}}", budget)});
   }
 }
 

@@ -30,9 +30,10 @@
 #define SWARMBENCH_PLUGIN_STR2(x) #x
 #define SWARMBENCH_PLUGIN_STR(x) SWARMBENCH_PLUGIN_STR2(x)
 // What host and plugin must share for C++ types (std::string, std::function, Eigen) to
-// pass between them.
+// pass between them. The first number changes with the layout of swarmbench's own types
+// that cross (2: an Error carries its BadValue).
 #define SWARMBENCH_PLUGIN_ABI                                                                          \
-  "swarmbench-plugin 1; swarmbench " SWARMBENCH_VERSION "; libstdc++ " SWARMBENCH_PLUGIN_STR(__GLIBCXX__) \
+  "swarmbench-plugin 2; swarmbench " SWARMBENCH_VERSION "; libstdc++ " SWARMBENCH_PLUGIN_STR(__GLIBCXX__) \
   " cxx11-abi " SWARMBENCH_PLUGIN_STR(_GLIBCXX_USE_CXX11_ABI) "; Eigen " SWARMBENCH_PLUGIN_STR(EIGEN_WORLD_VERSION) "." \
   SWARMBENCH_PLUGIN_STR(EIGEN_MAJOR_VERSION) "." SWARMBENCH_PLUGIN_STR(EIGEN_MINOR_VERSION)
 

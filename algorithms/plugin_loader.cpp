@@ -18,6 +18,12 @@
 namespace swarmbench {
 namespace {
 
+// Throws Error("--plugin: <before><path><after>"), the path as the bad value, so that a
+// spec that loads the plugin can name its own field instead of --plugin.
+[[noreturn]] void refuse(const std::string& path, const std::string& before, const std::string& after) {
+  throw Error(BadValue{"--plugin", path, "", literal_text(before) + "{value}" + literal_text(after)});
+}
+
 std::deque<LoadedPlugin>& plugins() {
   static std::deque<LoadedPlugin> all;
   return all;
@@ -32,14 +38,13 @@ PluginEntry entry_of(const std::string& path) {
   if (handle == nullptr) {
     const std::string why = dlerror();
     const bool symbols = why.find("undefined symbol") != std::string::npos;
-    throw Error(fmt::format("--plugin: cannot load {}: {}{}", path, why,
-                            symbols ? " (built against another swarmbench or C++ ABI? rebuild it against this one)" : ""));
+    refuse(path, "cannot load ",
+           ": " + why + (symbols ? " (built against another swarmbench or C++ ABI? rebuild it against this one)" : ""));
   }
   void* entry = dlsym(handle, plugin_entry_name);
   if (entry == nullptr) {
-    throw Error(fmt::format("--plugin: {} is not a swarmbench plugin (no {}; see SWARMBENCH_PLUGIN in "
-                            "algorithms/plugin.hpp)",
-                            path, plugin_entry_name));
+    refuse(path, "", fmt::format(" is not a swarmbench plugin (no {}; see SWARMBENCH_PLUGIN in algorithms/plugin.hpp)",
+                                 plugin_entry_name));
   }
   return reinterpret_cast<PluginEntry>(entry);
 }
@@ -49,15 +54,15 @@ PluginEntry entry_of(const std::string& path) {
 std::string file_sha256(const std::string& path) {
   std::error_code error;
   if (std::filesystem::exists(path, error) && !std::filesystem::is_regular_file(path, error)) {
-    throw Error(fmt::format("--plugin: {} is not a file; give the plugin's shared library (.so)", path));
+    refuse(path, "", " is not a file; give the plugin's shared library (.so)");
   }
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(fmt::format("--plugin: cannot read {}: {}", path, std::strerror(errno)));
+  if (!in) refuse(path, "cannot read ", std::string(": ") + std::strerror(errno));
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   unsigned char digest[EVP_MAX_MD_SIZE];
   unsigned int length = 0;
   if (EVP_Digest(bytes.data(), bytes.size(), digest, &length, EVP_sha256(), nullptr) != 1) {
-    throw Error(fmt::format("--plugin: cannot hash {}", path));
+    refuse(path, "cannot hash ", "");
   }
   std::string hex;
   for (unsigned int i = 0; i < length; ++i) hex += fmt::format("{:02x}", digest[i]);
@@ -77,16 +82,17 @@ const LoadedPlugin& load_plugin(const std::string& path) {
   const char* error = "";
   const int code = entry(SWARMBENCH_PLUGIN_ABI, &registrar, &name, &version, &abi, &error);
   if (code == 1) {
-    throw Error(fmt::format("--plugin: {} (plugin {} {}) was built for another swarmbench or C++ ABI: \"{}\"; this is "
-                            "\"{}\"; rebuild it against this swarmbench",
-                            path, name, version, abi, SWARMBENCH_PLUGIN_ABI));
+    refuse(path, "",
+           fmt::format(" (plugin {} {}) was built for another swarmbench or C++ ABI: \"{}\"; this is \"{}\"; rebuild it "
+                       "against this swarmbench",
+                       name, version, abi, SWARMBENCH_PLUGIN_ABI));
   }
-  if (code != 0) throw Error(fmt::format("--plugin: {} (plugin {} {}) failed to register: {}", path, name, version, error));
+  if (code != 0) refuse(path, "", fmt::format(" (plugin {} {}) failed to register: {}", name, version, error));
   for (const LoadedPlugin& p : plugins()) {
     if (p.id.name == name) {
-      throw Error(fmt::format("--plugin: {}: plugin '{}' is already loaded from {}, another build (sha256 {} there, {} "
-                              "here)",
-                              path, name, p.path, p.id.sha256, sha));
+      refuse(path, "",
+             fmt::format(": plugin '{}' is already loaded from {}, another build (sha256 {} there, {} here)", name, p.path,
+                         p.id.sha256, sha));
     }
   }
   LoadedPlugin loaded{path, PluginId{name, version, sha}, {}};
@@ -95,13 +101,12 @@ const LoadedPlugin& load_plugin(const std::string& path) {
     info.plugin = loaded.id;
     for (const AlgorithmInfo& other : registrar.added()) {
       if (&other != &info && other.name == info.name) {
-        throw Error(fmt::format("--plugin: {}: registers algorithm '{}' twice", path, info.name));
+        refuse(path, "", fmt::format(": registers algorithm '{}' twice", info.name));
       }
     }
     for (const AlgorithmInfo& a : algorithms()) {
       if (a.name == info.name) {
-        throw Error(fmt::format("--plugin: {}: algorithm '{}' is already registered (by {})", path, info.name,
-                                a.origin()));
+        refuse(path, "", fmt::format(": algorithm '{}' is already registered (by {})", info.name, a.origin()));
       }
     }
   }

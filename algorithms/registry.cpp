@@ -54,8 +54,9 @@ void check_registration(const AlgorithmInfo& info) {
       throw Error(fmt::format("{}: algorithm '{}' declares parameter '{}' twice", info.origin(), info.name, p.name));
     }
     if (!p.admits(p.default_value)) {
-      throw Error(fmt::format("{}: {}.{}: default {} is out of range; allowed {}", info.origin(), info.name, p.name,
-                              p.default_value, p.range_text()));
+      throw Error(BadValue{info.name + "." + p.name, fmt::format("{}", p.default_value), p.range_text(),
+                           "default {value} is out of range; allowed {allowed}"})
+          .at(info.origin());
     }
   }
 }

@@ -15,15 +15,13 @@ namespace {
 void require_finite_point(const std::string& field, const Vec2& p, double lo, double hi) {
   if (!(std::isfinite(p.x()) && std::isfinite(p.y()) && p.x() >= lo && p.x() <= hi &&
         p.y() >= lo && p.y() <= hi)) {
-    throw Error(fmt::format("{}: ({}, {}) is out of range; allowed finite in [{}, {}]^2", field,
-                            p.x(), p.y(), lo, hi));
+    throw Error(out_of_range(field, fmt::format("({}, {})", p.x(), p.y()), fmt::format("finite in [{}, {}]^2", lo, hi)));
   }
 }
 
 void require_finite_vector(const std::string& field, const Vec2& v, double max_norm) {
   if (!(std::isfinite(v.x()) && std::isfinite(v.y()) && v.norm() <= max_norm)) {
-    throw Error(fmt::format("{}: ({}, {}) is out of range; allowed finite with norm <= {}",
-                            field, v.x(), v.y(), max_norm));
+    throw Error(out_of_range(field, fmt::format("({}, {})", v.x(), v.y()), fmt::format("finite with norm <= {}", max_norm)));
   }
 }
 

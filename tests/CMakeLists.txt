@@ -16,6 +16,7 @@ add_executable(swarmbench_tests
   test_evaluator.cpp
   test_algorithms.cpp
   test_claims.cpp
+  test_error.cpp
   test_generator.cpp
   test_hbmo.cpp
   test_params.cpp
