@@ -25,13 +25,10 @@ std::string real(double x) {
 
 std::string pair(const Vec2& v) { return fmt::format("[{}, {}]", real(v.x()), real(v.y())); }
 
-class Reader {
+// A scenario file's values, each refused as "scenario <source>: <field>: <problem>".
+class ScenarioReader : public TomlReader {
  public:
-  explicit Reader(std::string source) : source_(std::move(source)) {}
-
-  [[noreturn]] void fail(const std::string& field, const std::string& what) const {
-    throw Error(fmt::format("scenario {}: {}: {}", source_, field, what));
-  }
+  explicit ScenarioReader(std::string source) : TomlReader("scenario", std::move(source)) {}
 
   const toml::table& table(const toml::table& parent, const std::string& key,
                            const std::string& field) const {
@@ -90,9 +87,6 @@ class Reader {
     }
     return *a;
   }
-
- private:
-  std::string source_;
 };
 
 const std::vector<std::string> top_keys{"format", "version", "provenance", "world", "robots", "boxes"};
@@ -102,12 +96,12 @@ const std::vector<std::string> robot_keys{"start", "goal", "goal_velocity"};
 const std::vector<std::string> box_keys{"center", "side", "velocity"};
 
 // Every unknown key of the file, refused together before anything else is read.
-void refuse_unknown_keys(const toml::table& root, const std::string& source) {
+void refuse_unknown_keys(const ScenarioReader& in, const toml::table& root) {
   std::vector<std::string> schema = top_keys;
   for (const auto& k : world_keys) schema.push_back("world." + k);
   for (const auto& k : robot_keys) schema.push_back("robots[]." + k);
   for (const auto& k : box_keys) schema.push_back("boxes[]." + k);
-  UnknownKeys unknown("scenario", source, schema);
+  UnknownKeys unknown = in.unknown_keys(schema);
   unknown.check(root, top_keys, "");
   if (const toml::table* w = root["world"].as_table()) unknown.check(*w, world_keys, "world.");
   for (const auto& [key, allowed] : {std::pair{"robots", &robot_keys}, std::pair{"boxes", &box_keys}}) {
@@ -159,8 +153,8 @@ void save_scenario(const World& world, const std::optional<ScenarioProvenance>& 
 
 World scenario_from_toml(const std::string& text, const std::string& source_name) {
   const toml::table root = parse_toml(text, "scenario", source_name);
-  const Reader in(source_name);
-  refuse_unknown_keys(root, source_name);
+  const ScenarioReader in(source_name);
+  refuse_unknown_keys(in, root);
   if (root["format"].value<std::string>() != format_name) {
     in.fail("format", fmt::format("expected \"{}\"", format_name));
   }
@@ -201,7 +195,7 @@ World scenario_from_toml(const std::string& text, const std::string& source_name
   try {
     return World(config, std::move(s));
   } catch (const Error& e) {
-    throw Error(fmt::format("scenario {}: {}", source_name, e.what()));
+    throw e.at("scenario " + source_name);
   }
 }
 

@@ -13,6 +13,8 @@
 
 namespace swarmbench {
 
+// One function of some 70 lines: a state machine over the characters, whose states are
+// checked best side by side.
 void check_toml_text(std::string_view text, const std::string& what, const std::string& source) {
   // Non-ASCII is allowed only in a comment whose '#' follows white space or starts the
   // line: toml++'s error path scans a bad token up to the next white space, so it can
@@ -180,6 +182,24 @@ void UnknownKeys::throw_if_any() const {
   std::string all = fmt::format("{} {}: {} unknown keys", what_, source_, lines_.size());
   for (const auto& l : lines_) all += "\n  " + l;
   throw Error(all);
+}
+
+std::string TomlReader::place(const toml::source_region& at) const {
+  return fmt::format("{} {}:{}:{}", what_, source_, at.begin.line, at.begin.column);
+}
+
+void TomlReader::fail(const toml::source_region& at, const std::string& field, const std::string& problem) const {
+  throw Error(fmt::format("{}: {}: {}", place(at), field, problem));
+}
+
+void TomlReader::fail(const toml::source_region& at, const Error& e) const { throw e.at(place(at)); }
+
+void TomlReader::fail(const std::string& field, const std::string& problem) const {
+  throw Error(fmt::format("{} {}: {}: {}", what_, source_, field, problem));
+}
+
+void TomlReader::wrong_type(const toml::node& n, const std::string& field, const std::string& expected) const {
+  fail(n, field, fmt::format("expected {}, found {}", expected, toml_type_name(n)));
 }
 
 }  // namespace swarmbench

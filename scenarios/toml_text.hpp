@@ -1,6 +1,7 @@
 #pragma once
 // Reading the project's TOML files (scenarios, specs): the whole file, a guard in front
-// of toml++, and parse errors as one line with the line and column.
+// of toml++, parse errors as one line with the line and column, unknown keys with the
+// closest known one, and TomlReader, on which each format's reader is built.
 //
 // The guard:
 //
@@ -12,6 +13,7 @@
 // non-ASCII byte as "<what> <source>:<line>:<column>: ...", and the parser never sees it.
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <toml++/toml.h>
@@ -31,6 +33,8 @@ std::string read_text_file(const std::string& path, const std::string& field);
 
 // "a number", "a string", "a table", ...: a TOML value's type, for "expected X, found Y".
 std::string toml_type_name(const toml::node& n);
+
+class Error;
 
 // Unknown keys of one file, gathered table by table and refused together.
 class UnknownKeys {
@@ -53,6 +57,44 @@ class UnknownKeys {
   std::string source_;
   std::vector<std::string> schema_;
   std::vector<std::string> lines_;
+};
+
+// The one reader of the project's TOML files, which a format's reader builds on (the
+// spec's in experiments/spec_toml.hpp, the scenario's in scenario_file.cpp): the file's
+// format and name, the place of a value, and every way of refusing one. Each refusal
+// throws Error, whose message starts "<what> <source>" and, where the value's place is
+// given, ":<line>:<column>".
+class TomlReader {
+ public:
+  // `what` names the format in messages ("spec", "scenario"); `source`, the file.
+  TomlReader(std::string what, std::string source) : what_(std::move(what)), source_(std::move(source)) {}
+
+  const std::string& what() const { return what_; }
+  const std::string& source() const { return source_; }
+
+  // "<what> <source>:<line>:<column>": where a value, or a table's header, is.
+  std::string place(const toml::source_region& at) const;
+
+  // Error("<what> <source>:<line>:<column>: <field>: <problem>").
+  [[noreturn]] void fail(const toml::source_region& at, const std::string& field, const std::string& problem) const;
+  [[noreturn]] void fail(const toml::node& at, const std::string& field, const std::string& problem) const {
+    fail(at.source(), field, problem);
+  }
+  // `e` (whose message names its field) placed at `at`, its parts kept.
+  [[noreturn]] void fail(const toml::source_region& at, const Error& e) const;
+  // Error("<what> <source>: <field>: <problem>"), for a format whose messages name the
+  // field alone.
+  [[noreturn]] void fail(const std::string& field, const std::string& problem) const;
+
+  // "expected <expected>, found <its type>": the key is there, its value of another type.
+  [[noreturn]] void wrong_type(const toml::node& n, const std::string& field, const std::string& expected) const;
+
+  // An UnknownKeys for this file; `schema` as UnknownKeys takes it.
+  UnknownKeys unknown_keys(std::vector<std::string> schema) const { return {what_, source_, std::move(schema)}; }
+
+ private:
+  std::string what_;
+  std::string source_;
 };
 
 }  // namespace swarmbench
