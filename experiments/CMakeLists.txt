@@ -5,8 +5,10 @@ list(SORT SHIPPED_SPECS)
 swarmbench_embed(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/shipped_specs.cpp FUNCTION shipped_specs FILES ${SHIPPED_SPECS})
 
 add_library(swarmbench_experiments
-  contract_check.cpp progress.cpp replay.cpp runner.cpp simulate.cpp spec.cpp sqlite.cpp store.cpp store_extend.cpp
+  contract_check.cpp progress.cpp replay.cpp runner.cpp simulate.cpp sqlite.cpp store.cpp store_extend.cpp
   store_rows.cpp task_codec.cpp trajectory_rows.cpp writer_lock.cpp
+  # The spec, one file per job (docs/architecture.md).
+  spec.cpp spec_canonical.cpp spec_conditions.cpp spec_grid.cpp spec_settings.cpp spec_toml.cpp spec_variants.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/shipped_specs.cpp)
 target_link_libraries(swarmbench_experiments
   PUBLIC swarmbench_core swarmbench_scenarios swarmbench_algorithms
@@ -29,6 +31,3 @@ if(MPI_CXX_FOUND)
 else()
   set(SWARMBENCH_HAVE_MPI OFF PARENT_SCOPE)
 endif()
-# spec.cpp's types with external linkage hold types of its anonymous namespace, which
-# GCC flags (-Wsubobject-linkage) once the file is included in a unity batch.
-set_source_files_properties(spec.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

@@ -52,7 +52,7 @@ struct Task {
   int run = 1;  // 1..runs
 };
 
-struct SpecExpansion;  // the spec's grids (spec.cpp)
+struct SpecExpansion;  // the spec's grids (spec_expansion.hpp)
 
 struct ExperimentSpec {
   std::string name;

@@ -35,6 +35,7 @@ add_executable(swarmbench_tests
   test_run_records.cpp
   test_scenario_file.cpp
   test_spec.cpp
+  test_spec_grid.cpp
   test_statistics.cpp
   test_store.cpp
   test_store_extend.cpp

@@ -1,0 +1,79 @@
+#include "experiments/spec_canonical.hpp"
+
+#include <fmt/format.h>
+
+#include "algorithms/registry.hpp"
+#include "core/world.hpp"
+#include "scenarios/paper_problems.hpp"
+
+namespace swarmbench::spec_detail {
+
+std::string condition_canonical(const Condition& c) {
+  const ScenarioParams& s = c.scenario;
+  const WorldConfig& w = s.world;
+  const StepProblemParams& p = c.episode.problem;
+  return fmt::format(
+      "problem={} robots={} obstacles={} density={} width={} robot_radius={} speed={} horizon={} sensing_range={} "
+      "box_side=[{},{}] box_speed_max_per_v={} goal_speed_max_per_v={} placement_border={} "
+      "min_start_goal_distance={} min_start_spacing_per_r={} max_tries={} | mode={} budget_per_robot={} "
+      "margin={} hard_penalty={} soft_penalty_per_v={} revisit_radius_per_v={} memory={} screen_cost={}",
+      // Unset is written 0, as before density was optional: the shipped specs' hashes stay.
+      c.problem, s.robots, s.obstacles, c.density.value_or(0.0), w.width, w.robot_radius, w.robot_speed, w.horizon, w.sensing_range,
+      s.box_side_min, s.box_side_max, s.box_speed_max_per_v, s.goal_speed_max_per_v, s.placement_border,
+      s.min_start_goal_distance, s.min_start_spacing_per_r, s.max_tries,
+      c.episode.mode == PlanningMode::centralized ? "centralized" : "decentralized", p.budget_per_robot, p.margin,
+      p.hard_penalty, p.soft_penalty_per_v, p.revisit_radius_per_v, p.memory, p.screen_cost);
+}
+
+std::string zip_text(const std::vector<std::string>& group) {
+  std::string s;
+  for (const auto& k : group) s += (s.empty() ? "" : " ") + k;
+  return s;
+}
+
+namespace {
+
+// An axis's values, a paper problem with the sizes it stands for.
+std::string values_canonical(const Axis& a) {
+  std::string s;
+  for (const Value& v : a.values) {
+    s += (s.empty() ? "" : ", ") + v.str();
+    if (a.key == "paper_problem") {
+      const ScenarioParams p = paper_problem(static_cast<int>(v.number));
+      s += fmt::format(" (robots={} obstacles={} speed={})", p.robots, p.obstacles, p.world.robot_speed);
+    }
+  }
+  return s;
+}
+
+}  // namespace
+
+// Canonical form 2: the world rules' version, the defaults resolved, then the axes as
+// given, in the order they apply. It determines every condition, variant and task id,
+// costs O(axes) to write, and is what the hash covers. A variant's single values fold
+// into its resolved parameters, so spelling out a default does not change the hash.
+std::string spec_canonical(const ExperimentSpec& spec, const SpecExpansion& e) {
+  std::string s = fmt::format("swarmbench-spec 2\nworld-rules {}\nruns={}\nmaster_seed={}\nconditions: {}\n",
+                              world_rules_version, spec.runs, spec.master_seed, condition_canonical(Condition{}));
+  auto grid_lines = [&s](const Grid& g, bool fold_single) {
+    for (const Axis& a : g.axes()) {
+      if (!fold_single || a.values.size() > 1) s += fmt::format("  axis {}: {}\n", a.key, values_canonical(a));
+    }
+  };
+  grid_lines(e.conditions, false);
+  for (const std::string& zip : e.condition_zips) s += "  zip " + zip + "\n";
+  for (const VariantBlock& b : e.blocks) {
+    ParamValues single;
+    for (const Axis& a : b.grid.axes()) {
+      if (a.values.size() == 1) single[a.key] = a.values.front().number;
+    }
+    s += "variants " + b.algorithm;
+    for (const auto& [name, value] : resolved_params(b.algorithm, single)) s += fmt::format(" {}={}", name, value);
+    s += "\n";
+    grid_lines(b.grid, true);
+    for (const std::string& zip : b.zips) s += "  zip " + zip + "\n";
+  }
+  return s;
+}
+
+}  // namespace swarmbench::spec_detail
