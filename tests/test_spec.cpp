@@ -2,12 +2,16 @@
 
 #include <malloc.h>
 
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <set>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "algorithms/registry.hpp"
 #include "core/error.hpp"
 #include "core/random.hpp"
 #include "scenarios/toml_text.hpp"
@@ -161,6 +165,73 @@ TEST(Spec, SpermathecaTooLargeForTheBudgetIsRefusedAtItsLine) {
   const std::string e = error_of(text);
   EXPECT_NE(e.find("t.toml:8:"), std::string::npos) << e;
   EXPECT_NE(e.find("hbmo-tabu.spermatheca: 70"), std::string::npos) << e;
+}
+
+Error spec_error(const std::string& text) {
+  try {
+    parse_spec(text, "t.toml");
+  } catch (const Error& e) {
+    return e;
+  }
+  ADD_FAILURE() << "no Error for " << text;
+  return Error("none");
+}
+
+// A spec's error keeps the parts of the error it points at a line: the spec's field, the
+// value as written (not as validation's saturated int saw it) and the range.
+TEST(Spec, ErrorsKeepTheirPartsAtTheirLine) {
+  const Error robots =
+      spec_error(std::string(minimal).replace(std::string(minimal).find("robots = 3"), 10, "robots = 10000000000"));
+  EXPECT_STREQ(robots.what(), "spec t.toml:4:10: world.robots: 10000000000 is out of range; allowed [1, 1000]");
+  EXPECT_EQ(robots.field(), "world.robots");
+  EXPECT_EQ(robots.value(), "10000000000");
+  EXPECT_EQ(robots.allowed(), "[1, 1000]");
+  const Error budget = spec_error(std::string(minimal) + "[planner]\nbudget_per_robot = 0\n");
+  EXPECT_EQ(budget.field(), "planner.budget_per_robot");
+  EXPECT_EQ(budget.value(), "0");
+  EXPECT_EQ(budget.allowed(), "[1, 1000000]");
+  const Error alpha = spec_error(std::string(minimal).replace(std::string(minimal).find("\"random\""), 8, "\"hbmo-tabu\"") +
+                                 "params = { alpha = [0.5, 1.5] }\n");
+  EXPECT_STREQ(alpha.what(), "spec t.toml:8:20: algorithms[0]: hbmo-tabu.alpha: 1.5 is out of range; allowed (0, 1)");
+  EXPECT_EQ(alpha.field(), "hbmo-tabu.alpha");
+  EXPECT_EQ(alpha.value(), "1.5");
+  EXPECT_EQ(alpha.allowed(), "(0, 1)");
+}
+
+// The spec finds the line of a parameter from its error's parts, never from its words:
+// an error worded and placed as none of ours are (a plugin's may be: its message does
+// not even start with the field) is pointed at the parameter all the same, and an error
+// that names the parameter only in words points at its table.
+// The algorithm is registered in a child process (a death test), which no other test
+// sees.
+TEST(SpecDeathTest, ErrorsPointAtTheirLineByTheirPartsWhateverTheirWords) {
+  const auto check = [] {
+    AlgorithmInfo info;
+    info.name = "worded-otherwise";
+    info.description = "refuses p or q above 1, in words of its own";
+    info.params = {{"p", ParamKind::real, 0.0, Range::closed(0, 10), {}, "p"},
+                   {"q", ParamKind::real, 0.0, Range::closed(0, 10), {}, "q"}};
+    info.make_searcher = [](const Params& p) -> OptimizerPtr {
+      if (p["p"] > 1) {
+        throw Error(BadValue{"worded-otherwise.p", fmt::format("{}", p["p"]), "[0, 1]", "no: {value} exceeds {allowed}"})
+            .at("in its own words");
+      }
+      if (p["q"] > 1) throw Error(fmt::format("worded-otherwise.q: {} is out of range; allowed [0, 1]", p["q"]));
+      return make_optimizer("random");
+    };
+    register_algorithm(std::move(info));
+    const std::string head = std::string(minimal).replace(std::string(minimal).find("\"random\""), 8, "\"worded-otherwise\"");
+    const Error by_parts = spec_error(head + "params = { q = 0.5, p = [0.5, 3] }\n");
+    const Error by_words = spec_error(head + "params = { p = 0.5, q = [0.5, 3] }\n");
+    const bool ok = std::string(by_parts.what()) ==
+                        "spec t.toml:8:25: algorithms[0]: in its own words: worded-otherwise.p: no: 3 exceeds [0, 1]" &&
+                    by_parts.field() == "worded-otherwise.p" && by_parts.value() == "3" &&
+                    std::string(by_words.what()).rfind("spec t.toml:6:", 0) == 0 &&
+                    std::string(by_words.what()).find(": algorithms[0]: worded-otherwise.q: 3 is out of range") != std::string::npos;
+    std::fprintf(stderr, "%s\n%s\n", by_parts.what(), by_words.what());
+    std::exit(ok ? 0 : 1);
+  };
+  EXPECT_EXIT(check(), testing::ExitedWithCode(0), "");
 }
 
 // The inputs that once overflowed (UBSan) or exhausted memory: each is refused with one
