@@ -16,6 +16,7 @@ add_executable(swarmbench_tests
   test_evaluator.cpp
   test_algorithms.cpp
   test_claims.cpp
+  test_error.cpp
   test_generator.cpp
   test_hbmo.cpp
   test_params.cpp
@@ -34,6 +35,7 @@ add_executable(swarmbench_tests
   test_run_records.cpp
   test_scenario_file.cpp
   test_spec.cpp
+  test_spec_grid.cpp
   test_statistics.cpp
   test_store.cpp
   test_store_extend.cpp
