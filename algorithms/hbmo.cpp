@@ -180,8 +180,6 @@ class Colony {
     }
   }
 
-  std::size_t dropped() const { return screen_.dropped(); }
-
  private:
   const hbmo::Settings& s_;
   Evaluator& ev_;
@@ -237,7 +235,6 @@ void HbmoOptimizer::minimize(Evaluator& evaluator, const Eigen::MatrixXd& warm_s
   queen_ = {};
   Colony colony(settings_, evaluator, rng);
   colony.run(warm_start, queen_);
-  tabu_rejections_ = colony.dropped();
 }
 
 const ParamDeclaration<hbmo::Settings>& hbmo_params() {

@@ -98,14 +98,12 @@ class HbmoOptimizer final : public Optimizer {
   void check_budget(std::size_t budget) const override;
   ParamValues parameters() const override;
 
-  // After minimize(): the final queen, and how many candidates the tabu operator dropped.
+  // After minimize(): the final queen.
   const hbmo::Member& queen() const { return queen_; }
-  std::size_t tabu_rejections() const { return tabu_rejections_; }
 
  private:
   hbmo::Settings settings_;
   hbmo::Member queen_;
-  std::size_t tabu_rejections_ = 0;
 };
 
 const ParamDeclaration<hbmo::Settings>& hbmo_params();

@@ -49,7 +49,8 @@ class TabuScreen {
   // Whether screening one more candidate can still pay off when `pending` admitted
   // candidates already wait for an evaluation: with the screen on, a screen call is
   // wasted unless the budget left covers the pending evaluations and this one. Always
-  // true with the screen off, so an unscreened search draws exactly as before.
+  // true with the screen off, so an unscreened search draws the same candidates as a
+  // search that has no screen at all.
   bool affordable(std::size_t pending) const;
   // Screens the columns of X while affordable(); moves the admitted ones to the front
   // (in order) and returns their count; `kept` receives their original column indices.

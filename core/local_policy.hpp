@@ -1,6 +1,6 @@
 #pragma once
 // The contract of a planner that decides from what the team knows instead of searching
-// the step problem's F: the robotics baselines (ORCA, issue 13).
+// the step problem's F: the robotics baselines (ORCA).
 //
 // next_positions() gets exactly what every planner gets, the step's Knowledge (sensed
 // boxes with their eq. (1)-(2) predictions, teammates' and goals' positions) and the

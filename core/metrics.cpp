@@ -30,6 +30,24 @@ std::vector<double> ideal_path_lengths(const World& initial) {
   return length;
 }
 
+namespace {
+
+// The recording's collisions, by kind and per robot, and its planning costs, into `m`.
+void add_collisions_and_costs(const Recording& rec, EpisodeMetrics& m) {
+  m.robot_collisions.assign(static_cast<std::size_t>(m.robots), CollisionCounts{});
+  for (const Collision& col : rec.collisions) {
+    m.collisions.add(col.kind);
+    m.robot_collisions.at(static_cast<std::size_t>(col.robot)).add(col.kind);
+    if (col.kind == CollisionKind::robot) m.robot_collisions.at(static_cast<std::size_t>(col.other)).add(col.kind);
+  }
+  for (const auto e : rec.evaluations) m.evaluations += e;
+  for (const auto s : rec.screens) m.screens += s;
+  for (const double s : rec.planning_seconds) m.planning_seconds += s;
+  for (const double s : rec.planning_cpu_seconds) m.planning_cpu_seconds += s;
+}
+
+}  // namespace
+
 EpisodeMetrics compute_metrics(const Recording& rec, std::span<const double> ideal) {
   if (rec.frames.empty()) throw std::invalid_argument("compute_metrics: empty recording");
   const WorldConfig& c = rec.config;
@@ -81,46 +99,8 @@ EpisodeMetrics compute_metrics(const Recording& rec, std::span<const double> ide
   double sum = 0.0;
   for (int t = 1; t <= c.horizon; ++t) sum += m.utd[t];
   m.autd = sum / c.horizon;
-  m.robot_collisions.assign(static_cast<std::size_t>(n), CollisionCounts{});
-  for (const Collision& col : rec.collisions) {
-    m.collisions.add(col.kind);
-    m.robot_collisions.at(static_cast<std::size_t>(col.robot)).add(col.kind);
-    if (col.kind == CollisionKind::robot) m.robot_collisions.at(static_cast<std::size_t>(col.other)).add(col.kind);
-  }
-  for (const auto e : rec.evaluations) m.evaluations += e;
-  for (const auto s : rec.screens) m.screens += s;
-  for (const double s : rec.planning_seconds) m.planning_seconds += s;
-  for (const double s : rec.planning_cpu_seconds) m.planning_cpu_seconds += s;
+  add_collisions_and_costs(rec, m);
   return m;
-}
-
-namespace {
-template <typename Get>
-double mean_of(std::span<const EpisodeMetrics> runs, Get get) {
-  if (runs.empty()) throw std::invalid_argument("mean over runs: no runs");
-  double sum = 0.0;
-  for (const auto& run : runs) sum += get(run);
-  return sum / static_cast<double>(runs.size());
-}
-}  // namespace
-
-double atpd(std::span<const EpisodeMetrics> runs) {
-  return mean_of(runs, [](const EpisodeMetrics& m) { return m.tpd; });
-}
-
-double autd(std::span<const EpisodeMetrics> runs) {
-  return mean_of(runs, [](const EpisodeMetrics& m) { return m.autd; });
-}
-
-std::vector<double> autd_curve(std::span<const EpisodeMetrics> runs) {
-  if (runs.empty()) throw std::invalid_argument("autd_curve: no runs");
-  std::vector<double> curve(runs.front().utd.size(), 0.0);
-  for (const auto& run : runs) {
-    if (run.utd.size() != curve.size()) throw std::invalid_argument("autd_curve: horizons differ");
-    for (std::size_t t = 0; t < curve.size(); ++t) curve[t] += run.utd[t];
-  }
-  for (double& v : curve) v /= static_cast<double>(runs.size());
-  return curve;
 }
 
 }  // namespace swarmbench

@@ -4,10 +4,12 @@
 //   L_i        path length of robot i, sum of its step lengths until captured or H;
 //   P_ideal_i  the same for the ideal pursuer (straight at the true goal at t+1, at
 //              speed min(v, distance), obstacles and teammates ignored);
-//   TPD        sum_i |L_i - P_ideal_i| for one run; ATPD is its mean over runs;
+//   TPD        sum_i |L_i - P_ideal_i| for one run;
 //   UTD(t)     sum_i ||G_i(t) - C_i(t)||, captured robots adding 0, for t = 0..H
 //              (after an early end every later UTD is 0);
-//   AUTD       (1/H) sum_{t=1..H} UTD(t) for one run, averaged over runs.
+//   AUTD       (1/H) sum_{t=1..H} UTD(t) for one run.
+// ATPD and AUTD, their means over runs, are computed from the stored runs
+// (analysis/cell_means.hpp), the AUTD(t) curves by the report's figures.
 #include <span>
 #include <vector>
 
@@ -62,10 +64,5 @@ struct EpisodeMetrics {
 std::vector<double> ideal_path_lengths(const World& initial);
 
 EpisodeMetrics compute_metrics(const Recording& recording, std::span<const double> ideal);
-
-// Means over runs (protocol §5): ATPD, AUTD, and the AUTD(t) curve.
-double atpd(std::span<const EpisodeMetrics> runs);
-double autd(std::span<const EpisodeMetrics> runs);
-std::vector<double> autd_curve(std::span<const EpisodeMetrics> runs);
 
 }  // namespace swarmbench

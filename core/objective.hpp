@@ -20,12 +20,16 @@ enum class ScreenScope { hard, hard_and_soft };
 class Objective {
  public:
   virtual ~Objective() = default;
-  virtual int dimension() const = 0;
+  virtual int dimension() const = 0;  // the rows of a candidate
   virtual Eigen::VectorXd lower_bounds() const = 0;
   virtual Eigen::VectorXd upper_bounds() const = 0;
+  // f(j) = f(column j of X) for every column; X has dimension() rows.
   virtual void evaluate(const Eigen::Ref<const Eigen::MatrixXd>& X,
                         Eigen::Ref<Eigen::VectorXd> f) const = 0;
 
+  // Whether is_tabu() can forbid anything; a screen of an objective without one is never
+  // called (and never charged). The default: no screen.
+  virtual bool has_tabu_screen() const { return false; }
   // The tabu screen: true when the objective already knows the candidate is forbidden
   // (the step problem's tabu lists). When `culprits` is given it receives one flag per
   // coordinate, set for the coordinates that make x tabu (for the step problem, the
@@ -35,9 +39,6 @@ class Objective {
   // (core/evaluator.hpp). `scope` says whether soft constraints (the step problem's
   // revisits) count as tabu or are left to f. The default forbids nothing. Thread-safe
   // like evaluate().
-  // Whether is_tabu() can forbid anything; a screen of an objective without one is never
-  // called (and never charged).
-  virtual bool has_tabu_screen() const { return false; }
   virtual bool is_tabu(const Eigen::Ref<const Eigen::VectorXd>& x, std::vector<std::uint8_t>* culprits = nullptr,
                        ScreenScope scope = ScreenScope::hard_and_soft) const {
     (void)scope;

@@ -1,4 +1,4 @@
-// Output files that cannot destroy anything (issue 22, cases 1-3, 5-7, 14): temporaries
+// Output files that cannot destroy anything: temporaries
 // of their own, reports all or nothing, a user's error exits 1 naming the path, never 3.
 // Every file there before a command is checked by hash afterwards.
 #include <sys/mount.h>

@@ -1,6 +1,6 @@
-// Bad specs and scenario files as a user meets them (issue 22, cases 8, 10, 13, 17, 18
-// and 19): refused with exit 1 or 2 (never 3, an internal error), by messages that name
-// the spec's own keys and lines, every unknown key of a file at once.
+// Bad specs and scenario files as a user meets them: refused with exit 1 or 2 (never 3,
+// an internal error), by messages that name the spec's own keys and lines, every
+// unknown key of a file at once.
 #include <sys/stat.h>
 
 #include <algorithm>

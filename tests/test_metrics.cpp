@@ -93,21 +93,6 @@ TEST(Metrics, CollisionsClearanceAndCost) {
   EXPECT_DOUBLE_EQ(m.min_clearance_robot, std::hypot(94.0, 5.0) - 10.0);
 }
 
-TEST(Metrics, MeansOverRuns) {
-  EpisodeMetrics a;
-  a.tpd = 2;
-  a.autd = 10;
-  a.utd = {4, 2, 0};
-  EpisodeMetrics b;
-  b.tpd = 4;
-  b.autd = 20;
-  b.utd = {6, 4, 2};
-  const std::vector<EpisodeMetrics> runs{a, b};
-  EXPECT_DOUBLE_EQ(atpd(runs), 3.0);
-  EXPECT_DOUBLE_EQ(autd(runs), 15.0);
-  EXPECT_EQ(autd_curve(runs), (std::vector<double>{5, 3, 1}));
-}
-
 TEST(Metrics, IdealPursuerOnAStaticGoal) {
   const World w = make_world({{Vec2(100, 100), Vec2(148, 100)}});
   const auto ideal = ideal_path_lengths(w);
