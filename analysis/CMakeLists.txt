@@ -1,11 +1,12 @@
-# analysis/: what is made from results alone: trajectory files, figures, tables and
-# exports from the results database, the statistics behind verdicts (later: the report).
+# analysis/: what is made from results alone: trajectory files, figures, tables,
+# exports, the statistics and verdicts, and the report, from the results database.
 swarmbench_embed(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/paper_data.cpp FUNCTION paper_data
                  FILES ${CMAKE_CURRENT_SOURCE_DIR}/data/table1.csv)
-add_library(swarmbench_analysis claims.cpp comparison_figures.cpp episode_svg.cpp export.cpp figures.cpp gnuplot.cpp
-            paper_figures.cpp paper_table1.cpp ranks.cpp report.cpp report_publish.cpp report_tables.cpp results_table.cpp verdict_tables.cpp
-            verdicts.cpp
-            run_records.cpp statistics.cpp text_table.cpp trajectory_csv.cpp tuning.cpp
+add_library(swarmbench_analysis
+            cell_means.cpp claims.cpp claims_listing.cpp comparison_figures.cpp episode_svg.cpp export.cpp figures.cpp
+            gnuplot.cpp paper_figures.cpp paper_table1.cpp ranks.cpp report.cpp report_page.cpp report_publish.cpp
+            report_tables.cpp results_table.cpp run_records.cpp statistics.cpp text_table.cpp trajectory_csv.cpp
+            tuning.cpp verdict_tables.cpp verdicts.cpp
             ${CMAKE_CURRENT_BINARY_DIR}/paper_data.cpp)
 # Boost.Math (header-only here) for the distributions behind the tests' p-values.
 find_package(Boost 1.74 REQUIRED)

@@ -14,7 +14,8 @@ namespace {
 
 constexpr const char* subject = "hbmo-tabu";
 
-std::string g3(double v) { return fmt::format("{:.3g}", v); }
+// A number to 3 significant digits.
+std::string three_digits(double v) { return fmt::format("{:.3g}", v); }
 
 // The pairs of variants a and b in `s` (one group): each (condition, run) where both
 // ran, aggregated into units. d[u] is unit u's mean log-ratio of a over b.
@@ -51,8 +52,9 @@ std::string unit_words(std::size_t units, std::size_t items, const char* item) {
 }
 
 std::string ratio_words(const PairedEffect& e, const std::string& a, const std::string& b) {
-  return fmt::format("median ratio {}/{} {} [{}, {}]; P({} lower) {} [{}, {}]", a, b, g3(e.ratio.estimate),
-                     g3(e.ratio.lo), g3(e.ratio.hi), a, g3(e.lower.estimate), g3(e.lower.lo), g3(e.lower.hi));
+  return fmt::format("median ratio {}/{} {} [{}, {}]; P({} lower) {} [{}, {}]", a, b, three_digits(e.ratio.estimate),
+                     three_digits(e.ratio.lo), three_digits(e.ratio.hi), a, three_digits(e.lower.estimate),
+                     three_digits(e.lower.lo), three_digits(e.lower.hi));
 }
 
 // C1/C2: the subject lower than each rival, one row per rival.
@@ -98,18 +100,13 @@ struct TrendClaim {
   double (*of)(const RunRecord&, const ConditionInfo&);
 };
 
-ClaimResult trend(const RunSet& s, const TrendClaim& t, const VerdictSettings& v) {
-  ClaimResult c;
-  c.id = t.id;
-  c.claim = t.words;
-  const std::size_t h = s.variant(subject);
-  if (h == s.variants.size()) {
-    c.test = "needs hbmo-tabu";
-    return c;
-  }
+// The subject's (variant h's) complete rows of the grid along `t.axis`: per (other world
+// axes, run) the measure at every level, in the claimed order, and the rows' world seeds.
+void trend_blocks(const RunSet& s, const TrendClaim& t, std::size_t h, std::vector<std::vector<double>>& blocks,
+                  std::vector<std::vector<std::uint64_t>>& seeds) {
   // cells[(other axes, run)][level] = the subject's run
   std::map<std::tuple<double, double, double, int>, std::map<double, const RunRecord*>> cells;
-  const std::vector<double> levels = s.levels(t.axis);
+  const std::size_t levels = s.levels(t.axis).size();
   for (const RunRecord& r : s.runs) {
     if (r.variant != h) continue;
     const ConditionInfo& ci = s.conditions[r.condition];
@@ -117,10 +114,8 @@ ClaimResult trend(const RunSet& s, const TrendClaim& t, const VerdictSettings& v
     others[static_cast<std::size_t>(t.axis)] = 0.0;
     cells[{others[0], others[1], others[2], r.run}][axis_value(ci, t.axis)] = &r;
   }
-  std::vector<std::vector<double>> blocks;
-  std::vector<std::vector<std::uint64_t>> seeds;
   for (const auto& [key, row] : cells) {
-    if (row.size() != levels.size()) continue;  // only complete rows of the grid
+    if (row.size() != levels) continue;  // only complete rows of the grid
     std::vector<double> b;
     std::vector<std::uint64_t> w;
     for (const auto& [level, r] : row) {
@@ -131,6 +126,23 @@ ClaimResult trend(const RunSet& s, const TrendClaim& t, const VerdictSettings& v
     blocks.push_back(std::move(b));
     seeds.push_back(std::move(w));
   }
+}
+
+// A trend claim judged on the subject's runs: Page's test over the worlds' mean
+// within-block ranks, TOST of the worlds' mean rho.
+ClaimResult judge_trend(const RunSet& s, const TrendClaim& t, const VerdictSettings& v) {
+  ClaimResult c;
+  c.id = t.id;
+  c.claim = t.words;
+  const std::size_t h = s.variant(subject);
+  if (h == s.variants.size()) {
+    c.test = "needs hbmo-tabu";
+    return c;
+  }
+  const std::vector<double> levels = s.levels(t.axis);
+  std::vector<std::vector<double>> blocks;
+  std::vector<std::vector<std::uint64_t>> seeds;
+  trend_blocks(s, t, h, blocks, seeds);
   const char* sym = axis_symbol(t.axis);
   const std::vector<std::vector<std::size_t>> units = units_of(seeds);
   if (levels.size() < 3 || units.size() < 2) {
@@ -156,8 +168,8 @@ ClaimResult trend(const RunSet& s, const TrendClaim& t, const VerdictSettings& v
                        "hbmo-tabu's {}, {} = {}..{}; TOST of rho within the margin",
                        t.rising ? "rising" : "falling", sym, t.value, sym, levels.front(), levels.back());
   c.unit = unit_words(units.size(), blocks.size(), "blocks (other axes, run)");
-  c.effect = fmt::format("within-block Spearman rho (claimed direction) {} [{}, {}]", g3(c.trend->rho.estimate),
-                         g3(c.trend->rho.lo), g3(c.trend->rho.hi));
+  c.effect = fmt::format("within-block Spearman rho (claimed direction) {} [{}, {}]", three_digits(c.trend->rho.estimate),
+                         three_digits(c.trend->rho.lo), three_digits(c.trend->rho.hi));
   c.rows = fmt::format("{} x {} levels, {}", c.unit, levels.size(), s.experiment);
   return c;
 }
@@ -177,6 +189,7 @@ constexpr std::array<TrendClaim, 5> trend_claims{{
      capture_time},
 }};
 
+// C8 on the subject's runs: one with a box collision is a counterexample.
 ClaimResult never_hit(const RunSet& s) {
   ClaimResult c;
   c.id = "C8";
@@ -198,7 +211,7 @@ ClaimResult never_hit(const RunSet& s) {
   c.verdict = c.claim_verdict = hit > 0 ? Verdict::contradicted : Verdict::supported;
   c.test = "count of hbmo-tabu runs with a box collision (one is a counterexample)";
   c.effect = fmt::format("{} runs with a box collision; box collisions per run: {}; {} of {} runs collision-free", hit,
-                         g3(contacts / runs), runs - hit, runs);
+                         three_digits(contacts / runs), runs - hit, runs);
   c.rows = fmt::format("{} hbmo-tabu runs, {}", runs, s.experiment);
   return c;
 }
@@ -218,7 +231,7 @@ void add_note(ClaimResult& c, const std::string& note) { c.note += (c.note.empty
 
 // Each row's verdict from the adjusted p-values, then each claim's over its rows:
 // contradicted when any row is, supported when all are, negligible when any is.
-void decide(std::vector<ClaimResult>& rows, const VerdictSettings& v) {
+void decide_verdicts(std::vector<ClaimResult>& rows, const VerdictSettings& v) {
   for (ClaimResult& c : rows) {
     if (c.paired) c.verdict = paired_verdict(*c.paired, v);
     if (c.trend) c.verdict = trend_verdict(*c.trend, v);
@@ -245,7 +258,8 @@ void decide(std::vector<ClaimResult>& rows, const VerdictSettings& v) {
       if (o.id != c.id || o.group != c.group || o.claim != c.claim || o.verdict != Verdict::contradicted) continue;
       if (strongest == nullptr || o.paired->p_holm < strongest->paired->p_holm) strongest = &o;
     }
-    add_note(c, fmt::format("strongest contradiction: against {} (Holm p = {})", strongest->rival, g3(strongest->paired->p_holm)));
+    add_note(c, fmt::format("strongest contradiction: against {} (Holm p = {})", strongest->rival,
+                            three_digits(strongest->paired->p_holm)));
   }
 }
 
@@ -336,7 +350,7 @@ std::vector<ClaimResult> judge_claims(const RunSet& all, const VerdictSettings& 
       add(lower_than_rivals(s, Metric::autd, "C2", "equal information: lower AUTD than aco-tabu and pso-tabu",
                             {"aco-tabu", "pso-tabu"}, v));
     }
-    for (const TrendClaim& t : trend_claims) rows.push_back(trend(s, t, v));
+    for (const TrendClaim& t : trend_claims) rows.push_back(judge_trend(s, t, v));
     rows.push_back(never_hit(s));
     for (ClaimResult& c : rows) {
       c.group = group;
@@ -351,7 +365,7 @@ std::vector<ClaimResult> judge_claims(const RunSet& all, const VerdictSettings& 
     if (c.trend) family.push_back(&*c.trend);
   }
   adjust_family(family);
-  decide(out, v);
+  decide_verdicts(out, v);
   mark_free_screen_only(out, screen_cost);
   return out;
 }

@@ -14,8 +14,8 @@
 namespace swarmbench {
 namespace {
 
-Figure cd_diagram(const RunSet& s, const FigureWriter& w, Metric metric) {
-  const RankTest ranks = rank_treatments(s, metric);
+Figure cd_diagram(const RankTest& ranks, const FigureWriter& w) {
+  const Metric metric = ranks.metric;
   const std::string stem = metric == Metric::atpd ? "cd_atpd" : "cd_autd";
   const std::vector<double>& r = ranks.friedman.mean_ranks;
   std::vector<std::size_t> order(r.size());
@@ -100,12 +100,90 @@ stats::Interval variant_mean(const RunSet& s, std::size_t v, Metric metric) {
   return stats::bootstrap_mean(x, 0.95, 2000, 1 + v);
 }
 
+// One facet's map: the grid of the first two swept parameters at one value of the others.
+struct HeatMap {
+  std::string algorithm;
+  Metric metric = Metric::atpd;
+  std::vector<std::string> swept;
+  std::string facet;  // "beta=0.5 gamma=2", or empty
+  std::string stem;
+  std::vector<double> xs;  // the values of swept[0], ascending
+  std::vector<double> ys;  // of swept[1], or {0} for a sweep of one parameter
+  std::map<std::pair<std::size_t, std::size_t>, stats::Interval> cell;  // by (x index, y index)
+  const Setting* best = nullptr;
+  stats::Interval best_value{INFINITY, 0.0, 0.0};
+};
+
+std::string heat_map_data(const HeatMap& h) {
+  std::ostringstream data;
+  data << fmt::format("# {} {}: mean {} over every run of a setting; columns: {} index, {} index, mean, 95% lo, hi{}\n",
+                      h.algorithm, h.facet, metric_name(h.metric), h.swept[0], h.swept.size() > 1 ? h.swept[1] : "-",
+                      h.facet.empty() ? "" : " (" + h.facet + ")");
+  for (std::size_t i = 0; i < h.xs.size(); ++i) {
+    for (std::size_t j = 0; j < h.ys.size(); ++j) {
+      const auto it = h.cell.find({i, j});
+      if (it == h.cell.end()) {
+        data << fmt::format("{} {} NaN NaN NaN\n", i, j);
+      } else {
+        data << fmt::format("{} {} {} {} {}\n", i, j, it->second.estimate, it->second.lo, it->second.hi);
+      }
+    }
+    data << "\n";
+  }
+  return data.str();
+}
+
+// The map's plot command, titled `title` (a gnuplot string).
+std::string heat_map_plot(const HeatMap& h, const std::string& title) {
+  std::string tics_x;
+  for (std::size_t i = 0; i < h.xs.size(); ++i) tics_x += fmt::format("{}'{}' {}", i ? ", " : "", value_text(h.xs[i]), i);
+  std::string tics_y;
+  for (std::size_t j = 0; j < h.ys.size(); ++j) tics_y += fmt::format("{}'{}' {}", j ? ", " : "", value_text(h.ys[j]), j);
+  if (h.swept.size() > 1) {
+    return fmt::format(
+        "set title {}\nset xlabel '{}'\nset ylabel '{}'\nset xtics ({})\nset ytics ({})\n"
+        "set xrange [-0.5:{}]\nset yrange [-0.5:{}]\nset cblabel 'mean {} (distance units)'\n"
+        "set palette defined (0 '#2c7bb6', 0.5 '#ffffbf', 1 '#d7191c')\nunset key\n"
+        "plot '{}.dat' using 1:2:3 with image, '' using 1:2:(sprintf('%.1f', $3)) with labels font ',9', "
+        "'+' using ({}):({}):('best') every ::0::0 with labels offset 0,1.1 font ',9'",
+        title, h.swept[0], h.swept[1], tics_x, tics_y, static_cast<double>(h.xs.size()) - 0.5,
+        static_cast<double>(h.ys.size()) - 0.5, metric_name(h.metric), h.stem,
+        std::lower_bound(h.xs.begin(), h.xs.end(), h.best->params.at(h.swept[0])) - h.xs.begin(),
+        std::lower_bound(h.ys.begin(), h.ys.end(), h.best->params.at(h.swept[1])) - h.ys.begin());
+  }
+  return fmt::format("set title {}\nset xlabel '{}'\nset ylabel 'mean {} (distance units)'\nset xtics ({})\n"
+                     "set xrange [-0.5:{}]\nunset key\nset grid\nplot '{}.dat' using 1:3:4:5 with yerrorlines lw 2 pt 7",
+                     title, h.swept[0], metric_name(h.metric), tics_x, static_cast<double>(h.xs.size()) - 0.5, h.stem);
+}
+
+// The map's figure: its data file written through `w`, its script and caption.
+Figure heat_map_figure(const HeatMap& h, const FigureWriter& w) {
+  w.write(h.stem + ".dat", heat_map_data(h));
+  std::string best_text;
+  for (const std::string& name : h.swept) {
+    best_text += fmt::format("{}{}={}", best_text.empty() ? "" : " ", name, value_text(h.best->params.at(name)));
+  }
+  const std::string interval =
+      fmt::format("{:.2f} [{:.2f}, {:.2f}]", h.best_value.estimate, h.best_value.lo, h.best_value.hi);
+  // Two lines: gp_quoted's single quotes keep \n literal, so the title is double-quoted.
+  std::string title = "\"";
+  for (const char c : fmt::format("{}: mean {}{}", h.algorithm, metric_name(h.metric), h.facet.empty() ? "" : " at " + h.facet) +
+                          "\n" + fmt::format("best {} = {}", best_text, interval)) {
+    title += c == '\n' ? std::string("\\n") : c == '"' || c == '\\' ? std::string("\\") + c : std::string(1, c);
+  }
+  title += "\"";
+  const std::string caption =
+      fmt::format("sweep of {}: mean {} over every run of each setting ({}{}), 95% bootstrap intervals in {}.dat; "
+                  "best: {}, {}",
+                  h.algorithm, metric_name(h.metric), h.swept.size() > 1 ? h.swept[0] + " x " + h.swept[1] : h.swept[0],
+                  h.facet.empty() ? "" : ", at " + h.facet, h.stem, best_text, interval);
+  return {{h.stem, caption}, gp_terminals(h.stem, heat_map_plot(h, title))};
+}
+
 std::vector<Figure> heat_maps(const RunSet& s, const FigureWriter& w, const std::string& algorithm,
                               const std::vector<Setting>& settings, const std::vector<std::string>& swept,
                               Metric metric) {
   std::vector<Figure> out;
-  const std::vector<double> xs = values_of(settings, swept[0]);
-  const std::vector<double> ys = swept.size() > 1 ? values_of(settings, swept[1]) : std::vector<double>{0.0};
   // Facets: the distinct values of the other swept parameters.
   std::map<std::vector<double>, std::vector<const Setting*>> facets;
   for (const Setting& st : settings) {
@@ -116,92 +194,39 @@ std::vector<Figure> heat_maps(const RunSet& s, const FigureWriter& w, const std:
   const std::string m = metric == Metric::atpd ? "atpd" : "autd";
   std::size_t f = 0;
   for (const auto& [key, members] : facets) {
-    std::string facet;
+    HeatMap h;
+    h.algorithm = algorithm;
+    h.metric = metric;
+    h.swept = swept;
+    h.xs = values_of(settings, swept[0]);
+    h.ys = swept.size() > 1 ? values_of(settings, swept[1]) : std::vector<double>{0.0};
     for (std::size_t i = 2; i < swept.size(); ++i) {
-      facet += fmt::format("{}{}={}", facet.empty() ? "" : " ", swept[i], value_text(key[i - 2]));
+      h.facet += fmt::format("{}{}={}", h.facet.empty() ? "" : " ", swept[i], value_text(key[i - 2]));
     }
-    const std::string stem = fmt::format("sweep_{}_{}{}", m, file_safe(algorithm), facets.size() > 1 ? fmt::format("_{}", ++f) : "");
-    std::map<std::pair<std::size_t, std::size_t>, stats::Interval> cell;
-    const Setting* best = nullptr;
-    stats::Interval best_value{INFINITY, 0.0, 0.0};
+    h.stem = fmt::format("sweep_{}_{}{}", m, file_safe(algorithm), facets.size() > 1 ? fmt::format("_{}", ++f) : "");
     for (const Setting* st : members) {
-      const auto i = static_cast<std::size_t>(std::lower_bound(xs.begin(), xs.end(), st->params.at(swept[0])) - xs.begin());
+      const auto i = static_cast<std::size_t>(std::lower_bound(h.xs.begin(), h.xs.end(), st->params.at(swept[0])) - h.xs.begin());
       const std::size_t j = swept.size() > 1
-          ? static_cast<std::size_t>(std::lower_bound(ys.begin(), ys.end(), st->params.at(swept[1])) - ys.begin())
+          ? static_cast<std::size_t>(std::lower_bound(h.ys.begin(), h.ys.end(), st->params.at(swept[1])) - h.ys.begin())
           : 0;
-      cell[{i, j}] = variant_mean(s, st->variant, metric);
-      if (cell[{i, j}].estimate < best_value.estimate) {
-        best_value = cell[{i, j}];
-        best = st;
+      h.cell[{i, j}] = variant_mean(s, st->variant, metric);
+      if (h.cell[{i, j}].estimate < h.best_value.estimate) {
+        h.best_value = h.cell[{i, j}];
+        h.best = st;
       }
     }
-    if (best == nullptr) continue;
-    std::ostringstream data;
-    data << fmt::format("# {} {}: mean {} over every run of a setting; columns: {} index, {} index, mean, 95% lo, hi{}\n",
-                        algorithm, facet, metric_name(metric), swept[0], swept.size() > 1 ? swept[1] : "-",
-                        facet.empty() ? "" : " (" + facet + ")");
-    for (std::size_t i = 0; i < xs.size(); ++i) {
-      for (std::size_t j = 0; j < ys.size(); ++j) {
-        const auto it = cell.find({i, j});
-        if (it == cell.end()) {
-          data << fmt::format("{} {} NaN NaN NaN\n", i, j);
-        } else {
-          data << fmt::format("{} {} {} {} {}\n", i, j, it->second.estimate, it->second.lo, it->second.hi);
-        }
-      }
-      data << "\n";
-    }
-    w.write(stem + ".dat", data.str());
-    std::string best_text;
-    for (const std::string& name : swept) best_text += fmt::format("{}{}={}", best_text.empty() ? "" : " ", name, value_text(best->params.at(name)));
-    const std::string interval =
-        fmt::format("{:.2f} [{:.2f}, {:.2f}]", best_value.estimate, best_value.lo, best_value.hi);
-    std::string tics_x;
-    for (std::size_t i = 0; i < xs.size(); ++i) tics_x += fmt::format("{}'{}' {}", i ? ", " : "", value_text(xs[i]), i);
-    std::string tics_y;
-    for (std::size_t j = 0; j < ys.size(); ++j) tics_y += fmt::format("{}'{}' {}", j ? ", " : "", value_text(ys[j]), j);
-    // Two lines: gp_quoted's single quotes keep \n literal, so the title is double-quoted.
-    std::string title = "\"";
-    for (const char c : fmt::format("{}: mean {}{}", algorithm, metric_name(metric), facet.empty() ? "" : " at " + facet) +
-                            "\n" + fmt::format("best {} = {}", best_text, interval)) {
-      title += c == '\n' ? std::string("\\n") : c == '"' || c == '\\' ? std::string("\\") + c : std::string(1, c);
-    }
-    title += "\"";
-    std::string plot;
-    if (swept.size() > 1) {
-      plot = fmt::format(
-          "set title {}\nset xlabel '{}'\nset ylabel '{}'\nset xtics ({})\nset ytics ({})\n"
-          "set xrange [-0.5:{}]\nset yrange [-0.5:{}]\nset cblabel 'mean {} (distance units)'\n"
-          "set palette defined (0 '#2c7bb6', 0.5 '#ffffbf', 1 '#d7191c')\nunset key\n"
-          "plot '{}.dat' using 1:2:3 with image, '' using 1:2:(sprintf('%.1f', $3)) with labels font ',9', "
-          "'+' using ({}):({}):('best') every ::0::0 with labels offset 0,1.1 font ',9'",
-          title, swept[0], swept[1], tics_x, tics_y, static_cast<double>(xs.size()) - 0.5,
-          static_cast<double>(ys.size()) - 0.5, metric_name(metric), stem,
-          std::lower_bound(xs.begin(), xs.end(), best->params.at(swept[0])) - xs.begin(),
-          std::lower_bound(ys.begin(), ys.end(), best->params.at(swept[1])) - ys.begin());
-    } else {
-      plot = fmt::format("set title {}\nset xlabel '{}'\nset ylabel 'mean {} (distance units)'\nset xtics ({})\n"
-                         "set xrange [-0.5:{}]\nunset key\nset grid\nplot '{}.dat' using 1:3:4:5 with yerrorlines lw 2 pt 7",
-                         title, swept[0], metric_name(metric), tics_x,
-                         static_cast<double>(xs.size()) - 0.5, stem);
-    }
-    const std::string caption =
-        fmt::format("sweep of {}: mean {} over every run of each setting ({}{}), 95% bootstrap intervals in {}.dat; "
-                    "best: {}, {}",
-                    algorithm, metric_name(metric), swept.size() > 1 ? swept[0] + " x " + swept[1] : swept[0],
-                    facet.empty() ? "" : ", at " + facet, stem, best_text, interval);
-    out.push_back({{stem, caption}, gp_terminals(stem, plot)});
+    if (h.best == nullptr) continue;
+    out.push_back(heat_map_figure(h, w));
   }
   return out;
 }
 
 }  // namespace
 
-std::vector<Figure> critical_difference_diagrams(const RunSet& s, const FigureWriter& w) {
+std::vector<Figure> critical_difference_diagrams(const std::vector<RankTest>& ranks, const FigureWriter& w) {
   std::vector<Figure> out;
-  for (const Metric m : {Metric::atpd, Metric::autd}) {
-    const RankTest t = rank_treatments(s, m);
-    if (t.friedman.mean_ranks.size() >= 2) out.push_back(cd_diagram(s, w, m));
+  for (const RankTest& t : ranks) {
+    if (t.friedman.mean_ranks.size() >= 2) out.push_back(cd_diagram(t, w));
   }
   return out;
 }

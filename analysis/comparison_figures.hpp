@@ -10,12 +10,15 @@
 #include <vector>
 
 #include "analysis/gnuplot.hpp"
+#include "analysis/ranks.hpp"
 #include "analysis/run_records.hpp"
 #include "experiments/sqlite.hpp"
 
 namespace swarmbench {
 
-std::vector<Figure> critical_difference_diagrams(const RunSet& s, const FigureWriter& w);
+// A diagram per rank test of 2 or more treatments (`ranks`: rank_treatments' results).
+std::vector<Figure> critical_difference_diagrams(const std::vector<RankTest>& ranks, const FigureWriter& w);
+// The heat maps of every algorithm run with 3 or more settings (from db's variant_params).
 std::vector<Figure> sweep_heat_maps(const RunSet& s, sql::Database& db, const FigureWriter& w);
 
 }  // namespace swarmbench

@@ -54,6 +54,35 @@ class Plot {
   std::ostream& out_;
 };
 
+// Each robot's path from its start (a square) to where it ended (a circle), its goal's
+// track dotted and the goal at the end a star, in the robot's colour.
+void draw_robots(const Recording& rec, Plot& plot, std::ostream& out) {
+  const double r = rec.config.robot_radius;
+  const Frame& first = rec.frames.front();
+  const Frame& last = rec.frames.back();
+  for (std::size_t i = 0; i < first.robots.size(); ++i) {
+    const char* color = palette[i % palette.size()];
+    std::vector<Vec2> goal_track;
+    std::vector<Vec2> robot_track;
+    for (const Frame& f : rec.frames) {
+      goal_track.push_back(f.goals[i]);
+      robot_track.push_back(f.robots[i]);
+    }
+    plot.polyline(goal_track, color, 1.2, R"(stroke-dasharray="2 3")");
+    plot.polyline(robot_track, color, 2.0, "");
+    const Vec2& s = first.robots[i];
+    fmt::print(out, R"(<rect x="{:.2f}" y="{:.2f}" width="8" height="8" fill="{}"/>)" "\n",
+               plot.x(s.x()) - 4, plot.y(s.y()) - 4, color);
+    const Vec2& e = last.robots[i];
+    fmt::print(out, R"(<circle cx="{:.2f}" cy="{:.2f}" r="{:.2f}" fill="{}" stroke="black"/>)" "\n",
+               plot.x(e.x()), plot.y(e.y()), std::max(2.0, plot.len(r)), color);
+    const Vec2& g = last.goals[i];
+    fmt::print(out, R"(<text x="{:.2f}" y="{:.2f}" fill="{}" font-size="18" text-anchor="middle" )"
+               R"(dominant-baseline="central">&#9733;</text>)" "\n",
+               plot.x(g.x()), plot.y(g.y()), color);
+  }
+}
+
 }  // namespace
 
 void write_episode_svg(const Recording& rec, const EpisodeMetrics& m, const std::string& title,
@@ -88,27 +117,7 @@ void write_episode_svg(const Recording& rec, const EpisodeMetrics& m, const std:
     plot.polyline(track, "#999", 1.0, "");
     plot.box(last.boxes[b], rec.box_sides[b], R"(fill="#777" fill-opacity="0.55" stroke="#333")");
   }
-  for (std::size_t i = 0; i < first.robots.size(); ++i) {
-    const char* color = palette[i % palette.size()];
-    std::vector<Vec2> goal_track;
-    std::vector<Vec2> robot_track;
-    for (const Frame& f : rec.frames) {
-      goal_track.push_back(f.goals[i]);
-      robot_track.push_back(f.robots[i]);
-    }
-    plot.polyline(goal_track, color, 1.2, R"(stroke-dasharray="2 3")");
-    plot.polyline(robot_track, color, 2.0, "");
-    const Vec2& s = first.robots[i];
-    fmt::print(out, R"(<rect x="{:.2f}" y="{:.2f}" width="8" height="8" fill="{}"/>)" "\n",
-               plot.x(s.x()) - 4, plot.y(s.y()) - 4, color);
-    const Vec2& e = last.robots[i];
-    fmt::print(out, R"(<circle cx="{:.2f}" cy="{:.2f}" r="{:.2f}" fill="{}" stroke="black"/>)" "\n",
-               plot.x(e.x()), plot.y(e.y()), std::max(2.0, plot.len(r)), color);
-    const Vec2& g = last.goals[i];
-    fmt::print(out, R"(<text x="{:.2f}" y="{:.2f}" fill="{}" font-size="18" text-anchor="middle" )"
-               R"(dominant-baseline="central">&#9733;</text>)" "\n",
-               plot.x(g.x()), plot.y(g.y()), color);
-  }
+  draw_robots(rec, plot, out);
   for (const Collision& c : rec.collisions) {
     const Frame& at = rec.frames[static_cast<std::size_t>(c.step)];
     if (c.is_box()) {

@@ -80,7 +80,7 @@ Figure utd_curves(const RunSet& s, const std::map<long long, StepCurve>& curves,
       if (r.variant == v && it != normalised.end() && !it->second.empty()) of_variant.push_back(&it->second);
     }
     data << "# " << s.variants[v] << "\n";
-    const std::vector<BandPoint> band = mean_band(of_variant, AfterEnd::zero);
+    const std::vector<stats::BandPoint> band = stats::mean_band(of_variant, stats::AfterEnd::zero);
     for (std::size_t t = 0; t < band.size(); ++t) {
       data << fmt::format("{} {} {} {}\n", t, band[t].mean, band[t].lo, band[t].hi);
     }
@@ -170,12 +170,13 @@ std::vector<FigureFile> episode_figure(const RunSet& s, sql::Database& db, const
 }  // namespace
 
 std::vector<FigureFile> draw_figures(const RunSet& s, const std::map<long long, StepCurve>& curves,
-                                     sql::Database& db, const fs::path& dir, const std::vector<fs::path>& inputs,
-                                     std::vector<std::string>& files, std::vector<std::string>& warnings) {
+                                     const std::vector<RankTest>& ranks, sql::Database& db, const fs::path& dir,
+                                     const std::vector<fs::path>& inputs, std::vector<std::string>& files,
+                                     std::vector<std::string>& warnings) {
   const FigureWriter w{dir, inputs, files};
   std::vector<Figure> figures{tpd_box(s, w), tpd_collisions(s, w), utd_curves(s, curves, w), capture_curves(s, db, w)};
   for (Figure& f : paper_figures(s, curves, w)) figures.push_back(std::move(f));
-  for (Figure& f : critical_difference_diagrams(s, w)) figures.push_back(std::move(f));
+  for (Figure& f : critical_difference_diagrams(ranks, w)) figures.push_back(std::move(f));
   for (Figure& f : sweep_heat_maps(s, db, w)) figures.push_back(std::move(f));
   std::vector<FigureFile> out = episode_figure(s, db, w, warnings);
   for (const Figure& f : figures) {

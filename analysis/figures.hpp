@@ -13,18 +13,20 @@
 #include <vector>
 
 #include "analysis/gnuplot.hpp"
+#include "analysis/ranks.hpp"
 #include "analysis/run_records.hpp"
 #include "experiments/sqlite.hpp"
 
 namespace swarmbench {
 
 // Writes every figure of `runs` into `dir` (`curves`: load_step_curves of db; db for
-// the robots' capture times, the variants' parameters and the replayed episode);
+// the robots' capture times, the variants' parameters and the replayed episode; `ranks`:
+// the experiment's rank tests, for the critical-difference diagrams);
 // returns them, and appends every file written to `files` and a line to `warnings` for
 // a figure it had to leave out (Figure 5, when the stored run does not replay bit for
 // bit here). Throws Error when gnuplot is missing or fails, naming the script.
 std::vector<FigureFile> draw_figures(const RunSet& runs, const std::map<long long, StepCurve>& curves,
-                                     sql::Database& db, const std::filesystem::path& dir,
+                                     const std::vector<RankTest>& ranks, sql::Database& db, const std::filesystem::path& dir,
                                      const std::vector<std::filesystem::path>& inputs,
                                      std::vector<std::string>& files, std::vector<std::string>& warnings);
 

@@ -101,31 +101,6 @@ std::string gp_terminals(const std::string& stem, const std::string& plot) {
       stem, plot);
 }
 
-std::vector<BandPoint> mean_band(const std::vector<const std::vector<double>*>& curves, AfterEnd after_end) {
-  std::size_t length = 0;
-  for (const auto* c : curves) length = std::max(length, c->size());
-  std::vector<BandPoint> out(length);
-  const auto n = static_cast<double>(curves.size());
-  for (std::size_t t = 0; t < length && n > 0; ++t) {
-    double sum = 0.0;
-    double squares = 0.0;
-    for (const auto* c : curves) {
-      const double x = t < c->size() ? (*c)[t] : after_end == AfterEnd::zero || c->empty() ? 0.0 : c->back();
-      sum += x;
-      squares += x * x;
-    }
-    out[t] = mean_interval(sum, squares, n);
-  }
-  return out;
-}
-
-BandPoint mean_interval(double sum, double squares, double n) {
-  const double mean = sum / n;
-  const double sd = n > 1 ? std::sqrt(std::max(0.0, (squares - n * mean * mean) / (n - 1))) : 0.0;
-  const double half = 1.96 * sd / std::sqrt(n);
-  return {mean, mean - half, mean + half};
-}
-
 std::string file_safe(const std::string& label) {
   std::string out;
   for (const char c : label) {

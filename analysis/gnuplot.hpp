@@ -10,7 +10,7 @@
 namespace swarmbench {
 
 struct FigureFile {
-  std::string stem;  // "tpd_box": tpd_box.{gp,dat,svg,png}
+  std::string stem;  // "tpd_box": tpd_box.{gp,dat,svg,png} (Figure 5, "episode", has only its SVG)
   std::string caption;
 };
 
@@ -20,11 +20,14 @@ struct Figure {
   std::string script;
 };
 
+// Writes one experiment's figure files into `dir`.
 struct FigureWriter {
   const std::filesystem::path& dir;
   const std::vector<std::filesystem::path>& inputs;  // never a target
   std::vector<std::string>& files;                   // every file written
 
+  // Writes `text` as dir/name, whole or not at all (AtomicFile), and records it in
+  // `files`; throws Error ("--output: ...") when that path is one of `inputs`.
   void write(const std::string& name, const std::string& text) const;
   // Writes the figure's script, runs gnuplot on it, and records the SVG and PNG.
   // Throws Error when gnuplot is missing or fails, naming the script.
@@ -36,19 +39,6 @@ std::string gp_quoted(const std::string& s);  // a gnuplot single-quoted string
 std::string gp_joined(const std::vector<std::string>& plots);
 // A script that draws `plot` as STEM.svg and again as STEM.png.
 std::string gp_terminals(const std::string& stem, const std::string& plot);
-// Per t, the mean over curves of unequal length with a 95% band (mean +- 1.96 standard
-// errors). A curve that ended counts `after_end` after it: 0 (a run whose goals were all
-// captured has UTD 0 from then on) or its last value (time no longer grows).
-struct BandPoint {
-  double mean = 0.0;
-  double lo = 0.0;
-  double hi = 0.0;
-};
-// The mean of n > 0 values from their sum and sum of squares, with that band.
-BandPoint mean_interval(double sum, double squares, double n);
-enum class AfterEnd { zero, last };
-std::vector<BandPoint> mean_band(const std::vector<const std::vector<double>*>& curves, AfterEnd after_end);
-
 // `label` made safe as part of a file name ("hbmo-tabu alpha=0.5" -> "hbmo-tabu_alpha_0.5").
 std::string file_safe(const std::string& label);
 

@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "analysis/statistics.hpp"
+
 namespace swarmbench {
 namespace {
 
@@ -60,8 +62,8 @@ Figure autd_curves(const RunSet& s, const std::map<long long, StepCurve>& curves
                       s.variants[variant], sym);
   std::vector<std::string> plots;
   for (std::size_t l = 0; l < levels.size(); ++l) {
-    const std::vector<BandPoint> u = mean_band(utd[l], AfterEnd::zero);
-    const std::vector<BandPoint> ms = mean_band(time[l], AfterEnd::last);
+    const std::vector<stats::BandPoint> u = stats::mean_band(utd[l], stats::AfterEnd::zero);
+    const std::vector<stats::BandPoint> ms = stats::mean_band(time[l], stats::AfterEnd::last);
     data << fmt::format("# {} = {}: {} runs\n", sym, level_text(levels[l]), utd[l].size());
     for (std::size_t t = 0; t < u.size(); ++t) {
       data << fmt::format("{} {} {} {} {}\n", t, 1e3 * ms[t].mean, u[t].mean, u[t].lo, u[t].hi);
@@ -115,7 +117,7 @@ Figure atpd_against(const RunSet& s, const FigureWriter& w, WorldAxis x, const W
         ++runs;
       }
       if (runs == 0) continue;
-      const BandPoint b = mean_interval(sum, squares, static_cast<double>(runs));
+      const stats::BandPoint b = stats::mean_interval(sum, squares, static_cast<double>(runs));
       data << fmt::format("{} {} {} {} {}\n", xv, b.mean, b.lo, b.hi, runs);
     }
     data << "\n\n";

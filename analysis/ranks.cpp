@@ -24,9 +24,9 @@ bool same_stored_run(const RunRecord& a, const RunRecord& b) {
          a.wall == b.wall && a.evaluations == b.evaluations && a.screens == b.screens;
 }
 
-using Runs = std::map<BlockKey, const RunRecord*>;
+using RunsByBlock = std::map<BlockKey, const RunRecord*>;
 
-bool identical(const Runs& a, const Runs& b) {
+bool identical(const RunsByBlock& a, const RunsByBlock& b) {
   if (a.size() != b.size()) return false;
   for (const auto& [key, r] : a) {
     const auto it = b.find(key);
@@ -35,20 +35,12 @@ bool identical(const Runs& a, const Runs& b) {
   return true;
 }
 
-}  // namespace
-
-RankTest rank_treatments(const RunSet& s, Metric metric) {
-  RankTest t;
-  t.metric = metric;
-  const std::vector<std::string> groups = s.groups();
-  // runs[variant][group] by block
-  std::map<std::size_t, std::map<std::size_t, Runs>> runs;
-  for (const RunRecord& r : s.runs) {
-    const auto g = static_cast<std::size_t>(
-        std::find(groups.begin(), groups.end(), s.conditions[r.condition].group) - groups.begin());
-    runs[r.variant][g][block_of(s, r)] = &r;
-  }
-  std::vector<const Runs*> columns;
+// The treatments of `s` into `t` (labels, variants, groups, merged) and their runs by
+// block, one column each.
+std::vector<const RunsByBlock*> treatment_columns(const RunSet& s,
+                                                  const std::map<std::size_t, std::map<std::size_t, RunsByBlock>>& runs,
+                                                  const std::vector<std::string>& groups, RankTest& t) {
+  std::vector<const RunsByBlock*> columns;
   for (const auto& [variant, by_group] : runs) {
     // Classes of identical groups, in group order.
     std::vector<std::vector<std::size_t>> classes;
@@ -80,9 +72,14 @@ RankTest rank_treatments(const RunSet& s, Metric metric) {
       columns.push_back(&by_group.at(c.front()));
     }
   }
-  // Units: the blocks joined by shared world seeds.
+  return columns;
+}
+
+// Per unit (blocks joined by shared world seeds) where every column ran, each column's
+// mean ln(x + c) over the unit's blocks.
+std::vector<std::vector<double>> unit_means(const std::vector<const RunsByBlock*>& columns, Metric metric) {
   std::map<BlockKey, std::vector<std::uint64_t>> seeds;
-  for (const Runs* col : columns) {
+  for (const RunsByBlock* col : columns) {
     for (const auto& [key, r] : *col) seeds[key].push_back(r->world_seed);
   }
   std::vector<BlockKey> keys;
@@ -94,7 +91,7 @@ RankTest rank_treatments(const RunSet& s, Metric metric) {
   std::vector<std::vector<double>> complete;
   for (const auto& unit : units_of(key_seeds)) {
     std::vector<double> row;
-    for (const Runs* col : columns) {
+    for (const RunsByBlock* col : columns) {
       double sum = 0.0;
       std::size_t count = 0;
       for (const std::size_t i : unit) {
@@ -108,6 +105,24 @@ RankTest rank_treatments(const RunSet& s, Metric metric) {
     }
     if (row.size() == columns.size()) complete.push_back(std::move(row));
   }
+  return complete;
+}
+
+}  // namespace
+
+RankTest rank_treatments(const RunSet& s, Metric metric) {
+  RankTest t;
+  t.metric = metric;
+  const std::vector<std::string> groups = s.groups();
+  // runs[variant][group] by block
+  std::map<std::size_t, std::map<std::size_t, RunsByBlock>> runs;
+  for (const RunRecord& r : s.runs) {
+    const auto g = static_cast<std::size_t>(
+        std::find(groups.begin(), groups.end(), s.conditions[r.condition].group) - groups.begin());
+    runs[r.variant][g][block_of(s, r)] = &r;
+  }
+  const std::vector<const RunsByBlock*> columns = treatment_columns(s, runs, groups, t);
+  const std::vector<std::vector<double>> complete = unit_means(columns, metric);
   t.blocks = complete.size();
   if (columns.size() < 2 || complete.size() < 2) return t;
   t.friedman = stats::friedman(complete);

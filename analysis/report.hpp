@@ -6,8 +6,8 @@
 // Markdown, CSV and LaTeX, every run's provenance as CSV only; an index.md per
 // experiment and for DIR, and DIR/index.html with a table of contents and links to
 // every file. Every file is written whole or not at all (AtomicFile), and the report is
-// staged in a hidden folder and moved into place whole.
-#include <ostream>
+// staged in a hidden folder and moved into place whole (report_publish.hpp). The pages
+// are rendered by report_page.hpp; report.cpp declares what each page shows.
 #include <string>
 #include <vector>
 
@@ -17,7 +17,7 @@ namespace swarmbench {
 
 struct ReportSummary {
   std::vector<std::string> files;     // every file written
-  std::vector<std::string> warnings;  // one line per experiment with failed or missing tasks
+  std::vector<std::string> warnings;  // a line per experiment with failed or missing tasks, per figure left out
 };
 
 // Throws Error for a missing or foreign database or one with no stored runs, before
@@ -26,9 +26,5 @@ struct ReportSummary {
 // (condition, run) blocks incomplete, which every paired comparison leaves out.
 ReportSummary write_report(const std::vector<std::string>& databases, const std::string& dir,
                            const VerdictSettings& settings = {});
-
-// `swarmbench claims DB`: the claims' verdicts as a Markdown table, in short (the
-// report's claims table also gives each test and the rows it used).
-void print_claims(const std::string& database, const VerdictSettings& settings, std::ostream& out);
 
 }  // namespace swarmbench

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "analysis/cell_means.hpp"
 #include "analysis/claims.hpp"
 #include "analysis/paper_table1.hpp"
 #include "analysis/results_table.hpp"
@@ -35,75 +36,65 @@ bool is_table1_experiment(const RunSet& s) {
 
 }  // namespace
 
+namespace {
+
+std::string summary_caption(const RunSet& s, bool paper) {
+  return fmt::format("{}: per condition and algorithm, the mean over runs with a 95% bootstrap interval; "
+                     "last capture: steps to the team's last capture, censored at H; robot capture: the mean "
+                     "robot's capture step, censored at H; move / v: a robot's path length over the steps it "
+                     "moved and v (1: every move full length), mean over robots; "
+                     "TPD below ideal: the share of TPD from robots whose path was shorter than the ideal pursuer's; "
+                     "collisions per run by kind; costs per planning step{}",
+                     s.experiment, paper ? "; * marks the lowest of a condition, ours and the paper's" : "");
+}
+
+// One cell's row, its mean ATPD marked when it is the condition's lowest (`best`).
+std::vector<std::string> summary_row(const RunSet& s, std::size_t c, std::size_t v, const CellRuns& cell, bool paper,
+                                     double best) {
+  std::vector<double> tpd, per_robot, autd;
+  for (const RunRecord* r : cell.runs) {
+    tpd.push_back(r->tpd);
+    per_robot.push_back(metric_value(*r, Metric::atpd_per_robot));
+    autd.push_back(r->autd);
+  }
+  const RunTotals& t = cell.totals;
+  const std::uint64_t seed = 1 + c * s.variants.size() + v;  // fixed per cell: the same report every time
+  const stats::Interval atpd = stats::bootstrap_mean(tpd, 0.95, 2000, seed);
+  return {s.conditions[c].label, s.variants[v], std::to_string(t.runs),
+          with_ci(atpd) + (paper && atpd.estimate == best ? " *" : ""),
+          with_ci(stats::bootstrap_mean(per_robot, 0.95, 2000, seed)), with_ci(stats::bootstrap_mean(autd, 0.95, 2000, seed)),
+          cell_fixed(t.mean(t.capture_time), 1), cell_fixed(t.mean(t.robot_capture_time), 1),
+          cell_fixed(t.mean(t.move_per_v), 3), fmt::format("{:.0f}%", t.mean(100.0 * t.success)),
+          t.tpd > 0 ? fmt::format("{:.1f}%", 100.0 * t.tpd_below_ideal / t.tpd) : "-", cell_fixed(t.mean(t.box_blocked)),
+          cell_fixed(t.mean(t.box_swept)), cell_fixed(t.mean(t.robot_collisions)), cell_fixed(t.mean(t.wall)),
+          cell_fixed(t.per_step(t.evaluations), 1), cell_fixed(t.per_step(t.screens), 1),
+          cell_fixed(t.per_step(1e3 * t.cpu_seconds), 3)};
+}
+
+}  // namespace
+
 TextTable summary_table(const RunSet& s) {
   const bool paper = is_table1_experiment(s);
   TextTable t;
-  t.caption = fmt::format("{}: per condition and algorithm, the mean over runs with a 95% bootstrap interval; "
-                          "last capture: steps to the team's last capture, censored at H; robot capture: the mean "
-                          "robot's capture step, censored at H; move / v: a robot's path length over the steps it "
-                          "moved and v (1: every move full length), mean over robots; "
-                          "TPD below ideal: the share of TPD from robots whose path was shorter than the ideal pursuer's; "
-                          "collisions per run by kind; costs per planning step{}",
-                          s.experiment, paper ? "; * marks the lowest of a condition, ours and the paper's" : "");
+  t.caption = summary_caption(s, paper);
   t.header = {"condition", "algorithm", "runs", "ATPD", "ATPD per robot", "AUTD", "last capture", "robot capture",
               "move / v", "success", "TPD below ideal",
               "box blocked", "box swept", "robot", "wall", "evaluations", "screen calls", "CPU ms"};
   if (paper) t.header.insert(t.header.end(), {"paper ATPD", "paper AUTD"});
-  std::map<std::pair<std::size_t, std::size_t>, std::vector<const RunRecord*>> cells;
-  for (const RunRecord& r : s.runs) cells[{r.condition, r.variant}].push_back(&r);
+  const std::vector<std::vector<CellRuns>> cells = cells_of(s);
   for (std::size_t c = 0; c < s.conditions.size(); ++c) {
     // The lowest mean ATPD of the condition, ours and the paper's, for the marks.
     double best = INFINITY;
     double best_paper = INFINITY;
     for (std::size_t v = 0; v < s.variants.size(); ++v) {
-      const auto it = cells.find({c, v});
-      if (it == cells.end()) continue;
-      double sum = 0.0;
-      for (const RunRecord* r : it->second) sum += r->tpd;
-      best = std::min(best, sum / static_cast<double>(it->second.size()));
+      const RunTotals& totals = cells[c][v].totals;
+      if (totals.runs == 0) continue;
+      best = std::min(best, totals.mean(totals.tpd));
       if (paper) best_paper = std::min(best_paper, paper_value(s.conditions[c].problem, s.variants[v], true));
     }
     for (std::size_t v = 0; v < s.variants.size(); ++v) {
-      const auto it = cells.find({c, v});
-      if (it == cells.end()) continue;
-      const auto& runs = it->second;
-      std::vector<double> tpd, per_robot, autd;
-      double success = 0, blocked = 0, swept = 0, robot = 0, wall = 0, steps = 0, evals = 0, screens = 0, cpu = 0;
-      double tpd_sum = 0, below = 0, last_capture = 0, robot_capture = 0, move = 0;
-      for (const RunRecord* r : runs) {
-        tpd.push_back(r->tpd);
-        per_robot.push_back(metric_value(*r, Metric::atpd_per_robot));
-        autd.push_back(r->autd);
-        success += r->success ? 1 : 0;
-        tpd_sum += r->tpd;
-        below += r->tpd_below_ideal;
-        last_capture += r->capture_time;
-        robot_capture += r->robot_capture_time;
-        move += r->move_per_v;
-        blocked += r->box_blocked;
-        swept += r->box_swept;
-        robot += r->robot_collisions;
-        wall += r->wall;
-        steps += r->steps;
-        evals += r->evaluations;
-        screens += r->screens;
-        cpu += r->cpu_seconds;
-      }
-      const auto n = static_cast<double>(runs.size());
-      const std::uint64_t seed = 1 + c * s.variants.size() + v;  // fixed per cell: the same report every time
-      const stats::Interval atpd = stats::bootstrap_mean(tpd, 0.95, 2000, seed);
-      std::vector<std::string> row{s.conditions[c].label, s.variants[v], std::to_string(runs.size()),
-                                   with_ci(atpd) + (paper && atpd.estimate == best ? " *" : ""),
-                                   with_ci(stats::bootstrap_mean(per_robot, 0.95, 2000, seed)),
-                                   with_ci(stats::bootstrap_mean(autd, 0.95, 2000, seed)),
-                                   cell_fixed(last_capture / n, 1), cell_fixed(robot_capture / n, 1),
-                                   cell_fixed(move / n, 3),
-                                   fmt::format("{:.0f}%", 100.0 * success / n),
-                                   tpd_sum > 0 ? fmt::format("{:.1f}%", 100.0 * below / tpd_sum) : "-", cell_fixed(blocked / n),
-                                   cell_fixed(swept / n),
-                                   cell_fixed(robot / n), cell_fixed(wall / n), cell_fixed(steps > 0 ? evals / steps : 0.0, 1),
-                                   cell_fixed(steps > 0 ? screens / steps : 0.0, 1),
-                                   cell_fixed(steps > 0 ? 1e3 * cpu / steps : 0.0, 3)};
+      if (cells[c][v].totals.runs == 0) continue;
+      std::vector<std::string> row = summary_row(s, c, v, cells[c][v], paper, best);
       if (paper) {
         const double pa = paper_value(s.conditions[c].problem, s.variants[v], true);
         row.push_back(cell_fixed(pa) + (pa == best_paper ? " *" : ""));

@@ -16,53 +16,21 @@ std::string label_without_problem(const std::string& label) {
   return label_without(label, {"problem="}, "all problems");
 }
 
-ResultsTable load_results_table(sql::Database& db) {
+ResultsTable results_table(const RunSet& s) {
   ResultsTable t;
-  const RunSet layout = load_layout(db);
-  t.experiment = layout.experiment;
-  t.runs_per_cell = layout.runs_per_cell;
-  for (const ConditionInfo& c : layout.conditions) t.rows.push_back({c.label, c.problem, c.robots, c.obstacles});
-  t.variants = layout.variants;
-  t.cells.assign(t.rows.size(), std::vector<Cell>(t.variants.size()));
-  t.failed = load_failures(db).size();
-  sql::Statement q(db,
-                   "SELECT tasks.condition, tasks.variant, count(*), avg(runs.tpd), avg(runs.autd), avg(runs.success), "
-                   "avg(runs.collisions_obstacle + runs.collisions_robot + runs.collisions_wall), total(runs.steps), total(runs.evaluations), "
-                   "total(runs.screen_calls), total(runs.planning_cpu_seconds) FROM runs JOIN tasks USING (task_id) "
-                   "GROUP BY tasks.condition, tasks.variant");
-  while (q.step()) {
-    Cell& c = t.cells.at(static_cast<std::size_t>(q.integer(0))).at(static_cast<std::size_t>(q.integer(1)));
-    c.runs = static_cast<int>(q.integer(2));
-    c.atpd = q.real(3);
-    c.autd = q.real(4);
-    c.success = q.real(5);
-    c.collisions = q.real(6);
-    c.steps = q.real(7);
-    c.evaluations = q.real(8);
-    c.screens = q.real(9);
-    c.cpu_seconds = q.real(10);
+  t.experiment = s.experiment;
+  t.runs_per_cell = s.runs_per_cell;
+  for (const ConditionInfo& c : s.conditions) t.rows.push_back({c.label, c.problem, c.robots, c.obstacles});
+  t.variants = s.variants;
+  t.failed = s.failures.size();
+  for (const std::vector<CellRuns>& row : cells_of(s)) {
+    t.cells.emplace_back();
+    for (const CellRuns& c : row) t.cells.back().push_back(c.totals);
   }
   return t;
 }
 
-namespace {
-
-void add_runs(Cell& into, const Cell& c) {
-  const double n = into.runs + c.runs;
-  if (n == 0) return;
-  auto mean = [&](double a, double b) { return (a * into.runs + b * c.runs) / n; };
-  into.atpd = mean(into.atpd, c.atpd);
-  into.autd = mean(into.autd, c.autd);
-  into.success = mean(into.success, c.success);
-  into.collisions = mean(into.collisions, c.collisions);
-  into.runs += c.runs;
-  into.steps += c.steps;
-  into.evaluations += c.evaluations;
-  into.screens += c.screens;
-  into.cpu_seconds += c.cpu_seconds;
-}
-
-}  // namespace
+ResultsTable load_results_table(sql::Database& db) { return results_table(load_runs_or_layout(db)); }
 
 ResultsTable pool_over_problems(const ResultsTable& t) {
   ResultsTable out;
@@ -79,14 +47,15 @@ ResultsTable pool_over_problems(const ResultsTable& t) {
       row = out.rows.end() - 1;
     }
     auto& cells = out.cells[static_cast<std::size_t>(row - out.rows.begin())];
-    for (std::size_t j = 0; j < t.variants.size(); ++j) add_runs(cells[j], t.cells[i][j]);
+    for (std::size_t j = 0; j < t.variants.size(); ++j) cells[j].add(t.cells[i][j]);
   }
   return out;
 }
 
 namespace {
 
-std::string number(const Cell& c, double v) { return c.runs > 0 ? fmt::format("{:.2f}", v) : "-"; }
+// A mean or a cost of the cell, or "-" for a cell with no run.
+std::string cell_number(const RunTotals& c, double v) { return c.runs > 0 ? fmt::format("{:.2f}", v) : "-"; }
 
 }  // namespace
 
@@ -103,11 +72,12 @@ void print_results_table(const ResultsTable& t, std::ostream& out) {
              "algorithm", variant_width, "runs", "ATPD", "AUTD", "success", "collisions", "evals", "screens", "cpu ms");
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
     for (std::size_t j = 0; j < t.variants.size(); ++j) {
-      const Cell& c = t.cells[i][j];
+      const RunTotals& c = t.cells[i][j];
       fmt::print(out, "{:<{}}  {:<{}} {:>5} {:>10} {:>10} {:>8} {:>10} {:>8} {:>8} {:>8}\n",
-                 j == 0 ? t.rows[i].label : "", label_width, t.variants[j], variant_width, c.runs, number(c, c.atpd),
-                 number(c, c.autd), c.runs > 0 ? fmt::format("{:.0f}%", 100 * c.success) : "-",
-                 number(c, c.collisions), number(c, c.per_step(c.evaluations)), number(c, c.per_step(c.screens)),
+                 j == 0 ? t.rows[i].label : "", label_width, t.variants[j], variant_width, c.runs,
+                 cell_number(c, c.mean(c.tpd)), cell_number(c, c.mean(c.autd)),
+                 c.runs > 0 ? fmt::format("{:.0f}%", 100 * c.mean(c.success)) : "-", cell_number(c, c.mean(c.collisions)),
+                 cell_number(c, c.per_step(c.evaluations)), cell_number(c, c.per_step(c.screens)),
                  c.runs > 0 ? fmt::format("{:.3f}", 1e3 * c.per_step(c.cpu_seconds)) : "-");
     }
   }
@@ -134,13 +104,9 @@ bool is_table1(const ResultsTable& t) {
   return is_table1(problems, t.variants);
 }
 
-void print_table1_comparison(const ResultsTable& t, std::ostream& out) {
-  std::array<std::size_t, 3> col{};
-  for (std::size_t a = 0; a < 3; ++a) {
-    col[a] = static_cast<std::size_t>(std::find(t.variants.begin(), t.variants.end(), paper_algorithms[a]) -
-                                      t.variants.begin());
-  }
-  const auto& paper = paper_table1();
+namespace {
+
+void print_table1_header(const ResultsTable& t, std::ostream& out) {
   fmt::print(out, "Table 1, ours (mean over k = {} runs) beside the paper's; lowest of each triple marked *\n",
              t.runs_per_cell);
   fmt::print(out, "{:>7} {:>3} {:>3} | {:^29} | {:^29} | {:^29} | {:^29}\n", "", "", "", "ATPD ours", "ATPD paper",
@@ -148,6 +114,18 @@ void print_table1_comparison(const ResultsTable& t, std::ostream& out) {
   fmt::print(out, "{:>7} {:>3} {:>3} |", "problem", "m", "n");
   for (int block = 0; block < 4; ++block) fmt::print(out, " {:>9}{:>10}{:>10} |", "hbmo-tabu", "aco", "pso");
   fmt::print(out, "\n");
+}
+
+}  // namespace
+
+void print_table1_comparison(const ResultsTable& t, std::ostream& out) {
+  std::array<std::size_t, 3> col{};
+  for (std::size_t a = 0; a < 3; ++a) {
+    col[a] = static_cast<std::size_t>(std::find(t.variants.begin(), t.variants.end(), paper_algorithms[a]) -
+                                      t.variants.begin());
+  }
+  const auto& paper = paper_table1();
+  print_table1_header(t, out);
   std::array<std::array<double, 3>, 4> sums{};
   std::array<std::array<int, 3>, 4> lowest{};
   int complete = 0;
@@ -155,11 +133,11 @@ void print_table1_comparison(const ResultsTable& t, std::ostream& out) {
     std::array<std::array<double, 3>, 4> v{};
     bool have = true;
     for (std::size_t a = 0; a < 3; ++a) {
-      const Cell& c = t.cells[p][col[a]];
+      const RunTotals& c = t.cells[p][col[a]];
       have = have && c.runs > 0;
-      v[0][a] = c.atpd;
+      v[0][a] = c.mean(c.tpd);
       v[1][a] = paper[p].atpd[a];
-      v[2][a] = c.autd;
+      v[2][a] = c.mean(c.autd);
       v[3][a] = paper[p].autd[a];
     }
     fmt::print(out, "{:>7} {:>3} {:>3} |", p + 1, t.rows[p].obstacles, t.rows[p].robots);

@@ -1,28 +1,15 @@
 #pragma once
-// Tables made from a results database alone: the mean over stored runs of every
-// (condition, variant), and Table 1 beside the paper's published values.
+// The text tables of `swarmbench table`: the mean over stored runs of every (condition,
+// variant), from the per-cell totals of analysis/cell_means.hpp, and Table 1 beside the
+// paper's published values.
 #include <ostream>
 #include <string>
 #include <vector>
 
+#include "analysis/cell_means.hpp"
 #include "experiments/sqlite.hpp"
 
 namespace swarmbench {
-
-struct Cell {
-  int runs = 0;
-  double atpd = 0.0;  // mean TPD over runs
-  double autd = 0.0;  // mean AUTD over runs
-  double success = 0.0;     // share of runs with every goal captured
-  double collisions = 0.0;  // mean collisions of every kind (box, robot, wall) per run
-  // Sums over runs, for costs per planning step (pooling adds them).
-  double steps = 0.0;
-  double evaluations = 0.0;
-  double screens = 0.0;
-  double cpu_seconds = 0.0;  // thread CPU time of planning
-
-  double per_step(double total) const { return steps > 0 ? total / steps : 0.0; }
-};
 
 struct ResultsTable {
   std::string experiment;
@@ -35,10 +22,13 @@ struct ResultsTable {
   };
   std::vector<Row> rows;               // conditions
   std::vector<std::string> variants;   // labels
-  std::vector<std::vector<Cell>> cells;  // [row][variant]
+  std::vector<std::vector<RunTotals>> cells;  // [row][variant]
   std::size_t failed = 0;                // tasks that failed (not in any cell)
 };
 
+// Every condition of `runs` a row, every variant a column.
+ResultsTable results_table(const RunSet& runs);
+// The same from a database's stored runs (load_runs_or_layout).
 ResultsTable load_results_table(sql::Database& db);
 
 // A condition's label without its "problem=N" part ("all problems" when nothing is

@@ -105,4 +105,20 @@ struct SurvivalStep {
 // (0) there: one step per distinct observed time, in increasing order.
 std::vector<SurvivalStep> kaplan_meier(std::span<const double> times, std::span<const std::uint8_t> observed);
 
+// A mean with its normal-approximation 95% band: mean +- 1.96 standard errors.
+struct BandPoint {
+  double mean = 0.0;
+  double lo = 0.0;
+  double hi = 0.0;
+};
+// The mean of n > 0 values from their sum and sum of squares, with its band (the sample
+// standard deviation, n - 1 in the denominator; no band for a single value).
+BandPoint mean_interval(double sum, double squares, double n);
+// What a curve counts at the times after it ended: 0 (a run whose goals were all
+// captured has UTD 0 from then on) or its last value (time spent no longer grows).
+enum class AfterEnd { zero, last };
+// Per t = 0 .. the longest curve's last, the mean over the curves (of unequal length)
+// with its band, each ended curve counting `after_end`; empty for no curves.
+std::vector<BandPoint> mean_band(const std::vector<const std::vector<double>*>& curves, AfterEnd after_end);
+
 }  // namespace swarmbench::stats

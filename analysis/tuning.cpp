@@ -2,35 +2,16 @@
 
 #include <algorithm>
 #include <map>
-#include <numeric>
 
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
 #include "algorithms/registry.hpp"
+#include "analysis/cell_means.hpp"
+#include "analysis/statistics.hpp"
 #include "core/error.hpp"
 
 namespace swarmbench {
-namespace {
-
-// Ranks 1..n of values (ascending), ties sharing their mean rank.
-std::vector<double> ranks(const std::vector<double>& values) {
-  std::vector<std::size_t> order(values.size());
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return values[a] < values[b]; });
-  std::vector<double> r(values.size());
-  for (std::size_t i = 0; i < order.size();) {
-    std::size_t j = i;
-    while (j + 1 < order.size() && values[order[j + 1]] == values[order[i]]) ++j;
-    const double mean = (static_cast<double>(i + j) / 2.0) + 1.0;
-    for (std::size_t k = i; k <= j; ++k) r[order[k]] = mean;
-    i = j + 1;
-  }
-  return r;
-}
-
-}  // namespace
-
 std::vector<std::string> swept_algorithms(sql::Database& db) {
   std::vector<std::string> out;
   sql::Statement q(db, "SELECT algorithm FROM variants GROUP BY algorithm ORDER BY min(variant)");
@@ -38,66 +19,62 @@ std::vector<std::string> swept_algorithms(sql::Database& db) {
   return out;
 }
 
-std::vector<TunedVariant> rank_variants(sql::Database& db, const std::string& algorithm) {
+namespace {
+
+// The variants of `algorithm` (every variant when empty), in database order, with the
+// index of each in the run set's variants.
+std::vector<TunedVariant> variants_of(sql::Database& db, const std::string& algorithm, std::vector<std::size_t>& index) {
   std::vector<TunedVariant> v;
-  std::vector<long long> ids;  // database variant ids of v's entries
-  {
-    sql::Statement q(db, "SELECT label, algorithm, params_json, variant FROM variants ORDER BY variant");
-    while (q.step()) {
-      TunedVariant t;
-      t.label = q.text(0);
-      t.algorithm = q.text(1);
-      t.params_json = q.text(2);
-      if (!algorithm.empty() && t.algorithm != algorithm) continue;
-      v.push_back(t);
-      ids.push_back(q.integer(3));
-    }
+  sql::Statement q(db, "SELECT label, algorithm, params_json, variant FROM variants ORDER BY variant");
+  while (q.step()) {
+    TunedVariant t;
+    t.label = q.text(0);
+    t.algorithm = q.text(1);
+    t.params_json = q.text(2);
+    if (!algorithm.empty() && t.algorithm != algorithm) continue;
+    v.push_back(t);
+    index.push_back(static_cast<std::size_t>(q.integer(3)));
   }
   if (v.empty()) throw Error(fmt::format("tune: {} holds no variant of '{}'", db.path(), algorithm));
-  std::map<long long, std::size_t> index;
-  for (std::size_t j = 0; j < ids.size(); ++j) index[ids[j]] = j;
-  std::size_t conditions = 0;
-  {
-    sql::Statement q(db, "SELECT count(*) FROM conditions");
-    q.step();
-    conditions = static_cast<std::size_t>(q.integer(0));
-  }
-  // means[condition][variant] for each metric
-  std::vector<std::vector<double>> atpd(conditions, std::vector<double>(v.size(), 0.0));
-  std::vector<std::vector<double>> autd = atpd;
-  std::vector<std::vector<int>> runs(conditions, std::vector<int>(v.size(), 0));
-  sql::Statement q(db,
-                   "SELECT tasks.condition, tasks.variant, count(*), avg(runs.tpd), avg(runs.autd) FROM runs "
-                   "JOIN tasks USING (task_id) GROUP BY tasks.condition, tasks.variant");
-  while (q.step()) {
-    const auto c = static_cast<std::size_t>(q.integer(0));
-    const auto found = index.find(q.integer(1));
-    if (found == index.end()) continue;  // another algorithm's
-    const std::size_t j = found->second;
-    runs.at(c).at(j) = static_cast<int>(q.integer(2));
-    atpd[c][j] = q.real(3);
-    autd[c][j] = q.real(4);
-  }
+  return v;
+}
+
+// Whether the variant's stored parameters are the registry's current defaults.
+bool has_default_params(sql::Database& db, const TunedVariant& t) {
+  sql::Statement p(db, "SELECT name, value FROM variant_params JOIN variants USING (variant) WHERE label = ?");
+  p.bind(1, t.label);
+  ParamValues stored;
+  while (p.step()) stored[p.text(0)] = p.real(1);
+  return stored == resolved_params(t.algorithm, {});
+}
+
+}  // namespace
+
+std::vector<TunedVariant> rank_sweep_settings(sql::Database& db, const std::string& algorithm) {
+  std::vector<std::size_t> index;  // each entry's variant in the run set
+  std::vector<TunedVariant> v = variants_of(db, algorithm, index);
+  const RunSet s = load_runs_or_layout(db);
+  const std::vector<std::vector<CellRuns>> cells = cells_of(s);
+  const std::size_t conditions = cells.size();
   for (std::size_t c = 0; c < conditions; ++c) {
+    std::vector<double> atpd(v.size());  // the variants' means in this condition
+    std::vector<double> autd(v.size());
     for (std::size_t j = 0; j < v.size(); ++j) {
-      if (runs[c][j] == 0) throw Error(fmt::format("tune: variant '{}' has no stored run in condition {}; finish the "
-                                                   "sweep first (run the same command again)", v[j].label, c));
-      v[j].runs += runs[c][j];
-      v[j].atpd += atpd[c][j] / static_cast<double>(conditions);
-      v[j].autd += autd[c][j] / static_cast<double>(conditions);
+      const RunTotals& cell = cells[c].at(index[j]).totals;
+      if (cell.runs == 0) throw Error(fmt::format("tune: variant '{}' has no stored run in condition {}; finish the "
+                                                  "sweep first (run the same command again)", v[j].label, c));
+      atpd[j] = cell.mean(cell.tpd);
+      autd[j] = cell.mean(cell.autd);
+      v[j].runs += cell.runs;
+      v[j].atpd += atpd[j] / static_cast<double>(conditions);
+      v[j].autd += autd[j] / static_cast<double>(conditions);
     }
-    for (const auto* metric : {&atpd, &autd}) {
-      const std::vector<double> r = ranks((*metric)[c]);
+    for (const std::vector<double>* metric : {&atpd, &autd}) {
+      const std::vector<double> r = stats::mid_ranks(*metric);
       for (std::size_t j = 0; j < v.size(); ++j) v[j].score += r[j] / static_cast<double>(2 * conditions);
     }
   }
-  for (TunedVariant& t : v) {
-    sql::Statement p(db, "SELECT name, value FROM variant_params JOIN variants USING (variant) WHERE label = ?");
-    p.bind(1, t.label);
-    ParamValues stored;
-    while (p.step()) stored[p.text(0)] = p.real(1);
-    t.is_default = stored == resolved_params(t.algorithm, {});
-  }
+  for (TunedVariant& t : v) t.is_default = has_default_params(db, t);
   std::stable_sort(v.begin(), v.end(), [](const auto& a, const auto& b) { return a.score < b.score; });
   return v;
 }

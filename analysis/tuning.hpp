@@ -2,7 +2,7 @@
 // Ranking the settings of a tuning sweep, from a results database alone.
 //
 // For every condition and metric (ATPD, AUTD), the variants are ranked by their mean
-// over runs (1 = lowest; ties share the mean rank). A variant's score is its mean rank
+// over runs (analysis/cell_means.hpp; 1 = lowest; ties share the mean rank). A variant's score is its mean rank
 // over all (condition, metric) pairs, so each problem counts equally whatever its
 // scale. The same rule ranks every algorithm's sweep (BENCHMARKS.md, "Tuning parity").
 #include <ostream>
@@ -29,7 +29,8 @@ std::vector<std::string> swept_algorithms(sql::Database& db);
 // Best first, among the variants of `algorithm` (every variant when empty), so a sweep of
 // several algorithms ranks each among its own. Throws Error when one of them has no
 // stored run.
-std::vector<TunedVariant> rank_variants(sql::Database& db, const std::string& algorithm = "");
+std::vector<TunedVariant> rank_sweep_settings(sql::Database& db, const std::string& algorithm = "");
+// The ranking as a text table: the first `top` settings, and the defaults wherever they are.
 void print_ranking(const std::vector<TunedVariant>& ranking, std::size_t top, std::ostream& out);
 
 }  // namespace swarmbench

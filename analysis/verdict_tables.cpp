@@ -50,12 +50,16 @@ std::size_t treatment_of(const RankTest& r, std::size_t v, const std::string& gr
 
 }  // namespace
 
-TextTable claims_table(const RunSet& s, const VerdictSettings& v) {
+ExperimentTests judge_experiment(const RunSet& s, const VerdictSettings& v) {
+  return {judge_claims(s, v), compare_all_pairs(s, v), {rank_treatments(s, Metric::atpd), rank_treatments(s, Metric::autd)}};
+}
+
+TextTable claims_table(const RunSet& s, const std::vector<ClaimResult>& claims, const VerdictSettings& v) {
   TextTable t;
   t.caption = family_note(s, "claim row", v) + "; the unit of analysis is the world (runs sharing a world seed)";
   t.header = {"claim", "", "conditions", "against", "verdict", "claim verdict", "effect [95% CI]", "P(hbmo-tabu lower) [95% CI]",
               "z", "p", "p (Holm)", "TOST p (Holm)", "minimal detectable effect (80% power)", "unit", "test", "note"};
-  for (const ClaimResult& c : judge_claims(s, v)) {
+  for (const ClaimResult& c : claims) {
     std::vector<std::string> row{c.id, c.claim, c.group, c.rival.empty() ? "-" : c.rival, verdict_name(c.verdict),
                                  verdict_name(c.claim_verdict)};
     if (c.paired) {
@@ -77,14 +81,14 @@ TextTable claims_table(const RunSet& s, const VerdictSettings& v) {
   return t;
 }
 
-TextTable comparisons_table(const RunSet& s, const VerdictSettings& v) {
+TextTable comparisons_table(const RunSet& s, const std::vector<PairComparison>& pairs, const VerdictSettings& v) {
   TextTable t;
   t.caption = family_note(s, "pairwise comparison", v) +
               "; pairs within a group, the unit of analysis is the world (runs sharing a world seed); "
               "ratio: first / second, below 1 when the first is lower";
   t.header = {"metric", "conditions", "first", "second", "verdict", "winner", "worlds", "pairs", "median ratio [95% CI]",
               "P(first lower) [95% CI]", "z", "p", "p (Holm)", "TOST p (Holm)", "minimal detectable ratio (80% power)"};
-  for (const PairComparison& c : compare_all_pairs(s, v)) {
+  for (const PairComparison& c : pairs) {
     const PairedEffect& e = c.effect;
     t.rows.push_back({metric_name(c.metric), c.group, s.variants[c.a], s.variants[c.b], comparison_verdict_name(c.verdict),
                       winner(s, c), std::to_string(e.units), std::to_string(e.pairs), interval(e.ratio), interval(e.lower),
@@ -94,15 +98,15 @@ TextTable comparisons_table(const RunSet& s, const VerdictSettings& v) {
   return t;
 }
 
-TextTable ranks_table(const RunSet& s, const VerdictSettings&) {
+TextTable ranks_table(const RunSet& s, const std::vector<RankTest>& ranks) {
   TextTable t;
   t.caption = fmt::format("{}: Friedman over the worlds (units) where every distinct algorithm run ran, on each world's "
                           "mean ln(x + 1); rank 1 = lowest; two differ at alpha = 0.05 when their mean ranks differ by "
                           "more than the CD; runs identical at both screen costs are one treatment",
                           s.experiment);
   t.header = {"metric", "algorithm", "mean rank", "worlds", "Friedman chi2", "p", "Nemenyi CD", "runs counted once"};
-  for (const Metric m : {Metric::atpd, Metric::autd}) {
-    const RankTest r = rank_treatments(s, m);
+  for (const RankTest& r : ranks) {
+    const Metric m = r.metric;
     if (r.friedman.mean_ranks.empty()) continue;
     for (std::size_t i = 0; i < r.treatments.size(); ++i) {
       t.rows.push_back({metric_name(m), r.treatments[i], cell_fixed(r.friedman.mean_ranks[i], 3), std::to_string(r.blocks),
@@ -113,15 +117,14 @@ TextTable ranks_table(const RunSet& s, const VerdictSettings&) {
   return t;
 }
 
-Leaderboard leaderboard(const RunSet& s, const VerdictSettings& v) {
+Leaderboard leaderboard(const RunSet& s, const ExperimentTests& tests, const VerdictSettings& v) {
   Leaderboard out;
-  const std::vector<PairComparison> pairs = compare_all_pairs(s, v);
   out.notes.push_back(family_note(s, "pairwise comparison", v) + ".");
   out.notes.push_back("The unit of analysis is the world: runs that share a world seed are one unit, so no test "
                       "treats dependent pairs as independent. Effects are paired and scale-free: per-world median "
                       "ratios of (x + 1), with 95% cluster-bootstrap intervals.");
-  for (const Metric m : {Metric::atpd, Metric::autd}) {
-    const RankTest r = rank_treatments(s, m);
+  for (const RankTest& r : tests.ranks) {
+    const Metric m = r.metric;
     if (r.friedman.mean_ranks.size() < 2) continue;
     std::vector<std::size_t> order(r.treatments.size());
     std::iota(order.begin(), order.end(), std::size_t{0});
@@ -145,7 +148,7 @@ Leaderboard leaderboard(const RunSet& s, const VerdictSettings& v) {
                                    metric_name(m), s.experiment);
     verdicts.header = {"conditions", "first", "second", "verdict", "winner", "median ratio [95% CI]", "P(first lower) [95% CI]",
                        "p (Holm)"};
-    for (const PairComparison& c : pairs) {
+    for (const PairComparison& c : tests.pairs) {
       if (c.metric != m) continue;
       verdicts.rows.push_back({c.group, s.variants[c.a], s.variants[c.b], comparison_verdict_name(c.verdict), winner(s, c),
                                interval(c.effect.ratio), interval(c.effect.lower), cell_sci(c.effect.p_holm)});

@@ -11,6 +11,7 @@
 
 #include <fmt/format.h>
 
+#include "analysis/claims_listing.hpp"
 #include "analysis/export.hpp"
 #include "analysis/report.hpp"
 #include "analysis/results_table.hpp"
@@ -321,7 +322,7 @@ void add_experiments(CLI::App& app, int& exit_code) {
     const std::vector<std::string> swept = swept_algorithms(db);
     for (const std::string& algorithm : swept) {
       if (swept.size() > 1) fmt::print("{}{}\n", &algorithm == &swept.front() ? "" : "\n", algorithm);
-      print_ranking(rank_variants(db, algorithm), tu->top, std::cout);
+      print_ranking(rank_sweep_settings(db, algorithm), tu->top, std::cout);
     }
   });
 

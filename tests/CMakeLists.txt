@@ -15,6 +15,7 @@ add_executable(swarmbench_tests
   test_episode.cpp
   test_evaluator.cpp
   test_algorithms.cpp
+  test_cell_means.cpp
   test_claims.cpp
   test_generator.cpp
   test_hbmo.cpp

@@ -35,6 +35,8 @@ RunSet three(double shift) {
   return s;
 }
 
+Leaderboard leaderboard_of(const RunSet& s) { return leaderboard(s, judge_experiment(s, {}), {}); }
+
 std::size_t column(const TextTable& t, const std::string& name) {
   const auto it = std::find(t.header.begin(), t.header.end(), name);
   if (it == t.header.end()) throw std::runtime_error("no column " + name);
@@ -42,7 +44,7 @@ std::size_t column(const TextTable& t, const std::string& name) {
 }
 
 TEST(VerdictTables, TheLeaderboardRanksFirstAndGivesEveryPairsVerdict) {
-  const Leaderboard b = leaderboard(three(10.0), {});
+  const Leaderboard b = leaderboard_of(three(10.0));
   ASSERT_EQ(b.tables.size(), 4U);  // ATPD ranks, ATPD pairs, AUTD ranks, AUTD pairs
   const TextTable& ranks = b.tables[0];
   EXPECT_EQ(ranks.rows[0][column(ranks, "algorithm")], "hbmo-tabu");
@@ -61,7 +63,7 @@ TEST(VerdictTables, TheLeaderboardRanksFirstAndGivesEveryPairsVerdict) {
 TEST(VerdictTables, ASmallConsistentDifferenceIsExplainedWhereRanksAndPairsDisagree) {
   // hbmo-tabu lower in nearly every world by 1 in 100: the ranks separate it beyond the
   // CD, the paired verdict cannot call a difference inside the margin a win.
-  const Leaderboard b = leaderboard(three(1.0), {});
+  const Leaderboard b = leaderboard_of(three(1.0));
   const bool explained = std::any_of(b.notes.begin(), b.notes.end(), [](const std::string& n) {
     return n.find("beyond the CD") != std::string::npos && n.find("margin") != std::string::npos;
   });
@@ -71,7 +73,7 @@ TEST(VerdictTables, ASmallConsistentDifferenceIsExplainedWhereRanksAndPairsDisag
 TEST(VerdictTables, InconclusiveClaimRowsPrintTheirMinimalDetectableEffect) {
   RunSet s = three(0.0);
   s.runs.resize(15);  // 5 worlds: nothing can be shown
-  const TextTable t = claims_table(s, {});
+  const TextTable t = claims_table(s, judge_claims(s), {});
   const std::size_t verdict = column(t, "verdict");
   const std::size_t mde = column(t, "minimal detectable effect (80% power)");
   std::size_t inconclusive = 0;
