@@ -15,6 +15,7 @@ add_executable(swarmbench_tests
   test_episode.cpp
   test_evaluator.cpp
   test_algorithms.cpp
+  test_cell_means.cpp
   test_claims.cpp
   test_error.cpp
   test_generator.cpp
