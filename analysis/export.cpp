@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <fmt/format.h>
@@ -11,6 +12,7 @@
 
 #include "analysis/text_table.hpp"
 #include "core/error.hpp"
+#include "experiments/run_columns.hpp"
 
 namespace swarmbench {
 namespace {
@@ -34,6 +36,17 @@ std::string json_string(const std::string& s) {
   return q + "\"";
 }
 
+// "robots.robot AS robot, ...": every column of a run table but task_id, which the keys
+// give, in schema order.
+std::string exported_columns(const RunTable& table) {
+  std::string out;
+  for (const RunColumn& c : table.columns) {
+    if (std::string_view(c.name) == "task_id") continue;
+    out += fmt::format("{}{}.{} AS {}", out.empty() ? "" : ", ", table.name, c.name, c.name);
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string export_query(sql::Database& db, const std::string& table) {
@@ -47,17 +60,10 @@ std::string export_query(sql::Database& db, const std::string& table) {
   const std::string joins =
       "JOIN tasks USING (task_id) JOIN conditions ON conditions.condition = tasks.condition "
       "JOIN variants ON variants.variant = tasks.variant";
-  if (table == "steps") {
-    return "SELECT " + keys + ", steps.t AS t, steps.utd AS utd, steps.evaluations AS evaluations, "
-           "steps.screen_calls AS screen_calls, steps.planning_cpu_seconds AS planning_cpu_seconds, "
-           "steps.planning_seconds AS planning_seconds FROM steps " + joins + " ORDER BY task_id, t";
-  }
-  if (table == "robots") {
-    return "SELECT " + keys + ", robots.robot AS robot, robots.path_length AS path_length, "
-           "robots.ideal_path_length AS ideal_path_length, robots.capture_step AS capture_step, "
-           "robots.collisions_box_blocked AS collisions_box_blocked, robots.collisions_box_swept AS "
-           "collisions_box_swept, robots.collisions_robot AS collisions_robot, robots.collisions_wall AS "
-           "collisions_wall FROM robots " + joins + " ORDER BY task_id, robot";
+  if (table == "steps" || table == "robots") {
+    const RunTable& rows = run_table(table);
+    return fmt::format("SELECT {}, {} FROM {} {} ORDER BY task_id, {}", keys, exported_columns(rows), table, joins,
+                       rows.row_key);
   }
   if (table != "runs") throw Error(fmt::format("--table: '{}' is not allowed; allowed runs, steps, robots", table));
   std::string params;
@@ -67,14 +73,9 @@ std::string export_query(sql::Database& db, const std::string& table) {
     params += fmt::format(", (SELECT value FROM variant_params vp WHERE vp.variant = tasks.variant AND vp.name = '{}') "
                           "AS param_{}", n, n);
   }
-  return "SELECT " + keys + params +
-         ", tasks.world_seed AS world_seed, tasks.optimizer_seed AS optimizer_seed, runs.tpd, runs.autd, runs.success, "
-         "runs.captured, runs.robots, runs.steps, runs.collisions_obstacle, runs.collisions_robot, "
-         "runs.collisions_box_blocked, runs.collisions_box_swept, runs.collisions_wall, "
-         "runs.min_clearance_obstacle, runs.min_clearance_robot, runs.path_length, runs.ideal_path_length, "
-         "runs.evaluations, runs.screen_calls, runs.planning_cpu_seconds, runs.planning_seconds, runs.wall_seconds, runs.finished_utc, runs.host, "
-         "runs.swarmbench_version, runs.git_describe, runs.compiler, runs.build_type FROM runs " + joins +
-         " ORDER BY task_id";
+  return fmt::format("SELECT {}{}, tasks.world_seed AS world_seed, tasks.optimizer_seed AS optimizer_seed, {} FROM runs "
+                     "{} ORDER BY task_id",
+                     keys, params, exported_columns(run_table("runs")), joins);
 }
 
 namespace {

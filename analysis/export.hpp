@@ -1,9 +1,12 @@
 #pragma once
 // Export of a results database for pandas and spreadsheets, from the database alone.
-//   runs:  one row per stored run, with the task's keys, the condition's world
-//          settings, the variant's algorithm and every parameter (param_<name>,
-//          defaults resolved), the seeds, and every metric and provenance column;
-//   steps: one row per (run, t) with UTD(t), evaluations and planning time.
+// Every row starts with its task's keys, the condition's world settings and the
+// variant's algorithm and label; then
+//   runs:   every parameter (param_<name>, defaults resolved), the seeds, and every
+//           column of `runs` but task_id: each metric, cost and provenance column;
+//   robots: one row per (run, robot) with every column of `robots` but task_id;
+//   steps:  one row per (run, t) with every column of `steps` but task_id.
+// The columns of the three tables are the ones run_columns.hpp declares, in its order.
 // CSV has a header row; JSON is an array of objects with the same names.
 #include <ostream>
 #include <string>

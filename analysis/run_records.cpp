@@ -1,6 +1,7 @@
 #include "analysis/run_records.hpp"
 
 #include <algorithm>
+#include <iterator>
 #include <map>
 #include <string_view>
 
@@ -46,6 +47,43 @@ RobotMeans robot_means(const std::vector<RobotRow>& robots, int steps, int horiz
   }
   if (!robots.empty()) out.capture_time /= static_cast<double>(robots.size());
   if (moved > 0) out.move_per_v /= moved;
+  return out;
+}
+
+using Q = const sql::Statement&;  // the query of load_runs, at a stored run
+
+// The RunRecord fields read from a stored run, each with the column it is read from:
+// the query's select list is made from these lines, so each field reads the column its
+// line names, wherever that stands in the select list.
+struct RecordColumn {
+  const char* column;  // as the query names it: "runs.tpd"
+  void (*read)(RunRecord& r, Q q, int at);
+};
+constexpr RecordColumn record_columns[] = {
+    {"task_id", [](RunRecord& r, Q q, int at) { r.task = q.integer(at); }},
+    {"tasks.condition", [](RunRecord& r, Q q, int at) { r.condition = static_cast<std::size_t>(q.integer(at)); }},
+    {"tasks.variant", [](RunRecord& r, Q q, int at) { r.variant = static_cast<std::size_t>(q.integer(at)); }},
+    {"tasks.run", [](RunRecord& r, Q q, int at) { r.run = static_cast<int>(q.integer(at)); }},
+    // stored as 16 hex digits
+    {"tasks.world_seed", [](RunRecord& r, Q q, int at) { r.world_seed = std::stoull(q.text(at), nullptr, 16); }},
+    {"runs.tpd", [](RunRecord& r, Q q, int at) { r.tpd = q.real(at); }},
+    {"runs.autd", [](RunRecord& r, Q q, int at) { r.autd = q.real(at); }},
+    {"runs.success", [](RunRecord& r, Q q, int at) { r.success = q.integer(at) != 0; }},
+    {"runs.robots", [](RunRecord& r, Q q, int at) { r.robots = static_cast<int>(q.integer(at)); }},
+    {"runs.steps", [](RunRecord& r, Q q, int at) { r.steps = static_cast<int>(q.integer(at)); }},
+    {"runs.collisions_box_blocked", [](RunRecord& r, Q q, int at) { r.box_blocked = static_cast<int>(q.integer(at)); }},
+    {"runs.collisions_box_swept", [](RunRecord& r, Q q, int at) { r.box_swept = static_cast<int>(q.integer(at)); }},
+    {"runs.collisions_robot",
+     [](RunRecord& r, Q q, int at) { r.robot_collisions = static_cast<int>(q.integer(at)); }},
+    {"runs.collisions_wall", [](RunRecord& r, Q q, int at) { r.wall = static_cast<int>(q.integer(at)); }},
+    {"runs.evaluations", [](RunRecord& r, Q q, int at) { r.evaluations = static_cast<double>(q.integer(at)); }},
+    {"runs.screen_calls", [](RunRecord& r, Q q, int at) { r.screens = static_cast<double>(q.integer(at)); }},
+    {"runs.planning_cpu_seconds", [](RunRecord& r, Q q, int at) { r.cpu_seconds = q.real(at); }},
+};
+
+std::string record_select_list() {
+  std::string out;
+  for (const RecordColumn& c : record_columns) out += (out.empty() ? "" : ", ") + std::string(c.column);
   return out;
 }
 
@@ -178,29 +216,10 @@ RunSet load_runs(sql::Database& db, const std::map<long long, StepCurve>& curves
       robots[q.integer(0)].push_back({q.real(1), captured ? static_cast<int>(q.integer(2)) : -1});
     }
   }
-  sql::Statement q(db,
-                   "SELECT tasks.condition, tasks.variant, tasks.run, tpd, autd, success, robots, steps, "
-                   "collisions_box_blocked, collisions_box_swept, collisions_robot, collisions_wall, evaluations, "
-                   "screen_calls, planning_cpu_seconds, task_id, world_seed FROM runs JOIN tasks USING (task_id) ORDER BY task_id");
+  sql::Statement q(db, "SELECT " + record_select_list() + " FROM runs JOIN tasks USING (task_id) ORDER BY task_id");
   while (q.step()) {
     RunRecord r;
-    r.condition = static_cast<std::size_t>(q.integer(0));
-    r.variant = static_cast<std::size_t>(q.integer(1));
-    r.run = static_cast<int>(q.integer(2));
-    r.tpd = q.real(3);
-    r.autd = q.real(4);
-    r.success = q.integer(5) != 0;
-    r.robots = static_cast<int>(q.integer(6));
-    r.steps = static_cast<int>(q.integer(7));
-    r.box_blocked = static_cast<int>(q.integer(8));
-    r.box_swept = static_cast<int>(q.integer(9));
-    r.robot_collisions = static_cast<int>(q.integer(10));
-    r.wall = static_cast<int>(q.integer(11));
-    r.evaluations = static_cast<double>(q.integer(12));
-    r.screens = static_cast<double>(q.integer(13));
-    r.cpu_seconds = q.real(14);
-    r.task = q.integer(15);
-    r.world_seed = std::stoull(q.text(16), nullptr, 16);  // stored as 16 hex digits
+    for (std::size_t c = 0; c < std::size(record_columns); ++c) record_columns[c].read(r, q, static_cast<int>(c));
     if (r.condition >= s.conditions.size() || r.variant >= s.variants.size()) {
       throw Error(s.experiment + ": a run names a condition or variant the database does not have");
     }

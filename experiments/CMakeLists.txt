@@ -5,8 +5,8 @@ list(SORT SHIPPED_SPECS)
 swarmbench_embed(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/shipped_specs.cpp FUNCTION shipped_specs FILES ${SHIPPED_SPECS})
 
 add_library(swarmbench_experiments
-  contract_check.cpp progress.cpp replay.cpp runner.cpp simulate.cpp spec.cpp sqlite.cpp store.cpp store_extend.cpp
-  store_rows.cpp task_codec.cpp trajectory_rows.cpp writer_lock.cpp
+  contract_check.cpp progress.cpp replay.cpp run_columns.cpp runner.cpp simulate.cpp spec.cpp sqlite.cpp store.cpp
+  store_extend.cpp store_rows.cpp task_codec.cpp trajectory_rows.cpp writer_lock.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/shipped_specs.cpp)
 target_link_libraries(swarmbench_experiments
   PUBLIC swarmbench_core swarmbench_scenarios swarmbench_algorithms

@@ -12,6 +12,7 @@
 #include "algorithms/registry.hpp"
 #include "core/episode.hpp"
 #include "core/error.hpp"
+#include "experiments/run_columns.hpp"
 #include "experiments/runner.hpp"
 #include "experiments/spec.hpp"
 #include "scenarios/paper_problems.hpp"

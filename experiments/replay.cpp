@@ -1,6 +1,5 @@
 #include "experiments/replay.hpp"
 
-#include <array>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -11,6 +10,7 @@
 
 #include "algorithms/registry.hpp"
 #include "core/error.hpp"
+#include "experiments/run_columns.hpp"
 #include "experiments/runner.hpp"
 #include "experiments/spec.hpp"
 #include "experiments/trajectory_rows.hpp"
@@ -26,6 +26,37 @@ bool same_bits(double a, double b) {
 }
 
 double column_value(const sql::Statement& q, int c) { return q.is_null(c) ? null_value : q.real(c); }
+
+// "a, b, c": the columns' names, for a select list.
+std::string column_list(const std::vector<const RunColumn*>& columns) {
+  std::string out;
+  for (const RunColumn* c : columns) out += (out.empty() ? "" : ", ") + std::string(c->name);
+  return out;
+}
+
+// Every stored row of `table` (robots or steps) of task `id` against the replayed run's
+// row of the same key, one value per reproducible column ("robots[3].path_length"), a
+// row the run does not have compared with NULLs; then the counts ("robots.count").
+template <typename Add>
+void compare_rows(sql::Database& db, const RunTable& table, std::int64_t id, const TaskResult& replayed, Add add) {
+  const std::vector<const RunColumn*> columns = table.reproducible_columns();
+  sql::Statement q(db, fmt::format("SELECT {}, {} FROM {} WHERE task_id = ? ORDER BY {}", table.row_key,
+                                   column_list(columns), table.name, table.row_key));
+  q.bind(1, id);
+  const StoredRun run{replayed, {}, {}};
+  const std::size_t rows = table.rows(replayed);
+  std::size_t stored = 0;
+  while (q.step()) {
+    ++stored;
+    const auto row = static_cast<std::size_t>(q.integer(0));
+    const std::string at = fmt::format("{}[{}].", table.name, row);
+    for (std::size_t c = 0; c < columns.size(); ++c) {
+      add(at + columns[c]->name, column_value(q, 1 + static_cast<int>(c)),
+          row < rows ? comparable_value(columns[c]->value(run, row)) : null_value);
+    }
+  }
+  add(fmt::format("{}.count", table.name), static_cast<double>(stored), static_cast<double>(rows));
+}
 
 // Walks two lists sorted by `key`, calling on(stored, replayed) once per key, with
 // nullptr for the list that lacks it: a missing or extra row is compared with NULLs.
@@ -181,10 +212,8 @@ ReplayReport replay_task(sql::Database& db, std::size_t task_id) {
   const Task task = spec.task(task_id);
   rep.label = fmt::format("{}, {}, run {}", spec.condition(task.condition).label,
                           spec.variant(task.variant).label, task.run);
-  const std::vector<std::pair<std::string, double>> expected_runs = reproducible_run_values(TaskResult{});
-  std::string columns;
-  for (const auto& [name, value] : expected_runs) columns += (columns.empty() ? "" : ", ") + name;
-  sql::Statement run(db, "SELECT " + columns + " FROM runs WHERE task_id = ?");
+  const std::string run_columns = column_list(run_table("runs").reproducible_columns());
+  sql::Statement run(db, "SELECT " + run_columns + " FROM runs WHERE task_id = ?");
   run.bind(1, id);
   if (!run.step()) {
     throw Error(fmt::format("replay: task {} has no stored run in {}; run its spec again to finish it", task_id,
@@ -217,46 +246,7 @@ ReplayReport replay_task(sql::Database& db, std::size_t task_id) {
         replayed_runs[static_cast<std::size_t>(c)].second);
   }
 
-  const EpisodeMetrics& m = rep.result.metrics;
-  sql::Statement robots(db,
-                        "SELECT robot, path_length, ideal_path_length, capture_step, collisions_box_blocked, "
-                        "collisions_box_swept, collisions_robot, collisions_wall FROM robots WHERE task_id = ? "
-                        "ORDER BY robot");
-  robots.bind(1, id);
-  int stored_robots = 0;
-  while (robots.step()) {
-    const auto i = static_cast<std::size_t>(robots.integer(0));
-    ++stored_robots;
-    const bool have = i < m.path_length.size();
-    const std::string at = fmt::format("robots[{}].", i);
-    add(at + "path_length", column_value(robots, 1), have ? m.path_length[i] : null_value);
-    add(at + "ideal_path_length", column_value(robots, 2), have ? m.ideal_path_length[i] : null_value);
-    add(at + "capture_step", robots.is_null(3) ? -1.0 : robots.real(3), have ? m.capture_step[i] : null_value);
-    const CollisionCounts k = have ? m.robot_collisions[i] : CollisionCounts{};
-    const std::array<std::pair<const char*, int>, 4> kinds{
-        {{"box_blocked", k.box_blocked}, {"box_swept", k.box_swept}, {"robot", k.robot}, {"wall", k.wall}}};
-    for (std::size_t c = 0; c < kinds.size(); ++c) {
-      add(at + "collisions_" + kinds[c].first, column_value(robots, 4 + static_cast<int>(c)),
-          have ? kinds[c].second : null_value);
-    }
-  }
-  add("robots.count", stored_robots, static_cast<double>(m.path_length.size()));
-
-  const StepCosts& costs = rep.result.step_costs;
-  sql::Statement steps(db, "SELECT t, utd, evaluations, screen_calls FROM steps WHERE task_id = ? ORDER BY t");
-  steps.bind(1, id);
-  int stored_steps = 0;
-  while (steps.step()) {
-    const auto t = static_cast<std::size_t>(steps.integer(0));
-    ++stored_steps;
-    const std::string at = fmt::format("steps[{}].", t);
-    add(at + "utd", column_value(steps, 1), t < m.utd.size() ? m.utd[t] : null_value);
-    const bool planned = t < costs.evaluations.size();
-    add(at + "evaluations", column_value(steps, 2),
-        planned ? static_cast<double>(costs.evaluations[t]) : null_value);
-    add(at + "screen_calls", column_value(steps, 3), planned ? static_cast<double>(costs.screens[t]) : null_value);
-  }
-  add("steps.count", stored_steps, static_cast<double>(m.utd.size()));
+  for (const char* table : {"robots", "steps"}) compare_rows(db, run_table(table), id, rep.result, add);
 
   // Rows in either table mean the task was stored with trajectories (it may have had no
   // collisions); a task stored without them compares as above.

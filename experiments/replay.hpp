@@ -1,7 +1,8 @@
 #pragma once
 // Replaying a stored run: the task is run again from the database's own spec and every
-// reproducible value it stored (its seeds, the run's metrics and costs, each robot's, each step's,
-// and when it was stored with them every trajectory value and collision) is compared
+// reproducible value it stored (its seeds; the reproducible columns of runs, and of each
+// of its robots and steps, as run_columns.hpp declares them; and when it was stored with
+// them every trajectory value and collision) is compared
 // with the new one bit for bit; a missing or extra row is a difference. Any task of any
 // spec can be replayed, explicit worlds included, because a task is a pure function of
 // (spec, task id). Wall and CPU times are not compared: they are measurements.

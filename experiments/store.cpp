@@ -11,6 +11,7 @@
 #include <sqlite3.h>
 
 #include "core/error.hpp"
+#include "experiments/run_columns.hpp"
 #include "experiments/store_extend.hpp"
 #include "experiments/store_rows.hpp"
 #include "experiments/trajectory_rows.hpp"
@@ -21,7 +22,9 @@ namespace {
 
 using store_rows::utc_now;
 
-constexpr const char* schema = R"sql(
+// The tables before the run tables (run_columns.hpp), then the ones after: the schema in
+// the order a database lists its tables.
+constexpr const char* schema_before_run_tables = R"sql(
 CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
 CREATE TABLE experiment (
   id INTEGER PRIMARY KEY CHECK (id = 1), name TEXT NOT NULL, description TEXT NOT NULL,
@@ -43,26 +46,8 @@ CREATE TABLE tasks (
   task_id INTEGER PRIMARY KEY, condition INTEGER NOT NULL REFERENCES conditions,
   variant INTEGER NOT NULL REFERENCES variants, run INTEGER NOT NULL,
   world_seed TEXT NOT NULL, optimizer_seed TEXT NOT NULL);
-CREATE TABLE runs (
-  task_id INTEGER PRIMARY KEY REFERENCES tasks, tpd REAL NOT NULL, autd REAL NOT NULL,
-  success INTEGER NOT NULL, captured INTEGER NOT NULL, robots INTEGER NOT NULL, steps INTEGER NOT NULL,
-  collisions_obstacle INTEGER NOT NULL, collisions_robot INTEGER NOT NULL,
-  collisions_box_blocked INTEGER NOT NULL, collisions_box_swept INTEGER NOT NULL, collisions_wall INTEGER NOT NULL,
-  min_clearance_obstacle REAL NOT NULL, min_clearance_robot REAL NOT NULL,
-  path_length REAL NOT NULL, ideal_path_length REAL NOT NULL, evaluations INTEGER NOT NULL,
-  screen_calls INTEGER NOT NULL, planning_cpu_seconds REAL NOT NULL,
-  planning_seconds REAL NOT NULL, wall_seconds REAL NOT NULL, finished_utc TEXT NOT NULL,
-  host TEXT NOT NULL, swarmbench_version TEXT NOT NULL, git_describe TEXT NOT NULL,
-  compiler TEXT NOT NULL, build_type TEXT NOT NULL);
-CREATE TABLE robots (
-  task_id INTEGER NOT NULL REFERENCES runs, robot INTEGER NOT NULL, path_length REAL NOT NULL,
-  ideal_path_length REAL NOT NULL, capture_step INTEGER, collisions_box_blocked INTEGER NOT NULL,
-  collisions_box_swept INTEGER NOT NULL, collisions_robot INTEGER NOT NULL, collisions_wall INTEGER NOT NULL,
-  PRIMARY KEY (task_id, robot));
-CREATE TABLE steps (
-  task_id INTEGER NOT NULL REFERENCES runs, t INTEGER NOT NULL, utd REAL NOT NULL,
-  evaluations INTEGER, screen_calls INTEGER, planning_cpu_seconds REAL, planning_seconds REAL,
-  PRIMARY KEY (task_id, t));
+)sql";
+constexpr const char* schema_after_run_tables = R"sql(
 CREATE TABLE trajectories (
   task_id INTEGER NOT NULL REFERENCES runs, t INTEGER NOT NULL, kind TEXT NOT NULL, id INTEGER NOT NULL,
   x REAL NOT NULL, y REAL NOT NULL, captured INTEGER NOT NULL, vx REAL, vy REAL, side REAL, heading REAL,
@@ -88,17 +73,6 @@ CREATE TABLE IF NOT EXISTS failures (
   task_id INTEGER PRIMARY KEY REFERENCES tasks, message TEXT NOT NULL, failed_utc TEXT NOT NULL,
   host TEXT NOT NULL, swarmbench_version TEXT NOT NULL, git_describe TEXT NOT NULL);
 )sql";
-
-// Sum of L_i and of P_ideal_i over robots, in robot order.
-std::pair<double, double> path_totals(const EpisodeMetrics& m) {
-  double path = 0.0;
-  double ideal = 0.0;
-  for (int i = 0; i < m.robots; ++i) {
-    path += m.path_length[i];
-    ideal += m.ideal_path_length[i];
-  }
-  return {path, ideal};
-}
 
 // Whether the file holds any table. Throws Error when it is not an SQLite database, and
 // otherwise with SQLite's own reason (locked, unreadable, ...).
@@ -222,7 +196,9 @@ void insert_recording(sql::Database& db, std::int64_t id, const Recording& rec) 
 
 void create(sql::Database& db, const ExperimentSpec& spec) {
   sql::Transaction tx(db);
-  db.exec(schema);
+  db.exec(schema_before_run_tables);
+  for (const RunTable& table : run_tables()) db.exec(table.create_sql());
+  db.exec(schema_after_run_tables);
   sql::Statement meta(db, "INSERT INTO meta (key, value) VALUES ('schema_version', ?)");
   meta.bind(1, std::to_string(results_schema_version)).run();
   store_rows::insert_experiment(db, spec, utc_now());
@@ -232,28 +208,6 @@ void create(sql::Database& db, const ExperimentSpec& spec) {
 }
 
 }  // namespace
-
-std::vector<std::pair<std::string, double>> reproducible_run_values(const TaskResult& r) {
-  const EpisodeMetrics& m = r.metrics;
-  const auto [path, ideal] = path_totals(m);
-  return {{"tpd", m.tpd},
-          {"autd", m.autd},
-          {"success", m.success ? 1.0 : 0.0},
-          {"captured", m.captured},
-          {"robots", m.robots},
-          {"steps", m.steps},
-          {"collisions_obstacle", m.collisions.boxes()},
-          {"collisions_robot", m.collisions.robot},
-          {"collisions_box_blocked", m.collisions.box_blocked},
-          {"collisions_box_swept", m.collisions.box_swept},
-          {"collisions_wall", m.collisions.wall},
-          {"min_clearance_obstacle", m.min_clearance_obstacle},
-          {"min_clearance_robot", m.min_clearance_robot},
-          {"path_length", path},
-          {"ideal_path_length", ideal},
-          {"evaluations", static_cast<double>(m.evaluations)},
-          {"screen_calls", static_cast<double>(m.screens)}};
-}
 
 std::string host_name() {
   char name[256] = {};
@@ -316,53 +270,12 @@ std::vector<bool> Store::finished() {
 
 void Store::save(const TaskResult& r) {
   std::lock_guard lock(mutex_);
-  const EpisodeMetrics& m = r.metrics;
   const auto id = static_cast<std::int64_t>(r.task.id);
   sql::Transaction tx(db_);
-  const auto [path, ideal] = path_totals(m);
-  sql::Statement run(db_,
-                     "INSERT INTO runs VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, "
-                     "?)");
-  run.bind(1, id).bind(2, m.tpd).bind(3, m.autd).bind(4, std::int64_t{m.success ? 1 : 0});
-  run.bind(5, std::int64_t{m.captured}).bind(6, std::int64_t{m.robots}).bind(7, std::int64_t{m.steps});
-  run.bind(8, std::int64_t{m.collisions.boxes()}).bind(9, std::int64_t{m.collisions.robot});
-  run.bind(10, std::int64_t{m.collisions.box_blocked}).bind(11, std::int64_t{m.collisions.box_swept});
-  run.bind(12, std::int64_t{m.collisions.wall});
-  run.bind(13, m.min_clearance_obstacle).bind(14, m.min_clearance_robot).bind(15, path).bind(16, ideal);
-  run.bind(17, static_cast<std::int64_t>(m.evaluations)).bind(18, static_cast<std::int64_t>(m.screens));
-  run.bind(19, m.planning_cpu_seconds).bind(20, m.planning_seconds).bind(21, r.wall_seconds);
-  run.bind(22, utc_now()).bind(23, r.host.empty() ? host_name() : r.host).bind(24, std::string(build_info::version));
-  run.bind(25, std::string(build_info::git_describe)).bind(26, std::string(build_info::compiler));
-  run.bind(27, std::string(build_info::build_type));
-  run.run();
+  insert_run_rows(db_, StoredRun{r, utc_now(), r.host.empty() ? host_name() : r.host});
   if (!r.plugin.empty()) {
     sql::Statement plugin(db_, "INSERT INTO plugin_runs VALUES (?, ?, ?, ?)");
     plugin.bind(1, id).bind(2, r.plugin.name).bind(3, r.plugin.version).bind(4, r.plugin.sha256).run();
-  }
-  sql::Statement robot(db_, "INSERT INTO robots VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)");
-  for (int i = 0; i < m.robots; ++i) {
-    robot.bind(1, id).bind(2, std::int64_t{i}).bind(3, m.path_length[i]).bind(4, m.ideal_path_length[i]);
-    if (m.capture_step[i] >= 0) {
-      robot.bind(5, std::int64_t{m.capture_step[i]});
-    } else {
-      robot.bind_null(5);
-    }
-    const CollisionCounts& k = m.robot_collisions[static_cast<std::size_t>(i)];
-    robot.bind(6, std::int64_t{k.box_blocked}).bind(7, std::int64_t{k.box_swept});
-    robot.bind(8, std::int64_t{k.robot}).bind(9, std::int64_t{k.wall});
-    robot.run();
-  }
-  sql::Statement step(db_, "INSERT INTO steps VALUES (?, ?, ?, ?, ?, ?, ?)");
-  const StepCosts& c = r.step_costs;
-  for (std::size_t t = 0; t < m.utd.size(); ++t) {
-    step.bind(1, id).bind(2, static_cast<std::int64_t>(t)).bind(3, m.utd[t]);
-    if (t < c.evaluations.size()) {
-      step.bind(4, static_cast<std::int64_t>(c.evaluations[t])).bind(5, static_cast<std::int64_t>(c.screens[t]));
-      step.bind(6, c.cpu_seconds[t]).bind(7, c.seconds[t]);
-    } else {
-      step.bind_null(4).bind_null(5).bind_null(6).bind_null(7);
-    }
-    step.run();
   }
   if (r.recording) insert_recording(db_, id, *r.recording);
   sql::Statement(db_, "DELETE FROM failures WHERE task_id = ?").bind(1, id).run();

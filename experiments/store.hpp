@@ -1,5 +1,6 @@
 #pragma once
-// The results database: one experiment per SQLite file (schema: docs/results.md).
+// The results database: one experiment per SQLite file (schema: docs/results.md; the
+// per-run tables runs, robots and steps are declared column by column in run_columns.hpp).
 //
 // Opening a path for a spec creates the database when it is new (schema, experiment,
 // conditions, variants and every task, in one transaction) and otherwise checks that it
@@ -53,10 +54,6 @@ struct TaskResult {
 };
 
 inline constexpr int results_schema_version = 5;
-
-// The reproducible values of a run's row in `runs`, by column, in schema order: what
-// replay compares (wall and CPU times are measurements and left out).
-std::vector<std::pair<std::string, double>> reproducible_run_values(const TaskResult& result);
 
 class Store {
  public:

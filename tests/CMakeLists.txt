@@ -31,6 +31,7 @@ add_executable(swarmbench_tests
   test_random.cpp
   test_registry.cpp
   test_replay.cpp
+  test_run_columns.cpp
   test_run_records.cpp
   test_scenario_file.cpp
   test_spec.cpp
