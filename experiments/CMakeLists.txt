@@ -5,8 +5,8 @@ list(SORT SHIPPED_SPECS)
 swarmbench_embed(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/shipped_specs.cpp FUNCTION shipped_specs FILES ${SHIPPED_SPECS})
 
 add_library(swarmbench_experiments
-  contract_check.cpp progress.cpp replay.cpp runner.cpp simulate.cpp sqlite.cpp store.cpp store_extend.cpp
-  store_rows.cpp task_codec.cpp trajectory_rows.cpp writer_lock.cpp
+  contract_check.cpp progress.cpp replay.cpp run_columns.cpp runner.cpp simulate.cpp sqlite.cpp store.cpp
+  store_extend.cpp store_rows.cpp task_codec.cpp trajectory_rows.cpp writer_lock.cpp
   # The spec, one file per job (docs/architecture.md).
   spec.cpp spec_canonical.cpp spec_conditions.cpp spec_grid.cpp spec_settings.cpp spec_toml.cpp spec_variants.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/shipped_specs.cpp)
