@@ -15,7 +15,7 @@
 namespace swarmbench {
 namespace {
 
-constexpr off_t base = off_t{1} << 62;  // SQLite locks bytes near 2^30 only
+constexpr off_t lock_base = off_t{1} << 62;  // SQLite locks bytes near 2^30 only
 constexpr off_t pid_span = off_t{1} << 32;
 
 struct flock write_range(off_t start, off_t length) {
@@ -41,8 +41,8 @@ off_t other_lock(int fd, off_t start, off_t length) {
 
 // The pid the holder wrote as the offset of its second lock, or 0 if none is seen.
 long holder_pid(int fd) {
-  const off_t at = other_lock(fd, base + 1, pid_span);
-  return at < 0 ? 0 : static_cast<long>(at - base - 1);
+  const off_t at = other_lock(fd, lock_base + 1, pid_span);
+  return at < 0 ? 0 : static_cast<long>(at - lock_base - 1);
 }
 
 }  // namespace
@@ -50,7 +50,7 @@ long holder_pid(int fd) {
 WriterLock::WriterLock(const std::string& path) {
   fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (fd_ < 0) throw Error(fmt::format("--db: cannot write {}: {}", path, std::strerror(errno)));
-  if (!set_lock(fd_, base, 1)) {
+  if (!set_lock(fd_, lock_base, 1)) {
     const int err = errno;
     long pid = holder_pid(fd_);
     // The holder marks its pid just after it claims the file: give it a moment.
@@ -66,13 +66,13 @@ WriterLock::WriterLock(const std::string& path) {
     }
     throw Error(fmt::format("--db: cannot lock {}: {}", path, std::strerror(err)));
   }
-  (void)set_lock(fd_, base + 1 + static_cast<off_t>(::getpid()), 1);  // only informs a contender
+  (void)set_lock(fd_, lock_base + 1 + static_cast<off_t>(::getpid()), 1);  // only informs a contender
 }
 
 bool WriterLock::held(const std::string& path) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) return false;
-  const bool taken = other_lock(fd, base, 1) >= 0;
+  const bool taken = other_lock(fd, lock_base, 1) >= 0;
   ::close(fd);
   return taken;
 }
