@@ -74,7 +74,7 @@ Figure cd_diagram(const RankTest& ranks, const FigureWriter& w) {
   return {{stem, caption}, gp_terminals(stem, gp.str())};
 }
 
-struct Setting {
+struct ParamSetting {
   std::size_t variant = 0;
   std::map<std::string, double> params;
 };
@@ -82,9 +82,9 @@ struct Setting {
 std::string value_text(double v) { return fmt::format("{:g}", v); }
 
 // The distinct values of parameter `name` over the settings (each has it), ascending.
-std::vector<double> values_of(const std::vector<Setting>& settings, const std::string& name) {
+std::vector<double> values_of(const std::vector<ParamSetting>& settings, const std::string& name) {
   std::vector<double> v;
-  for (const Setting& st : settings) v.push_back(st.params.at(name));
+  for (const ParamSetting& st : settings) v.push_back(st.params.at(name));
   std::sort(v.begin(), v.end());
   v.erase(std::unique(v.begin(), v.end()), v.end());
   return v;
@@ -110,7 +110,7 @@ struct HeatMap {
   std::vector<double> xs;  // the values of swept[0], ascending
   std::vector<double> ys;  // of swept[1], or {0} for a sweep of one parameter
   std::map<std::pair<std::size_t, std::size_t>, stats::Interval> cell;  // by (x index, y index)
-  const Setting* best = nullptr;
+  const ParamSetting* best = nullptr;
   stats::Interval best_value{INFINITY, 0.0, 0.0};
 };
 
@@ -181,12 +181,12 @@ Figure heat_map_figure(const HeatMap& h, const FigureWriter& w) {
 }
 
 std::vector<Figure> heat_maps(const RunSet& s, const FigureWriter& w, const std::string& algorithm,
-                              const std::vector<Setting>& settings, const std::vector<std::string>& swept,
+                              const std::vector<ParamSetting>& settings, const std::vector<std::string>& swept,
                               Metric metric) {
   std::vector<Figure> out;
   // Facets: the distinct values of the other swept parameters.
-  std::map<std::vector<double>, std::vector<const Setting*>> facets;
-  for (const Setting& st : settings) {
+  std::map<std::vector<double>, std::vector<const ParamSetting*>> facets;
+  for (const ParamSetting& st : settings) {
     std::vector<double> key;
     for (std::size_t i = 2; i < swept.size(); ++i) key.push_back(st.params.at(swept[i]));
     facets[key].push_back(&st);
@@ -204,7 +204,7 @@ std::vector<Figure> heat_maps(const RunSet& s, const FigureWriter& w, const std:
       h.facet += fmt::format("{}{}={}", h.facet.empty() ? "" : " ", swept[i], value_text(key[i - 2]));
     }
     h.stem = fmt::format("sweep_{}_{}{}", m, file_safe(algorithm), facets.size() > 1 ? fmt::format("_{}", ++f) : "");
-    for (const Setting* st : members) {
+    for (const ParamSetting* st : members) {
       const auto i = static_cast<std::size_t>(std::lower_bound(h.xs.begin(), h.xs.end(), st->params.at(swept[0])) - h.xs.begin());
       const std::size_t j = swept.size() > 1
           ? static_cast<std::size_t>(std::lower_bound(h.ys.begin(), h.ys.end(), st->params.at(swept[1])) - h.ys.begin())
@@ -232,9 +232,9 @@ std::vector<Figure> critical_difference_diagrams(const std::vector<RankTest>& ra
 }
 
 std::vector<Figure> sweep_heat_maps(const RunSet& s, sql::Database& db, const FigureWriter& w) {
-  std::map<std::string, std::vector<Setting>> by_algorithm;
+  std::map<std::string, std::vector<ParamSetting>> by_algorithm;
   {
-    std::map<std::size_t, Setting> settings;
+    std::map<std::size_t, ParamSetting> settings;
     std::map<std::size_t, std::string> algorithm;
     sql::Statement q(db, "SELECT variant, algorithm FROM variants ORDER BY variant");
     while (q.step()) algorithm[static_cast<std::size_t>(q.integer(0))] = q.text(1);
@@ -255,7 +255,7 @@ std::vector<Figure> sweep_heat_maps(const RunSet& s, sql::Database& db, const Fi
     for (const auto& entry : settings.front().params) {
       const std::string& name = entry.first;  // not a structured binding: clang 14 cannot capture one
       const bool everywhere = std::all_of(settings.begin(), settings.end(),
-                                          [&](const Setting& st) { return st.params.contains(name); });
+                                          [&](const ParamSetting& st) { return st.params.contains(name); });
       const std::size_t values = everywhere ? values_of(settings, name).size() : 0;
       if (values > 1) counted.emplace_back(values, name);
     }

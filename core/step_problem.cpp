@@ -10,15 +10,29 @@
 
 namespace swarmbench {
 
-void StepProblemParams::validate() const {
-  require_in_range("problem.margin", margin, 0.0, 1e3);
-  require_in_range("problem.hard_penalty", hard_penalty, 0.0, 1e12);
-  require_in_range("problem.soft_penalty_per_v", soft_penalty_per_v, 0.0, 1e6);
-  require_in_range("problem.revisit_radius_per_v", revisit_radius_per_v, 0.0, 10.0);
-  require_in_range("problem.memory", memory, 0, 1000);
-  require_in_range("problem.budget_per_robot", budget_per_robot, 1, 1'000'000);
-  require_in_range("problem.screen_cost", screen_cost, 0.0, 1.0);
+std::span<const Setting<StepProblemParams>> step_problem_settings() {
+  using P = StepProblemParams;
+  using Q = const P&;
+  static const Setting<P> table[] = {
+      {"margin", &P::margin, [](Q) { return SettingRange{0.0, 1e3}; }, "[0, 1000]",
+       "safety margin added to r (boxes, local tabu) and 2r (teammates) in F"},
+      {"hard_penalty", &P::hard_penalty, [](Q) { return SettingRange{0.0, 1e12}; }, "[0, 1e12]",
+       "Lambda, F's weight on hard violations (count + depth)"},
+      {"soft_penalty_per_v", &P::soft_penalty_per_v, [](Q) { return SettingRange{0.0, 1e6}; }, "[0, 1e6]",
+       "mu / v, F's cost of one global-tabu hit"},
+      {"revisit_radius_per_v", &P::revisit_radius_per_v, [](Q) { return SettingRange{0.0, 10.0}; }, "[0, 10]",
+       "rho / v, how near a remembered position counts as a revisit"},
+      {"memory", &P::memory, [](Q) { return SettingRange{0, 1000}; }, "[0, 1000]",
+       "L, the positions the global tabu list keeps"},
+      {"budget_per_robot", &P::budget_per_robot, [](Q) { return SettingRange{1, 1'000'000}; }, "[1, 1000000]",
+       "evaluations of F per robot in a decision: B = this x robots"},
+      {"screen_cost", &P::screen_cost, [](Q) { return SettingRange{0.0, 1.0}; }, "[0, 1]",
+       "evaluations charged per tabu-screen call: 1 equal accounting, 0 the paper's free screen"},
+  };
+  return table;
 }
+
+void StepProblemParams::validate() const { validate_settings(*this, step_problem_settings(), "problem."); }
 
 StepProblem::StepProblem(StepProblemInput input) : input_(std::move(input)) {
   const Knowledge& k = *input_.knowledge;

@@ -38,6 +38,7 @@
 #include "core/geometry.hpp"
 #include "core/objective.hpp"
 #include "core/perception.hpp"
+#include "core/settings.hpp"
 #include "core/tabu.hpp"
 #include "core/world.hpp"
 
@@ -53,8 +54,12 @@ struct StepProblemParams {
   int budget_per_robot = 80;        // B = budget_per_robot * robots in the decision
   double screen_cost = 1.0;         // evaluations charged per tabu-screen call (protocol §3)
 
+  // Throws Error naming the first field ("problem.<key>") out of range.
   void validate() const;
 };
+
+// StepProblemParams's settings, in validation order.
+std::span<const Setting<StepProblemParams>> step_problem_settings();
 
 struct FitnessTerms {
   double distance = 0.0;  // D(x)

@@ -27,13 +27,24 @@ void require_finite_vector(const std::string& field, const Vec2& v, double max_n
 
 }  // namespace
 
-void WorldConfig::validate() const {
-  require_in_open_closed("world.width", width, 0.0, 1e6);
-  require_in_open_closed("world.robot_radius", robot_radius, 0.0, 0.25 * width);
-  require_in_open_closed("world.robot_speed", robot_speed, 0.0, width);
-  require_in_range("world.horizon", horizon, 1, 1'000'000);
-  require_in_range("world.sensing_range", sensing_range, 0.0, 2.0 * width);
+std::span<const Setting<WorldConfig>> world_settings() {
+  using C = const WorldConfig&;
+  static const Setting<WorldConfig> table[] = {
+      {"width", &WorldConfig::width, [](C) { return SettingRange{0.0, 1e6, true}; }, "(0, 1e6]",
+       "W, the side of the square workspace [0, W]^2"},
+      {"robot_radius", &WorldConfig::robot_radius, [](C c) { return SettingRange{0.0, 0.25 * c.width, true}; },
+       "(0, width / 4]", "r, every robot's radius (robots are discs)"},
+      {"robot_speed", &WorldConfig::robot_speed, [](C c) { return SettingRange{0.0, c.width, true}; }, "(0, width]",
+       "v, the most a robot moves per step, the same for all"},
+      {"horizon", &WorldConfig::horizon, [](C) { return SettingRange{1, 1'000'000}; }, "[1, 1000000]",
+       "H, the steps an episode lasts at most"},
+      {"sensing_range", &WorldConfig::sensing_range, [](C c) { return SettingRange{0.0, 2.0 * c.width}; },
+       "[0, 2 width]", "R_s, how far (centre to box boundary) a robot sees boxes"},
+  };
+  return table;
 }
+
+void WorldConfig::validate() const { validate_settings(*this, world_settings(), "world."); }
 
 void advance_box(MovingBox& box, double width) {
   const double half = 0.5 * box.side;

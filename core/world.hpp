@@ -32,6 +32,7 @@
 #include <vector>
 
 #include "core/geometry.hpp"
+#include "core/settings.hpp"
 
 namespace swarmbench {
 
@@ -41,6 +42,7 @@ namespace swarmbench {
 // bounces split.
 inline constexpr int world_rules_version = 3;
 
+// The defaults are the paper's; world_settings() gives each field's range and meaning.
 struct WorldConfig {
   double width = 500.0;         // W
   double robot_radius = 5.0;    // r
@@ -48,9 +50,12 @@ struct WorldConfig {
   int horizon = 150;            // H, steps
   double sensing_range = 80.0;  // R_s, robot centre to box boundary
 
-  // Throws Error naming the first field that is not finite or out of range.
+  // Throws Error naming the first field ("world.<key>") that is not finite or out of range.
   void validate() const;
 };
+
+// WorldConfig's settings, in validation order (a range may depend on an earlier field).
+std::span<const Setting<WorldConfig>> world_settings();
 
 struct MovingBox {
   Vec2 center;

@@ -96,6 +96,17 @@ ExperimentSpec parse_spec(const std::string& text, const std::string& source,
 // A spec file; its plugins are loaded relative to its folder.
 ExperimentSpec load_spec(const std::string& path);
 
+// One setting a spec's [world] or [planner] table takes, for `swarmbench settings` and
+// docs/settings.md.
+struct SettingInfo {
+  std::string table;         // "world" or "planner"
+  std::string key;           // "robot_radius"
+  std::string default_text;  // "5", "unset"
+  std::string allowed;       // "(0, width / 4]"
+  std::string meaning;
+};
+std::vector<SettingInfo> spec_settings_reference();
+
 // The specs shipped in experiments/specs/, compiled into the binary.
 std::vector<std::string> shipped_spec_names();
 // Throws Error("reproduce: unknown spec 'x'; did you mean 'y'? shipped: ...").

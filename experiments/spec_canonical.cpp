@@ -4,25 +4,47 @@
 
 #include "algorithms/registry.hpp"
 #include "core/world.hpp"
+#include "experiments/spec_settings.hpp"
 #include "scenarios/paper_problems.hpp"
 
 namespace swarmbench::spec_detail {
 
+namespace {
+
+// Settings added since canonical form 2, each written where it differs from its default
+// (so a stored experiment's text, and its hash, stay as they were).
+std::string added_settings(const Condition& c, const std::vector<SpecSetting>& settings) {
+  static const Condition defaults;
+  std::string s;
+  for (const SpecSetting& setting : settings) {
+    if (setting.form2) continue;
+    const std::string v = setting.value_text(c);
+    if (v != setting.value_text(defaults)) s += fmt::format(" {}={}", setting.key, v);
+  }
+  return s;
+}
+
+}  // namespace
+
+// Form 2's text, fixed; tests/test_spec_settings.cpp checks that it sees every setting.
 std::string condition_canonical(const Condition& c) {
   const ScenarioParams& s = c.scenario;
   const WorldConfig& w = s.world;
   const StepProblemParams& p = c.episode.problem;
-  return fmt::format(
+  const std::string world = fmt::format(
       "problem={} robots={} obstacles={} density={} width={} robot_radius={} speed={} horizon={} sensing_range={} "
       "box_side=[{},{}] box_speed_max_per_v={} goal_speed_max_per_v={} placement_border={} "
-      "min_start_goal_distance={} min_start_spacing_per_r={} max_tries={} | mode={} budget_per_robot={} "
-      "margin={} hard_penalty={} soft_penalty_per_v={} revisit_radius_per_v={} memory={} screen_cost={}",
+      "min_start_goal_distance={} min_start_spacing_per_r={} max_tries={}",
       // Unset is written 0, as before density was optional: the shipped specs' hashes stay.
-      c.problem, s.robots, s.obstacles, c.density.value_or(0.0), w.width, w.robot_radius, w.robot_speed, w.horizon, w.sensing_range,
-      s.box_side_min, s.box_side_max, s.box_speed_max_per_v, s.goal_speed_max_per_v, s.placement_border,
-      s.min_start_goal_distance, s.min_start_spacing_per_r, s.max_tries,
+      c.problem, s.robots, s.obstacles, c.density.value_or(0.0), w.width, w.robot_radius, w.robot_speed, w.horizon,
+      w.sensing_range, s.box_side_min, s.box_side_max, s.box_speed_max_per_v, s.goal_speed_max_per_v,
+      s.placement_border, s.min_start_goal_distance, s.min_start_spacing_per_r, s.max_tries);
+  const std::string planner = fmt::format(
+      "mode={} budget_per_robot={} margin={} hard_penalty={} soft_penalty_per_v={} revisit_radius_per_v={} memory={} "
+      "screen_cost={}",
       c.episode.mode == PlanningMode::centralized ? "centralized" : "decentralized", p.budget_per_robot, p.margin,
       p.hard_penalty, p.soft_penalty_per_v, p.revisit_radius_per_v, p.memory, p.screen_cost);
+  return world + added_settings(c, spec_world_settings()) + " | " + planner + added_settings(c, spec_planner_settings());
 }
 
 std::string zip_text(const std::vector<std::string>& group) {

@@ -60,9 +60,9 @@ namespace {
 // with the width it sets.
 Grid read_condition_grid(const SpecReader& in, const toml::table& world, const toml::table* planner,
                          std::vector<std::string>& zip_texts) {
-  std::vector<Axis> axes = read_axes(in, &world, world_settings(), "world.");
+  std::vector<Axis> axes = read_axes(in, &world, spec_world_settings(), "world.");
   auto zips = in.zips(world, axes, "world.");
-  std::vector<Axis> paxes = read_axes(in, planner, planner_settings(), "planner.");
+  std::vector<Axis> paxes = read_axes(in, planner, spec_planner_settings(), "planner.");
   const auto pzips = planner != nullptr ? in.zips(*planner, paxes, "planner.") : decltype(zips){};
   axes.insert(axes.end(), std::make_move_iterator(paxes.begin()), std::make_move_iterator(paxes.end()));
   zips.insert(zips.end(), pzips.begin(), pzips.end());

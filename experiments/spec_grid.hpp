@@ -10,7 +10,7 @@
 
 namespace swarmbench::spec_detail {
 
-struct Setting;
+struct SpecSetting;
 
 // One value of a swept setting: a number or a word.
 struct Value {
@@ -28,7 +28,7 @@ struct Axis {
   std::string field;  // "world.robots", "algorithms[0].params.alpha": what errors name
   std::vector<Value> values;
   toml::source_region where;
-  const Setting* setting = nullptr;  // a world or planner axis: how to apply it
+  const SpecSetting* setting = nullptr;  // a world or planner axis: how to apply it
 };
 
 // One point of a grid: the value of each axis, zipped groups together, in the order

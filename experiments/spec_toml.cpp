@@ -115,9 +115,9 @@ const std::vector<std::string> algorithm_keys{"name", "params", "zip"};
 // Every key of the spec format as a dotted field, for suggestions across tables.
 std::vector<std::string> spec_schema() {
   std::vector<std::string> all = spec_top_keys;
-  for (const auto& k : keys_of(world_settings())) all.push_back("world." + k);
+  for (const auto& k : keys_of(spec_world_settings())) all.push_back("world." + k);
   all.emplace_back("world.zip");
-  for (const auto& k : keys_of(planner_settings())) all.push_back("planner." + k);
+  for (const auto& k : keys_of(spec_planner_settings())) all.push_back("planner." + k);
   all.emplace_back("planner.zip");
   for (const auto& k : algorithm_keys) all.push_back("algorithms[]." + k);
   return all;
@@ -133,7 +133,7 @@ void refuse_unknown_keys(const SpecReader& in, const toml::table& root) {
       if (const toml::table* r = node.as_table()) unknown.check(*r, range_keys, prefix + std::string(key.str()) + ".");
     }
   };
-  for (const auto& [table, settings] : {std::pair{"world", &world_settings()}, std::pair{"planner", &planner_settings()}}) {
+  for (const auto& [table, settings] : {std::pair{"world", &spec_world_settings()}, std::pair{"planner", &spec_planner_settings()}}) {
     const toml::table* t = root[table].as_table();
     if (t == nullptr) continue;
     std::vector<std::string> allowed = keys_of(*settings);

@@ -28,19 +28,38 @@ Vec2 uniform_in_square(Rng& rng, double lo, double hi) {
 
 }  // namespace
 
+std::span<const Setting<ScenarioParams>> scenario_settings() {
+  using P = ScenarioParams;
+  using Q = const P&;
+  static const Setting<P> table[] = {
+      {"robots", &P::robots, [](Q) { return SettingRange{1, 1000}; }, "[1, 1000]", "n, the robots (and goals)"},
+      {"obstacles", &P::obstacles, [](Q) { return SettingRange{0, 100000}; }, "[0, 100000]", "m, the moving boxes"},
+      {"box_side_min", &P::box_side_min, [](Q p) { return SettingRange{0.0, p.world.width, true}; }, "(0, width]",
+       "a box's side ~ U[box_side_min, box_side_max]"},
+      {"box_side_max", &P::box_side_max, [](Q p) { return SettingRange{p.box_side_min, p.world.width}; },
+       "[box_side_min, width]", "see box_side_min"},
+      {"box_speed_max_per_v", &P::box_speed_max_per_v, [](Q) { return SettingRange{0.0, 10.0}; }, "[0, 10]",
+       "a box's speed ~ U[0, this x v], its heading uniform"},
+      {"goal_speed_max_per_v", &P::goal_speed_max_per_v, [](Q) { return SettingRange{0.0, 10.0}; }, "[0, 10]",
+       "a goal's speed ~ U[0, this x v], its heading uniform"},
+      {"placement_border", &P::placement_border, [](Q p) { return SettingRange{p.world.robot_radius / p.world.width, 0.49}; },
+       "[robot_radius / width, 0.49]", "b: starts and goals are drawn in [b W, (1 - b) W]^2"},
+      {"min_start_goal_distance", &P::min_start_goal_distance, [](Q) { return SettingRange{0.0, 1.5}; }, "[0, 1.5]",
+       "a robot's goal starts at least this x W from it"},
+      {"min_start_spacing_per_r", &P::min_start_spacing_per_r, [](Q) { return SettingRange{2.0, 1000.0}; }, "[2, 1000]",
+       "starts are pairwise at least this x r apart"},
+      {"max_tries", &P::max_tries, [](Q) { return SettingRange{1, 100'000'000}; }, "[1, 100000000]",
+       "rejection-sampling tries per placement before the world is refused"},
+  };
+  return table;
+}
+
+// Robots and obstacles first, as their ranges do not depend on the world's.
 void ScenarioParams::validate() const {
-  require_in_range("scenario.robots", robots, 1, 1000);
-  require_in_range("scenario.obstacles", obstacles, 0, 100000);
+  const auto table = scenario_settings();
+  validate_settings(*this, table.first(2), "scenario.");
   world.validate();
-  require_in_open_closed("scenario.box_side_min", box_side_min, 0.0, world.width);
-  require_in_range("scenario.box_side_max", box_side_max, box_side_min, world.width);
-  require_in_range("scenario.box_speed_max_per_v", box_speed_max_per_v, 0.0, 10.0);
-  require_in_range("scenario.goal_speed_max_per_v", goal_speed_max_per_v, 0.0, 10.0);
-  require_in_range("scenario.placement_border", placement_border,
-                   world.robot_radius / world.width, 0.49);
-  require_in_range("scenario.min_start_goal_distance", min_start_goal_distance, 0.0, 1.5);
-  require_in_range("scenario.min_start_spacing_per_r", min_start_spacing_per_r, 2.0, 1000.0);
-  require_in_range("scenario.max_tries", max_tries, 1, 100'000'000);
+  validate_settings(*this, table.subspan(2), "scenario.");
 }
 
 World generate_world(const ScenarioParams& p, std::uint64_t seed) {

@@ -5,6 +5,7 @@
 // heading, speed), then per robot its start, goal, goal heading and goal speed.
 // Every try is bounded; an impossible placement throws Error naming the parameters.
 #include <cstdint>
+#include <span>
 
 #include "core/world.hpp"
 
@@ -23,9 +24,13 @@ struct ScenarioParams {
   double min_start_spacing_per_r = 4.0;  // starts pairwise >= this * r apart
   int max_tries = 10000;                 // per robot placement
 
-  // Throws Error naming the first field that is not finite or out of range.
+  // Throws Error naming the first field ("world.<key>", then "scenario.<key>") that is
+  // not finite or out of range.
   void validate() const;
 };
+
+// ScenarioParams's own settings (its world's are world_settings()), in validation order.
+std::span<const Setting<ScenarioParams>> scenario_settings();
 
 World generate_world(const ScenarioParams& params, std::uint64_t seed);
 

@@ -8,6 +8,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "scenarios/generator.hpp"
 #include "scenarios/toml_text.hpp"
 
 namespace swarmbench {
@@ -90,20 +91,25 @@ class ScenarioReader : public TomlReader {
 };
 
 const std::vector<std::string> top_keys{"format", "version", "provenance", "world", "robots", "boxes"};
-const std::vector<std::string> world_keys{"robots", "obstacles", "width", "robot_radius", "robot_speed",
-                                          "horizon", "sensing_range"};
+// [world]: the counts, then every WorldConfig setting.
+std::vector<std::string> world_keys() {
+  std::vector<std::string> keys{"robots", "obstacles"};
+  for (const auto& setting : world_settings()) keys.emplace_back(setting.key);
+  return keys;
+}
 const std::vector<std::string> robot_keys{"start", "goal", "goal_velocity"};
 const std::vector<std::string> box_keys{"center", "side", "velocity"};
 
 // Every unknown key of the file, refused together before anything else is read.
 void refuse_unknown_keys(const ScenarioReader& in, const toml::table& root) {
+  const std::vector<std::string> world = world_keys();
   std::vector<std::string> schema = top_keys;
-  for (const auto& k : world_keys) schema.push_back("world." + k);
+  for (const auto& k : world) schema.push_back("world." + k);
   for (const auto& k : robot_keys) schema.push_back("robots[]." + k);
   for (const auto& k : box_keys) schema.push_back("boxes[]." + k);
   UnknownKeys unknown = in.unknown_keys(schema);
   unknown.check(root, top_keys, "");
-  if (const toml::table* w = root["world"].as_table()) unknown.check(*w, world_keys, "world.");
+  if (const toml::table* w = root["world"].as_table()) unknown.check(*w, world, "world.");
   for (const auto& [key, allowed] : {std::pair{"robots", &robot_keys}, std::pair{"boxes", &box_keys}}) {
     const toml::array* list = root[key].as_array();
     if (list == nullptr) continue;
@@ -112,6 +118,12 @@ void refuse_unknown_keys(const ScenarioReader& in, const toml::table& root) {
     }
   }
   unknown.throw_if_any();
+}
+
+// An integer of the file within `range` (before it is narrowed to an int).
+std::int64_t in_range(const ScenarioReader& in, std::int64_t v, const SettingRange& range, const std::string& field) {
+  if (v < range.lo || v > range.hi) in.fail(field, fmt::format("out of range; allowed [{}, {}]", range.lo, range.hi));
+  return v;
 }
 
 }  // namespace
@@ -128,11 +140,11 @@ std::string scenario_to_toml(const World& world, const std::optional<ScenarioPro
         "problem = {}\nrun = {}\nmaster_seed = \"{}\"\nworld_seed = \"{}\"\n",
         from->problem, from->run, from->master_seed, from->world_seed);
   }
-  out << fmt::format(
-      "\n[world]\nrobots = {}\nobstacles = {}\nwidth = {}\nrobot_radius = {}\nrobot_speed = {}\n"
-      "horizon = {}\nsensing_range = {}\n",
-      s.robots.size(), s.boxes.size(), real(c.width), real(c.robot_radius), real(c.robot_speed),
-      c.horizon, real(c.sensing_range));
+  out << fmt::format("\n[world]\nrobots = {}\nobstacles = {}\n", s.robots.size(), s.boxes.size());
+  for (const auto& setting : world_settings()) {
+    const double v = setting.get(c);
+    out << fmt::format("{} = {}\n", setting.key, setting.integer() ? fmt::format("{}", v) : real(v));
+  }
   for (std::size_t i = 0; i < s.robots.size(); ++i) {
     out << fmt::format("\n[[robots]]\nstart = {}\ngoal = {}\ngoal_velocity = {}\n",
                        pair(s.robots[i]), pair(s.goals[i].position), pair(s.goals[i].velocity));
@@ -163,17 +175,20 @@ World scenario_from_toml(const std::string& text, const std::string& source_name
   }
   const toml::table& w = in.table(root, "world", "world");
   WorldConfig config;
-  config.width = in.number(w, "width", "world.width");
-  config.robot_radius = in.number(w, "robot_radius", "world.robot_radius");
-  config.robot_speed = in.number(w, "robot_speed", "world.robot_speed");
-  const auto horizon = in.integer(w, "horizon", "world.horizon");
-  if (horizon < 1 || horizon > 1'000'000) in.fail("world.horizon", "out of range; allowed [1, 1000000]");
-  config.horizon = static_cast<int>(horizon);
-  config.sensing_range = in.number(w, "sensing_range", "world.sensing_range");
-  const auto n = in.integer(w, "robots", "world.robots");
-  const auto m = in.integer(w, "obstacles", "world.obstacles");
-  if (n < 1 || n > 1000) in.fail("world.robots", "out of range; allowed [1, 1000]");
-  if (m < 0 || m > 100000) in.fail("world.obstacles", "out of range; allowed [0, 100000]");
+  for (const auto& setting : world_settings()) {
+    const std::string key(setting.key);
+    const std::string field = "world." + key;
+    setting.set(config, setting.integer()
+                            ? static_cast<double>(in_range(in, in.integer(w, key, field), setting.range(config), field))
+                            : in.number(w, key, field));
+  }
+  // The counts' ranges are the generator's (they depend on no other setting).
+  auto count = [&](const char* key) {
+    const std::string field = fmt::format("world.{}", key);
+    return in_range(in, in.integer(w, key, field), find_setting(scenario_settings(), key)->range({}), field);
+  };
+  const auto n = count("robots");
+  const auto m = count("obstacles");
 
   WorldState s;
   const toml::array& robots = in.tables(root, "robots", n, "world.robots");

@@ -38,6 +38,7 @@ add_executable(swarmbench_tests
   test_scenario_file.cpp
   test_spec.cpp
   test_spec_grid.cpp
+  test_spec_settings.cpp
   test_statistics.cpp
   test_store.cpp
   test_store_extend.cpp
@@ -110,6 +111,10 @@ add_test(NAME installed_plugin
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/installed_plugin.py ${PROJECT_BINARY_DIR}
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/installed $<TARGET_FILE_DIR:test_plugin_other_abi>)
 set_tests_properties(installed_plugin PROPERTIES LABELS long)
+# docs/settings.md is `swarmbench settings --markdown`, so the docs cannot drift from the
+# settings tables.
+add_test(NAME docs_settings COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:swarmbench>;settings;--markdown"
+         -DDOC=${PROJECT_SOURCE_DIR}/docs/settings.md -P ${CMAKE_CURRENT_SOURCE_DIR}/generated_doc.cmake)
 # The contract, over every registered algorithm (no list of names kept here).
 add_test(NAME check_all_algorithms COMMAND swarmbench check --all)
 # 13 s in release, 75 s under ASan, over the algorithms' code that the unit tests
