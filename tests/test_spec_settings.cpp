@@ -40,7 +40,7 @@ std::pair<std::string, std::string> two_values(const SpecSetting& s, bool planne
   if (s.key == "paper_problem") return {"1", "2"};
   if (s.key == "density") return {"10", "20"};
   const double d = std::stod(s.info.default_text);
-  for (const double v : {d * 1.25, d * 0.8, d + 1.0, d - 1.0}) {
+  for (const double v : {d * 1.25, d * 0.8, d + 1.0, d - 1.0, d + 0.25}) {
     const double value = s.integer ? std::round(v) : v;
     const std::string text = s.integer ? fmt::format("{}", value) : fmt::format("{:.17g}", value);
     if (value != d && parsed(spec_text(s, planner, text))) return {s.info.default_text, text};
