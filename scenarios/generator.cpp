@@ -11,9 +11,9 @@
 namespace swarmbench {
 namespace {
 
-Vec2 random_velocity(Rng& rng, double max_speed) {
+Vec2 random_velocity(Rng& rng, double min_speed, double max_speed) {
   const double heading = rng.uniform(0.0, 2.0 * std::numbers::pi);
-  const double speed = rng.uniform(0.0, max_speed);
+  const double speed = rng.uniform(min_speed, max_speed);
   return speed * Vec2(std::cos(heading), std::sin(heading));
 }
 
@@ -39,7 +39,9 @@ std::span<const Setting<ScenarioParams>> scenario_settings() {
       {"box_side_max", &P::box_side_max, [](Q p) { return SettingRange{p.box_side_min, p.world.width}; },
        "[box_side_min, width]", "see box_side_min"},
       {"box_speed_max_per_v", &P::box_speed_max_per_v, [](Q) { return SettingRange{0.0, 10.0}; }, "[0, 10]",
-       "a box's speed ~ U[0, this x v], its heading uniform"},
+       "a box's speed ~ U[box_speed_min_per_v, this] x v, its heading uniform"},
+      {"box_speed_min_per_v", &P::box_speed_min_per_v, [](Q p) { return SettingRange{0.0, p.box_speed_max_per_v}; },
+       "[0, box_speed_max_per_v]", "see box_speed_max_per_v; equal, every box moves at one speed"},
       {"goal_speed_max_per_v", &P::goal_speed_max_per_v, [](Q) { return SettingRange{0.0, 10.0}; }, "[0, 10]",
        "a goal's speed ~ U[0, this x v], its heading uniform"},
       {"placement_border", &P::placement_border, [](Q p) { return SettingRange{p.world.robot_radius / p.world.width, 0.49}; },
@@ -74,7 +76,7 @@ World generate_world(const ScenarioParams& p, std::uint64_t seed) {
     box.side = rng.uniform(p.box_side_min, p.box_side_max);
     const double half = 0.5 * box.side;
     box.center = uniform_in_square(rng, half, w - half);
-    box.velocity = random_velocity(rng, p.box_speed_max_per_v * v);
+    box.velocity = random_velocity(rng, p.box_speed_min_per_v * v, p.box_speed_max_per_v * v);
     s.boxes.push_back(box);
   }
   const double lo = p.placement_border * w;
@@ -91,7 +93,7 @@ World generate_world(const ScenarioParams& p, std::uint64_t seed) {
       const Vec2 goal = uniform_point();
       if ((start - goal).norm() < p.min_start_goal_distance * w) continue;
       s.robots.push_back(start);
-      s.goals.push_back({goal, random_velocity(rng, p.goal_speed_max_per_v * v)});
+      s.goals.push_back({goal, random_velocity(rng, 0.0, p.goal_speed_max_per_v * v)});
       placed = true;
     }
     if (!placed) {

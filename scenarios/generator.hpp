@@ -17,7 +17,8 @@ struct ScenarioParams {
   WorldConfig world;   // W, r, v, H, R_s
   double box_side_min = 20.0;
   double box_side_max = 40.0;
-  double box_speed_max_per_v = 0.5;   // box speed ~ U[0, this * v]
+  double box_speed_max_per_v = 0.5;   // box speed ~ U[box_speed_min_per_v, this] * v
+  double box_speed_min_per_v = 0.0;
   double goal_speed_max_per_v = 0.25;  // goal speed ~ U[0, this * v]
   double placement_border = 0.05;     // starts and goals in [b W, (1 - b) W]^2
   double min_start_goal_distance = 0.5;  // ||start_i - goal_i|| >= this * W

@@ -1,5 +1,6 @@
 #include "scenarios/generator.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -88,6 +89,31 @@ TEST(Generator, DrawsFollowTheirDistributions) {
   EXPECT_NEAR(side / n, 30.0, 0.7);   // > 5 standard errors
   EXPECT_NEAR(speed / n, 4.0, 0.3);
   EXPECT_NEAR(heading_x / n, 0.0, 0.1);  // headings uniform: mean cosine 0 (se 0.016)
+}
+
+TEST(Generator, BoxSpeedsFollowTheirMinimumAndMaximum) {
+  // speed ~ U[min, max] * v: with min = max every box moves at that speed; with min = 0.25
+  // and max = 0.5 (v = 16), 2000 boxes have mean speed 6 (sd 1.15, se 0.026).
+  ScenarioParams p;
+  p.robots = 1;
+  p.obstacles = 2000;
+  p.world.width = 5000;
+  p.box_speed_min_per_v = p.box_speed_max_per_v = 0.5;
+  const World fixed = generate_world(p, 7);
+  for (const MovingBox& b : fixed.state().boxes) EXPECT_NEAR(b.velocity.norm(), 8.0, 1e-12);
+  p.box_speed_min_per_v = 0.25;
+  double low = INFINITY;
+  double sum = 0;
+  const World ranged = generate_world(p, 8);
+  for (const MovingBox& b : ranged.state().boxes) {
+    low = std::min(low, b.velocity.norm());
+    sum += b.velocity.norm();
+  }
+  EXPECT_GE(low, 4.0 - 1e-12);
+  EXPECT_NEAR(sum / 2000, 6.0, 0.15);
+  p.box_speed_min_per_v = 0.6;  // above the maximum
+  EXPECT_NE(error_of([&] { p.validate(); }).find("scenario.box_speed_min_per_v: 0.6 is out of range; allowed [0, 0.5]"),
+            std::string::npos);
 }
 
 TEST(Generator, SameSeedSameWorldOtherRunOtherWorld) {
