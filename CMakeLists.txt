@@ -17,13 +17,17 @@ option(SWARMBENCH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSan
 option(SWARMBENCH_BUILD_TESTS "Build the test suite" ON)
 option(SWARMBENCH_BUILD_BENCH "Build the measurements in bench/ (the sanitizer preset leaves them out)" ON)
 option(SWARMBENCH_MPI "Build the distributed runner (--mpi) when MPI is found" ON)
-option(SWARMBENCH_FUZZ "Build the libFuzzer targets (clang) instead of the programs" OFF)
+# The sanitizer preset builds the fuzzer too, so CI compiles the sanitized code once.
+option(SWARMBENCH_FUZZ "Also build the libFuzzer targets (clang, with SWARMBENCH_SANITIZE)" OFF)
 # Shared libraries, so that the CLI and the plugins it loads share one registry and one
-# copy of the core (docs/extending.md); the fuzzer links statically.
+# copy of the core (docs/extending.md).
 option(SWARMBENCH_SHARED "Build the libraries as shared libraries" ON)
 option(SWARMBENCH_PYTHON "Build the Python module when python3-dev and pybind11-dev are present" ON)
-if(SWARMBENCH_SHARED AND NOT SWARMBENCH_FUZZ)
+if(SWARMBENCH_SHARED)
   set(BUILD_SHARED_LIBS ON)
+endif()
+if(SWARMBENCH_FUZZ AND NOT (SWARMBENCH_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang"))
+  message(FATAL_ERROR "SWARMBENCH_FUZZ needs SWARMBENCH_SANITIZE and clang (the asan preset)")
 endif()
 include(GNUInstallDirs)
 
@@ -34,13 +38,16 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(tomlplusplus REQUIRED)
-# toml++ as Debian ships it (a compiled library), or header-only in the fuzz build so
-# the fuzzer instruments the TOML parser too.
+# toml++ as Debian ships it (a compiled library), or header-only with the fuzzer so the
+# TOML parser is instrumented too.
 add_library(swarmbench_toml INTERFACE)
 if(SWARMBENCH_FUZZ)
   get_target_property(TOML_INCLUDE tomlplusplus::tomlplusplus INTERFACE_INCLUDE_DIRECTORIES)
   target_include_directories(swarmbench_toml SYSTEM INTERFACE ${TOML_INCLUDE})
   target_compile_definitions(swarmbench_toml INTERFACE TOML_HEADER_ONLY=1)
+  # Without its assertions, as Debian builds it: toml++ 3.3 asserts a key's first
+  # character before it checks it (`[%x]`, fuzz/regressions), then refuses it cleanly.
+  target_compile_options(swarmbench_toml INTERFACE "-DTOML_ASSERT(expr)=static_assert(true)")
 else()
   target_link_libraries(swarmbench_toml INTERFACE tomlplusplus::tomlplusplus)
 endif()
@@ -58,11 +65,6 @@ endif()
 # UBSan with float-cast-overflow, which GCC's `undefined` leaves out (a double beyond
 # int's range cast to int is undefined behaviour, and specs are full of doubles).
 set(swarmbench_ubsan undefined,float-cast-overflow)
-if(SWARMBENCH_FUZZ)
-  target_compile_options(swarmbench_options INTERFACE
-    -fsanitize=fuzzer-no-link,address,${swarmbench_ubsan} -fno-sanitize-recover=all -fno-omit-frame-pointer)
-  target_link_options(swarmbench_options INTERFACE -fsanitize=address,${swarmbench_ubsan})
-endif()
 if(SWARMBENCH_SANITIZE)
   target_compile_options(swarmbench_options INTERFACE
     -fsanitize=address,${swarmbench_ubsan} -fno-sanitize-recover=all -fno-omit-frame-pointer)
@@ -72,7 +74,7 @@ endif()
 # Eigen (cmaes and xnes hold Eigen members, built and freed on both sides) uses malloc:
 # each side would free the other's memory wrongly. ASan's malloc is 16-byte aligned,
 # all Eigen needs without AVX, so both sides use malloc.
-if(SWARMBENCH_SANITIZE OR SWARMBENCH_FUZZ)
+if(SWARMBENCH_SANITIZE)
   target_compile_definitions(swarmbench_options INTERFACE EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
@@ -95,8 +97,12 @@ add_subdirectory(algorithms)
 add_subdirectory(analysis)
 add_subdirectory(experiments)
 if(SWARMBENCH_FUZZ)
+  # Coverage for the fuzzer where the spec path runs (TOML, specs, scenarios), not in the
+  # core and the algorithms, where the sanitized tests spend their time.
+  foreach(lib swarmbench_scenarios swarmbench_experiments)
+    target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)
+  endforeach()
   add_subdirectory(fuzz)
-  return()
 endif()
 add_subdirectory(cli)
 if(SWARMBENCH_PYTHON AND NOT SWARMBENCH_SANITIZE)  # a sanitized module would need libasan preloaded into python3

@@ -248,6 +248,7 @@ TEST(Spec, RegressionCorpusIsRefusedCleanly) {
       {"product-beyond-limit", "at most 10000000"},
       {"range-beyond-long", "world.robots: range \"a..b\" needs a <= b"},
       {"range-wraps", "world.robots: range \"a..b\" needs a <= b"},
+      {"toml-key-first-character", ":4:2: Error while parsing key"},
       {"variants-beyond-limit", "at most 10000000"},
   };
   std::size_t seen = 0;
