@@ -3,7 +3,8 @@
 // the current schema made by the build before the declarations existed
 // (tests/fixtures/schema5/, see its README.md) has the same tables and columns as a new
 // one, exports byte for byte as that build exported it, loads the values it holds,
-// replays bit for bit, and takes new runs equal to the ones that build stored.
+// replays bit for bit, and takes new runs equal to the ones that build stored; and
+// text, escapes and UTF-8 among it, exports as stored.
 #include "experiments/run_columns.hpp"
 
 #include <atomic>
@@ -234,6 +235,26 @@ TEST_F(RunColumnsTest, TheFixtureExportsByteForByteAsTheBuildThatMadeIt) {
       EXPECT_EQ(testing_rows::first_difference(out.str(), expected), "") << name;
     }
   }
+}
+
+// Text exports as stored: in JSON with '"', '\\' and every control character escaped and
+// every other byte (UTF-8 beyond ASCII too) as it is, so a JSON reader gets the stored
+// text back; in CSV quoted, quotes doubled.
+TEST_F(RunColumnsTest, ExportedTextReadsBackAsStored) {
+  const std::string db = fixture_copy();
+  const std::string host = "a\"b\\c\nd\te\x01\x1f\r caf\xc3\xa9 \xe2\x88\x9a" "2";  // café √2
+  {
+    sql::Database w(db, sql::Database::Mode::read_write_create);
+    sql::Statement(w, "UPDATE runs SET host = ?1 WHERE task_id = (SELECT min(task_id) FROM runs)").bind(1, host).run();
+  }
+  sql::Database r = open_results(db);
+  std::ostringstream json;
+  export_table(r, "runs", ExportFormat::json, json);
+  const std::string escaped = "\"host\": \"a\\\"b\\\\c\\nd\\te\\u0001\\u001f\\u000d caf\xc3\xa9 \xe2\x88\x9a" "2\",";
+  EXPECT_NE(json.str().find(escaped), std::string::npos) << json.str().substr(0, 2000);
+  std::ostringstream csv;
+  export_table(r, "runs", ExportFormat::csv, csv);
+  EXPECT_NE(csv.str().find(",\"a\"\"b\\c\nd\te\x01\x1f\r caf\xc3\xa9 \xe2\x88\x9a" "2\","), std::string::npos);
 }
 
 TEST_F(RunColumnsTest, TheFixtureLoadsTheValuesItsExportHolds) {
