@@ -1,8 +1,9 @@
 // A task result survives encoding bit for bit (what an MPI worker sends to rank 0), and
-// damaged bytes are refused.
+// damaged bytes are refused, an absurd length among them.
 #include "experiments/task_codec.hpp"
 
 #include <bit>
+#include <cstring>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -75,6 +76,26 @@ TEST(TaskCodec, TruncatedOrForeignBytesAreRefused) {
   std::string foreign = bytes;
   foreign[0] = 'X';
   EXPECT_THROW(decode_task_result(foreign), Error);
+}
+
+// A length prefix made absurd (2^40 elements), wherever it is, is refused as malformed
+// before anything of that size is allocated (which would throw std::length_error or
+// std::bad_alloc, not Error).
+TEST(TaskCodec, AnAbsurdLengthIsRefusedUnallocated) {
+  const ExperimentSpec spec = parse_spec(spec_text, "codec.toml");
+  const std::string bytes = encode_task_result(run_task(spec, 0, true));
+  const std::uint64_t absurd = std::uint64_t{1} << 40;
+  std::size_t refused = 0;
+  for (std::size_t at = 0; at + sizeof absurd <= bytes.size(); ++at) {
+    std::string bad = bytes;
+    std::memcpy(bad.data() + at, &absurd, sizeof absurd);
+    try {
+      decode_task_result(bad);
+    } catch (const Error&) {
+      ++refused;
+    }
+  }
+  EXPECT_GT(refused, 100u);
 }
 
 }  // namespace
