@@ -46,6 +46,7 @@ else()
 endif()
 find_package(TBB REQUIRED)
 find_package(SQLite3 REQUIRED)
+find_package(cereal REQUIRED)
 
 add_library(swarmbench_options INTERFACE)
 target_compile_options(swarmbench_options INTERFACE

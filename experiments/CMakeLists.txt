@@ -12,7 +12,7 @@ add_library(swarmbench_experiments
   ${CMAKE_CURRENT_BINARY_DIR}/shipped_specs.cpp)
 target_link_libraries(swarmbench_experiments
   PUBLIC swarmbench_core swarmbench_scenarios swarmbench_algorithms
-  PRIVATE swarmbench_toml TBB::tbb SQLite::SQLite3 swarmbench_options)
+  PRIVATE swarmbench_toml TBB::tbb SQLite::SQLite3 cereal::cereal swarmbench_options)
 # Distributed sweeps on MPI (Debian's OpenMPI) when the machine has it; without it,
 # --mpi says that this build has none.
 if(SWARMBENCH_MPI)

@@ -76,6 +76,10 @@ TEST(TaskCodec, TruncatedOrForeignBytesAreRefused) {
   std::string foreign = bytes;
   foreign[0] = 'X';
   EXPECT_THROW(decode_task_result(foreign), Error);
+  // The last byte says whether a recording follows: a flag, 0 or 1.
+  std::string flag = bytes;
+  flag.back() = 2;
+  EXPECT_THROW(decode_task_result(flag), Error);
 }
 
 // A length prefix made absurd (2^40 elements), wherever it is, is refused as malformed
