@@ -59,6 +59,7 @@ class BoundedBinaryInput : public cereal::InputArchive<BoundedBinaryInput, cerea
   explicit BoundedBinaryInput(const std::string& in) : InputArchive(this), in_(in) {}
   void loadBinary(void* data, std::size_t n) {
     if (n > left()) fail();
+    if (n == 0) return;  // an empty vector's data() may be null, which memcpy must not get
     std::memcpy(data, in_.data() + at_, n);
     at_ += n;
   }
