@@ -73,6 +73,7 @@ int run_command_line(int argc, char** argv, std::string* error) {
   swarmbench::cli::add_experiments(app, exit_code);
   swarmbench::cli::add_replay(app, exit_code);
   swarmbench::cli::add_check(app, exit_code);
+  swarmbench::cli::add_migrate(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -21,6 +21,8 @@ void add_experiments(CLI::App& app, int& exit_code);
 void add_replay(CLI::App& app, int& exit_code);
 // `--plugin PATH` (repeatable) on a command that runs or names algorithms.
 void add_plugin_option(CLI::App* sub);
+// `migrate DB...`: a database of an older results schema upgraded in place.
+void add_migrate(CLI::App& app);
 // `check ALGORITHM`: the Optimizer contract as a command.
 void add_check(CLI::App& app, int& exit_code);
 

@@ -183,7 +183,16 @@ ContractCheck determinism_check(const AlgorithmInfo& a) {
                                                        "horizon = 12\n[[algorithms]]\nname = \"{}\"\n",
                                                        a.name),
                                            "check");
-    if (task_values(spec, 1) != task_values(spec, 2)) o.fail("tasks run on 1 and on 2 threads differ");
+    const auto one = task_values(spec, 1);
+    const auto two = task_values(spec, 2);
+    const auto same_run = [](const auto& run1, const auto& run2) {
+      return std::equal(run1.begin(), run1.end(), run2.begin(), run2.end(), [](const auto& x, const auto& y) {
+        return x.first == y.first && same_bits(x.second, y.second);
+      });
+    };
+    if (!std::equal(one.begin(), one.end(), two.begin(), two.end(), same_run)) {
+      o.fail("tasks run on 1 and on 2 threads differ");
+    }
   });
   return verdict("determinism", o,
                  a.kind == AlgorithmKind::searcher ? "same seed, same answer; 1 and 2 threads agree bit for bit"

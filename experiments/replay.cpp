@@ -20,11 +20,6 @@ namespace {
 
 constexpr double null_value = std::numeric_limits<double>::quiet_NaN();
 
-bool same_bits(double a, double b) {
-  if (std::isnan(a) || std::isnan(b)) return std::isnan(a) && std::isnan(b);
-  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
-}
-
 double column_value(const sql::Statement& q, int c) { return q.is_null(c) ? null_value : q.real(c); }
 
 // "a, b, c": the columns' names, for a select list.

@@ -1,5 +1,6 @@
 #include "experiments/run_columns.hpp"
 
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <type_traits>
@@ -26,6 +27,15 @@ double path_total(const EpisodeMetrics& m, bool ideal) {
   double total = 0.0;
   for (int i = 0; i < m.robots; ++i) total += ideal ? m.ideal_path_length[i] : m.path_length[i];
   return total;
+}
+
+// The step at which the team's first robot reached its goal, or NULL when none did.
+Value first_capture_step(Run run, Row) {
+  int first = -1;
+  for (const int step : metrics_of(run).capture_step) {
+    if (step >= 0 && (first < 0 || step < first)) first = step;
+  }
+  return first < 0 ? Value{} : integer_value(first);
 }
 
 // The columns of `runs`: one row per finished task.
@@ -75,6 +85,8 @@ std::span<const RunColumn> runs_columns() {
       {"compiler", "TEXT NOT NULL", provenance, [](Run, Row) -> Value { return std::string(build_info::compiler); }},
       {"build_type", "TEXT NOT NULL", provenance,
        [](Run, Row) -> Value { return std::string(build_info::build_type); }},
+      // Columns added since schema 5 go last, so a migrated database has a new one's layout.
+      {"first_capture_step", "INTEGER", reproducible, first_capture_step},  // NULL: no robot captured by H
   };
   return columns;
 }
@@ -213,10 +225,22 @@ void insert_run_rows(sql::Database& db, const StoredRun& run) {
   }
 }
 
+std::span<const ColumnMigration> column_migrations() {
+  static const ColumnMigration migrations[] = {
+      {6, "runs", "first_capture_step", "(SELECT min(capture_step) FROM robots WHERE robots.task_id = runs.task_id)"},
+  };
+  return migrations;
+}
+
 double comparable_value(const StoredValue& value) {
   if (const auto* i = std::get_if<std::int64_t>(&value)) return static_cast<double>(*i);
   if (const auto* d = std::get_if<double>(&value)) return *d;
   return std::numeric_limits<double>::quiet_NaN();
+}
+
+bool same_bits(double a, double b) {
+  if (std::isnan(a) || std::isnan(b)) return std::isnan(a) && std::isnan(b);
+  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
 }
 
 std::vector<std::pair<std::string, double>> reproducible_run_values(const TaskResult& result) {

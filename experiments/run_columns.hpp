@@ -8,8 +8,10 @@
 //
 // The lists are the schema (docs/results.md): their order is the tables' column order.
 // Renaming, retyping, reordering or adding a column changes what a database holds, so it
-// comes with a new results_schema_version (store.hpp), and tests/test_run_columns.cpp
-// checks that a database of the current schema, made by an earlier build, still matches.
+// comes with a new results_schema_version (store.hpp). An added column goes last in its
+// list and comes with a ColumnMigration, which fills it in older databases; and
+// tests/test_run_columns.cpp checks that a database of the previous schema, made by an
+// earlier build, migrates to what this build writes.
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -78,12 +80,25 @@ const std::array<RunTable, 3>& run_tables();
 // The table called `name` (runs, robots or steps); throws Error for another name.
 const RunTable& run_table(std::string_view name);
 
+// A column added to a run table in schema `schema`, and the SQL expression that fills it,
+// row by row, from what a database of the schema before holds (`swarmbench migrate`).
+struct ColumnMigration {
+  int schema;
+  const char* table;
+  const char* column;
+  const char* fill;  // "(SELECT min(capture_step) FROM robots WHERE ...)"
+};
+// Every column added since the oldest schema migrate_results upgrades, oldest first.
+std::span<const ColumnMigration> column_migrations();
+
 // Inserts every row a run has in each of the run tables (in the caller's transaction).
 void insert_run_rows(sql::Database& db, const StoredRun& run);
 
 // A stored value as replay compares it: a number, with NULL as NaN. Text is never
 // reproducible, so it has no number: NaN too.
 double comparable_value(const StoredValue& value);
+// Whether two comparable values are the same: the same bits, or both NaN (NULL).
+bool same_bits(double a, double b);
 
 // The reproducible values of a run's row in `runs`, by column, in schema order: what
 // replay and the contract's determinism check compare (times and provenance left out).

@@ -152,7 +152,8 @@ const std::string& checked_db_path(const std::string& path) {
   return path;
 }
 
-void check_swarmbench(sql::Database& db) {
+// The database's results schema; throws Error for a file that is not ours.
+int stored_schema(sql::Database& db) {
   std::string version;
   try {
     sql::Statement q(db, "SELECT value FROM meta WHERE key = 'schema_version'");
@@ -160,13 +161,19 @@ void check_swarmbench(sql::Database& db) {
   } catch (const Error&) {
     // no meta table: not ours
   }
-  if (version.empty()) {
+  if (version.empty() || version.find_first_not_of("0123456789") != std::string::npos || version.size() > 6) {
     throw Error(fmt::format("--db: {} is not a swarmbench results database; refusing to touch it", db.path()));
   }
-  if (version != std::to_string(results_schema_version)) {
-    throw Error(fmt::format("--db: {} has results schema {}; this build reads {}", db.path(), version,
-                            results_schema_version));
-  }
+  return std::stoi(version);
+}
+
+void check_swarmbench(sql::Database& db) {
+  const int version = stored_schema(db);
+  if (version == results_schema_version) return;
+  const bool migratable = version >= oldest_migratable_schema && version < results_schema_version;
+  throw Error(fmt::format("--db: {} has results schema {}; this build reads {}{}", db.path(), version,
+                          results_schema_version,
+                          migratable ? fmt::format(": `swarmbench migrate {}` upgrades it in place", db.path()) : ""));
 }
 
 // A run's trajectories and collisions (trajectory_rows.hpp), NaN stored as NULL.
@@ -289,6 +296,30 @@ void Store::save_failure(std::size_t id, const std::string& message, const std::
   f.bind(1, static_cast<std::int64_t>(id)).bind(2, message).bind(3, utc_now()).bind(4, host.empty() ? host_name() : host);
   f.bind(5, std::string(build_info::version)).bind(6, std::string(build_info::git_describe)).run();
   tx.commit();
+}
+
+int migrate_results(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw Error(fmt::format("--db: no results database at {}", path));
+  const WriterLock lock(checked_db_path(path));
+  sql::Database db(path, sql::Database::Mode::read_write_create);
+  if (!has_tables(db)) throw Error(fmt::format("--db: {} is empty, not a swarmbench results database", path));
+  check_integrity(db);
+  const int version = stored_schema(db);
+  if (version == results_schema_version) return version;
+  if (version < oldest_migratable_schema || version > results_schema_version) check_swarmbench(db);
+  sql::Transaction tx(db);
+  for (const ColumnMigration& m : column_migrations()) {
+    if (m.schema <= version) continue;
+    db.exec(fmt::format("ALTER TABLE {} ADD COLUMN {} {}", m.table, m.column,
+                        run_table(m.table).find(m.column)->declaration));
+    db.exec(fmt::format("UPDATE {} SET {} = {}", m.table, m.column, m.fill));
+  }
+  sql::Statement(db, "UPDATE meta SET value = ? WHERE key = 'schema_version'")
+      .bind(1, std::to_string(results_schema_version))
+      .run();
+  tx.commit();
+  return version;
 }
 
 std::vector<std::filesystem::path> database_files(const std::string& path) {

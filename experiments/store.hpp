@@ -53,7 +53,10 @@ struct TaskResult {
   std::optional<Recording> recording;  // stored only when trajectories are asked for
 };
 
-inline constexpr int results_schema_version = 5;
+// 6: runs.first_capture_step (experiments/run_columns.hpp lists what each schema added).
+inline constexpr int results_schema_version = 6;
+// The oldest schema migrate_results upgrades.
+inline constexpr int oldest_migratable_schema = 5;
 
 class Store {
  public:
@@ -90,6 +93,13 @@ class Store {
 // reports SQLite's own reason. A database in a folder this user cannot write is read
 // without the -shm file SQLite would create, unless a write-ahead log needs merging.
 sql::Database open_results(const std::string& path);
+
+// Upgrades a database of an older schema to this build's, in place and in one
+// transaction (`swarmbench migrate`): it claims the database for writing, checks it as
+// Store does, then adds each column added since (column_migrations()), filled from what
+// the database holds. Returns the schema it had (this build's: nothing to do). Throws
+// Error, the database untouched, for anything else.
+int migrate_results(const std::string& path);
 
 // The database file and the files SQLite may keep beside it (-wal, -shm, -journal):
 // what no output of a command that reads it may overwrite.

@@ -12,6 +12,7 @@
 #include "scratch_dir.hpp"
 
 #include "core/error.hpp"
+#include "experiments/run_columns.hpp"
 #include "experiments/runner.hpp"
 
 namespace swarmbench {
@@ -112,13 +113,15 @@ class ReplayTrajectories : public Replay {
   }
 };
 
+std::size_t runs_compared() { return run_table("runs").reproducible_columns().size(); }
+
 TEST_F(Replay, EveryStoredTaskReproducesBitForBit) {
   sql::Database db(db_, sql::Database::Mode::read_only);
   for (std::size_t id = 0; id < 8; ++id) {
     const ReplayReport rep = replay_task(db, id);
     EXPECT_EQ(rep.differing(), 0U) << rep.label;
-    // seeds (3), runs (17), robots (3 x 7 + count), steps (31 x 3 + count)
-    EXPECT_EQ(rep.values.size(), 3U + 17U + 22U + 94U) << rep.label;
+    // seeds (3), runs (its reproducible columns), robots (3 x 7 + count), steps (31 x 3 + count)
+    EXPECT_EQ(rep.values.size(), 3U + runs_compared() + 22U + 94U) << rep.label;
     EXPECT_FALSE(rep.trajectories);  // stored without them
     ASSERT_TRUE(rep.result.recording.has_value());
   }
@@ -169,7 +172,7 @@ TEST_F(ReplayTrajectories, EveryStoredFrameAndCollisionReproducesBitForBit) {
     const std::size_t rows = rec.frames.size() * (4 + 4 + 12);
     // seeds, runs, robots (4 x 7 + count), steps (3 per frame + count), 10 per
     // trajectory row and a count, one per collision and a count
-    EXPECT_EQ(rep.values.size(), 3U + 17U + 29U + (3 * rec.frames.size() + 1) + (10 * rows + 1) + (rec.collisions.size() + 1))
+    EXPECT_EQ(rep.values.size(), 3U + runs_compared() + 29U + (3 * rec.frames.size() + 1) + (10 * rows + 1) + (rec.collisions.size() + 1))
         << rep.label;
   }
 }

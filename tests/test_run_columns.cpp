@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <regex>
 #include <set>
 #include <sstream>
 
@@ -105,6 +106,19 @@ std::vector<std::map<std::string, std::string>> exported_csv_rows(const std::str
   return rows;
 }
 
+// An export without the columns added since schema 5, each the last of its table (a
+// number or NULL): what the build that made the fixture exported.
+std::string without_migrated_columns(std::string text, std::string_view table, ExportFormat format) {
+  for (const ColumnMigration& m : column_migrations()) {
+    if (m.table != table) continue;
+    const std::string value = format == ExportFormat::csv ? "[-0-9.e+]*" : "(null|[-0-9.e+]+)";
+    const std::regex column(format == ExportFormat::csv ? fmt::format(",({}|{})\n", m.column, value)
+                                                        : fmt::format(", \"{}\": {}\\}}", m.column, value));
+    text = std::regex_replace(text, column, format == ExportFormat::csv ? "\n" : "}");
+  }
+  return text;
+}
+
 const char* small_spec = R"(name = "columns"
 runs = 1
 master_seed = 3
@@ -121,9 +135,11 @@ class RunColumnsTest : public ::testing::Test {
   void SetUp() override { dir_ = fresh_scratch_dir("swarmbench-run-columns-"); }
   void TearDown() override { fs::remove_all(dir_); }
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  // A copy of the fixture database, which no test may change.
+  // A copy of the fixture database, which no test may change, migrated to this build's
+  // schema (`swarmbench migrate`).
   std::string fixture_copy() const {
     fs::copy_file(fixture_dir / "results.db", dir_ / "fixture.db");
+    EXPECT_EQ(migrate_results(path("fixture.db")), 5);
     return path("fixture.db");
   }
   static ExperimentSpec stored_spec_of(const std::string& db_path) {
@@ -194,7 +210,7 @@ TEST_F(RunColumnsTest, ReplayComparesTheReproducibleColumnsOfRuns) {
                                              "collisions_obstacle", "collisions_robot", "collisions_box_blocked",
                                              "collisions_box_swept", "collisions_wall", "min_clearance_obstacle",
                                              "min_clearance_robot", "path_length", "ideal_path_length", "evaluations",
-                                             "screen_calls"}));
+                                             "screen_calls", "first_capture_step"}));
   EXPECT_THROW(run_table("trajectories"), Error);
 }
 
@@ -232,7 +248,8 @@ TEST_F(RunColumnsTest, TheFixtureExportsByteForByteAsTheBuildThatMadeIt) {
       export_table(db, table, format, out);
       const std::string expected = file_text(fixture_dir / name);
       ASSERT_FALSE(expected.empty()) << name;
-      EXPECT_EQ(testing_rows::first_difference(out.str(), expected), "") << name;
+      EXPECT_EQ(testing_rows::first_difference(without_migrated_columns(out.str(), table, format), expected), "")
+          << name;
     }
   }
 }
@@ -255,6 +272,33 @@ TEST_F(RunColumnsTest, ExportedTextReadsBackAsStored) {
   std::ostringstream csv;
   export_table(r, "runs", ExportFormat::csv, csv);
   EXPECT_NE(csv.str().find(",\"a\"\"b\\c\nd\te\x01\x1f\r caf\xc3\xa9 \xe2\x88\x9a" "2\","), std::string::npos);
+}
+
+// Migrating keeps every stored value and fills each added column from what the database
+// holds; the fixture replays bit for bit afterwards (below), the added columns compared too.
+TEST_F(RunColumnsTest, MigratingTheFixtureKeepsEveryValueAndFillsTheAddedColumns) {
+  const std::string db = fixture_copy();
+  sql::Database d = open_results(db);
+  for (sql::Statement q(d, "SELECT count(*), sum(first_capture_step IS NULL), sum(first_capture_step IS NOT (SELECT "
+                           "min(capture_step) FROM robots r WHERE r.task_id = runs.task_id)) FROM runs");
+       q.step();) {
+    EXPECT_EQ(q.integer(0), 8);
+    EXPECT_EQ(q.integer(1), 2);  // the two runs that captured no robot
+    EXPECT_EQ(q.integer(2), 0);
+  }
+  std::set<std::string> added = uncompared_columns();
+  for (const ColumnMigration& m : column_migrations()) added.insert(std::string(m.table) + "." + m.column);
+  fs::copy_file(fixture_dir / "results.db", path("raw.db"));
+  {
+    sql::Database raw(path("raw.db"), sql::Database::Mode::read_write_create);
+    raw.exec(fmt::format("UPDATE meta SET value = '{}' WHERE key = 'schema_version'", results_schema_version));
+  }
+  std::string before = testing_rows::database_rows(path("raw.db"), added);
+  std::string after = testing_rows::database_rows(db, added);
+  // The schema's text and version are what changed.
+  const auto data = [](const std::string& rows) { return rows.substr(rows.find("\n== ")); };
+  EXPECT_EQ(testing_rows::first_difference(data(after), data(before)), "");
+  EXPECT_EQ(migrate_results(db), results_schema_version);  // a second time: nothing to do
 }
 
 TEST_F(RunColumnsTest, TheFixtureLoadsTheValuesItsExportHolds) {

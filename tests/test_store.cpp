@@ -210,9 +210,36 @@ TEST_F(StoreTest, AnOlderSchemaIsRefusedUntouched) {
                                       results_schema_version);
   for (const std::string& e : {error_of([&] { Store s(path("r.db"), spec); }), error_of([&] { open_results(path("r.db")); })}) {
     EXPECT_NE(e.find(why), std::string::npos) << e;
+    EXPECT_NE(e.find(": `swarmbench migrate " + path("r.db") + "` upgrades it in place"), std::string::npos) << e;
     EXPECT_EQ(e.find('\n'), std::string::npos) << e;
   }
   EXPECT_EQ(bytes(path("r.db")), before);
+}
+
+// migrate upgrades the schemas it knows; any other it refuses, the file untouched.
+TEST_F(StoreTest, MigrateRefusesWhatItCannotUpgradeUntouched) {
+  const ExperimentSpec spec = parse_spec(tiny_spec, "tiny.toml");
+  { Store s(path("r.db"), spec); }
+  EXPECT_EQ(migrate_results(path("r.db")), results_schema_version);
+  for (const int schema : {oldest_migratable_schema - 1, results_schema_version + 1}) {
+    {
+      sql::Database db(path("r.db"), sql::Database::Mode::read_write_create);
+      sql::Statement(db, "UPDATE meta SET value = ? WHERE key = 'schema_version'").bind(1, std::to_string(schema)).run();
+    }
+    const std::string before = bytes(path("r.db"));
+    const std::string e = error_of([&] { migrate_results(path("r.db")); });
+    EXPECT_NE(e.find(fmt::format("r.db has results schema {}; this build reads {}", schema, results_schema_version)),
+              std::string::npos)
+        << e;
+    EXPECT_EQ(e.find("swarmbench migrate"), std::string::npos) << e;  // no hint it cannot keep
+    EXPECT_EQ(bytes(path("r.db")), before);
+  }
+  {
+    std::ofstream(path("text.db")) << "not a database";
+  }
+  EXPECT_NE(error_of([&] { migrate_results(path("text.db")); }).find("is not a SQLite database"), std::string::npos);
+  EXPECT_NE(error_of([&] { migrate_results(path("none.db")); }).find("no results database at"), std::string::npos);
+  EXPECT_FALSE(fs::exists(path("none.db")));
 }
 
 TEST_F(StoreTest, ThreadCountDoesNotChangeAnyResult) {
