@@ -44,7 +44,8 @@ std::string condition_canonical(const Condition& c) {
       "screen_cost={}",
       c.episode.mode == PlanningMode::centralized ? "centralized" : "decentralized", p.budget_per_robot, p.margin,
       p.hard_penalty, p.soft_penalty_per_v, p.revisit_radius_per_v, p.memory, p.screen_cost);
-  return world + added_settings(c, spec_world_settings()) + " | " + planner + added_settings(c, spec_planner_settings());
+  return world + added_settings(c, spec_world_settings()) + " | " + planner +
+         added_settings(c, spec_planner_settings());
 }
 
 std::string zip_text(const std::vector<std::string>& group) {

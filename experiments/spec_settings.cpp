@@ -29,8 +29,8 @@ const char* const form2_world_keys[] = {
     "paper_problem", "robots", "obstacles", "speed", "horizon", "width", "density", "robot_radius", "sensing_range",
     "box_side_min", "box_side_max", "box_speed_max_per_v", "goal_speed_max_per_v", "placement_border",
     "min_start_goal_distance", "min_start_spacing_per_r", "max_tries"};
-const char* const form2_planner_keys[] = {"mode",     "budget_per_robot", "margin", "hard_penalty", "soft_penalty_per_v",
-                                          "revisit_radius_per_v", "memory", "screen_cost"};
+const char* const form2_planner_keys[] = {"mode",          "budget_per_robot",     "margin", "hard_penalty",
+                                          "soft_penalty_per_v", "revisit_radius_per_v", "memory", "screen_cost"};
 
 std::string number_text(double v) { return fmt::format("{}", v); }
 
@@ -64,13 +64,23 @@ std::vector<SpecSetting> in_form2_order(std::vector<SpecSetting> settings, std::
   return ordered;
 }
 
+// One of the spec's own settings, which validation names `field`.
+SpecSetting own_setting(const std::string& field, SettingInfo info) {
+  SpecSetting s;
+  s.key = info.key;
+  s.field = field;
+  s.info = std::move(info);
+  return s;
+}
+
 // The spec's own: a paper problem (sizes by formula, and the seeds' problem id) and a
 // density (which sets the width); the rest come from the settings tables.
 std::vector<SpecSetting> make_world_settings() {
   std::vector<SpecSetting> s;
-  SpecSetting problem;
-  problem.key = "paper_problem";
-  problem.field = "problem";
+  SpecSetting problem = own_setting(
+      "problem", {"world", "paper_problem", "none", fmt::format("[1, {}]", paper_problem_count),
+                  "one of the paper's problems: sets robots, obstacles and speed by its formula, and is the seeds' "
+                  "problem id; explicit keys override what it sets"});
   problem.integer = true;
   problem.apply = [](Condition& c, const Value& v) {
     c.problem = saturated_int(v.number);
@@ -80,20 +90,16 @@ std::vector<SpecSetting> make_world_settings() {
     c.scenario.world.robot_speed = p.world.robot_speed;
   };
   problem.value_text = [](const Condition& c) { return fmt::format("{}", c.problem); };
-  problem.info = {"world", "paper_problem", "none", fmt::format("[1, {}]", paper_problem_count),
-                  "one of the paper's problems: sets robots, obstacles and speed by its formula, and is the seeds' "
-                  "problem id; explicit keys override what it sets"};
   s.push_back(std::move(problem));
-  SpecSetting density;
-  density.key = "density";
-  density.field = "world.density";
+  SpecSetting density = own_setting("world.density", {"world", "density", "unset", "(0, 1e6]",
+                                                      "robots per 500 x 500: sets width = 500 sqrt(robots / density); "
+                                                      "not with width"});
   density.apply = [](Condition& c, const Value& v) { c.density = v.number; };
   density.value_text = [](const Condition& c) { return number_text(c.density.value_or(0.0)); };
-  density.info = {"world", "density", "unset", "(0, 1e6]",
-                  "robots per 500 x 500: sets width = 500 sqrt(robots / density); not with width"};
   s.push_back(std::move(density));
   for (const auto& setting : scenario_settings()) {
-    s.push_back(bound(setting, "world", std::string(setting.key), "scenario.", [](auto& c) -> auto& { return c.scenario; }));
+    s.push_back(
+        bound(setting, "world", std::string(setting.key), "scenario.", [](auto& c) -> auto& { return c.scenario; }));
   }
   for (const auto& setting : world_settings()) {
     // The spec calls v `speed` (form 2's key); the scenario file calls it robot_speed.
@@ -105,9 +111,9 @@ std::vector<SpecSetting> make_world_settings() {
 
 std::vector<SpecSetting> make_planner_settings() {
   std::vector<SpecSetting> s;
-  SpecSetting mode;
-  mode.key = "mode";
-  mode.field = "planner.mode";
+  SpecSetting mode = own_setting("planner.mode", {"planner", "mode", "centralized", "centralized, decentralized",
+                                                  "one problem for the team, or one 1-D problem per robot in index "
+                                                  "order"});
   mode.text = true;
   mode.apply = [](Condition& c, const Value& v) {
     c.episode.mode = v.text == "decentralized" ? PlanningMode::decentralized : PlanningMode::centralized;
@@ -115,8 +121,6 @@ std::vector<SpecSetting> make_planner_settings() {
   mode.value_text = [](const Condition& c) {
     return std::string(c.episode.mode == PlanningMode::centralized ? "centralized" : "decentralized");
   };
-  mode.info = {"planner", "mode", "centralized", "centralized, decentralized",
-               "one problem for the team, or one 1-D problem per robot in index order"};
   s.push_back(std::move(mode));
   for (const auto& setting : step_problem_settings()) {
     s.push_back(bound(setting, "planner", std::string(setting.key), "problem.",
