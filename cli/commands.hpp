@@ -14,8 +14,8 @@ int run_command_line(int argc, char** argv, std::string* error = nullptr);
 
 void add_simulate(CLI::App& app);
 void add_listings(CLI::App& app);  // `algorithms`, `problems`, `settings`, `specs`
-// `run`, `reproduce`, `table`, `export`; a callback may set a non-zero exit code
-// (130 after Ctrl-C) without it being an error.
+// `run`, `reproduce`, `table`, `report`, `claims`, `tune`, `export`; a callback may set a
+// non-zero exit code (130 after Ctrl-C) without it being an error.
 void add_experiments(CLI::App& app, int& exit_code);
 // `replay DB TASK` / `replay DB --all`: fails (Error) when a value differs.
 void add_replay(CLI::App& app, int& exit_code);

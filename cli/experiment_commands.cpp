@@ -1,5 +1,5 @@
-// `run`, `reproduce`, `table` and `export`: experiments into the results database, and
-// tables and exports out of it.
+// `run`, `reproduce`, `table`, `report`, `claims`, `tune` and `export`: experiments into
+// the results database, and tables, reports, verdicts, rankings and exports out of it.
 #include <cmath>
 #include <csignal>
 #include <cstdlib>
@@ -237,9 +237,8 @@ void check_margin(const VerdictSettings& settings) {
   }
 }
 
-}  // namespace
-
-void add_experiments(CLI::App& app, int& exit_code) {
+// `run SPEC` and `reproduce NAME`: the same flags, the spec read from a file or shipped.
+void add_run_command(CLI::App& app, int& exit_code) {
   auto run_flags = std::make_shared<RunFlags>();
   CLI::App* run = app.add_subcommand("run", "Run an experiment spec (TOML; docs/experiments.md) into a results database");
   run->add_option("spec", run_flags->spec, "The spec file")->required();
@@ -248,7 +247,9 @@ void add_experiments(CLI::App& app, int& exit_code) {
     const RunFlags& f = *run_flags;
     exit_code = f.mpi ? run_spec_mpi([&] { return load_spec(f.spec); }, f) : run_spec(load_spec(f.spec), f);
   });
+}
 
+void add_reproduce_command(CLI::App& app, int& exit_code) {
   auto repro_flags = std::make_shared<RunFlags>();
   CLI::App* repro = app.add_subcommand("reproduce", "Run a shipped spec by name (`swarmbench specs` lists them)");
   repro->add_option("name", repro_flags->spec, "The shipped spec's name")->required();
@@ -257,7 +258,9 @@ void add_experiments(CLI::App& app, int& exit_code) {
     const RunFlags& f = *repro_flags;
     exit_code = f.mpi ? run_spec_mpi([&] { return shipped_spec(f.spec); }, f) : run_spec(shipped_spec(f.spec), f);
   });
+}
 
+void add_table_command(CLI::App& app) {
   struct TableFlags {
     std::string db;
     bool pooled = false;
@@ -270,7 +273,9 @@ void add_experiments(CLI::App& app, int& exit_code) {
     sql::Database db = open_results(tf->db);
     print_table(db, tf->pooled, std::cout);
   });
+}
 
+void add_report_command(CLI::App& app) {
   struct ReportFlags {
     std::vector<std::string> dbs;
     std::string dir;
@@ -292,7 +297,9 @@ void add_experiments(CLI::App& app, int& exit_code) {
     fmt::print("report: {} files in {} (start at {}/index.html or {}/index.md)\n", written.files.size(), rf->dir,
                rf->dir, rf->dir);
   });
+}
 
+void add_claims_command(CLI::App& app) {
   struct ClaimsFlags {
     std::string db;
     VerdictSettings settings;
@@ -305,7 +312,9 @@ void add_experiments(CLI::App& app, int& exit_code) {
     check_margin(cf->settings);
     print_claims(cf->db, cf->settings, std::cout);
   });
+}
 
+void add_tune_command(CLI::App& app) {
   struct TuneFlags {
     std::string db;
     std::size_t top = 10;
@@ -325,7 +334,9 @@ void add_experiments(CLI::App& app, int& exit_code) {
       print_ranking(rank_sweep_settings(db, algorithm), tu->top, std::cout);
     }
   });
+}
 
+void add_export_command(CLI::App& app) {
   struct ExportFlags {
     std::string db;
     std::string format = "csv";
@@ -357,6 +368,19 @@ void add_experiments(CLI::App& app, int& exit_code) {
     }
     out.commit();
   });
+}
+
+}  // namespace
+
+// In this order in `swarmbench --help`.
+void add_experiments(CLI::App& app, int& exit_code) {
+  add_run_command(app, exit_code);
+  add_reproduce_command(app, exit_code);
+  add_table_command(app);
+  add_report_command(app);
+  add_claims_command(app);
+  add_tune_command(app);
+  add_export_command(app);
 }
 
 }  // namespace swarmbench::cli
