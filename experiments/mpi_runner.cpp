@@ -9,6 +9,7 @@
 #include <cstring>
 #include <deque>
 #include <exception>
+#include <optional>
 #include <thread>
 
 #include <fmt/format.h>
@@ -76,21 +77,59 @@ std::vector<std::string> split(const std::string& s, std::size_t fields) {
   return out;
 }
 
+// The tasks not stored yet, in id order.
+std::deque<std::uint64_t> unfinished_tasks(const std::vector<bool>& finished) {
+  std::deque<std::uint64_t> queue;
+  for (std::size_t id = 0; id < finished.size(); ++id) {
+    if (!finished[id]) queue.push_back(id);
+  }
+  return queue;
+}
+
+// A worker's request (how many ids it wants): ids off the front of the queue, none once
+// stopped. An empty list means no more work for this worker.
+void hand_out_tasks(const std::string& request_bytes, int to, std::deque<std::uint64_t>& queue,
+                    const std::atomic<bool>& stop) {
+  int wanted = 0;
+  if (request_bytes.size() == sizeof wanted) std::memcpy(&wanted, request_bytes.data(), sizeof wanted);
+  std::vector<std::uint64_t> ids;
+  while (!stop.load() && !queue.empty() && static_cast<int>(ids.size()) < wanted) {
+    ids.push_back(queue.front());
+    queue.pop_front();
+  }
+  MPI_Send(ids.data(), static_cast<int>(ids.size()), MPI_UINT64_T, to, tasks, MPI_COMM_WORLD);
+}
+
+// The failed tasks reported: the first one's line, and how many failed.
+struct ReportedFailures {
+  std::string first;
+  std::size_t count = 0;
+};
+
+// A worker's failure message (id, host, message): stored, and counted in `failures`.
+void store_reported_failure(const ExperimentSpec& spec, Store& store, const std::string& bytes, int from,
+                            ReportedFailures& failures) {
+  const std::vector<std::string> f = split(bytes, 3);
+  const std::size_t id = std::stoull(f[0]);
+  store.save_failure(id, f[2], f[1]);
+  if (failures.count++ == 0) {
+    const Task t = spec.task(id);
+    failures.first = fmt::format("task {} ({}, {}, run {}) on rank {} ({}): {}", t.id, spec.condition(t.condition).label,
+                                 spec.variant(t.variant).label, t.run, from, f[1], f[2]);
+  }
+}
+
 MpiRunSummary coordinate(const MpiSession& mpi, const ExperimentSpec& spec, Store& store, const RunOptions& options,
                          const std::atomic<bool>& stop) {
   const auto start = std::chrono::steady_clock::now();
   const double cpu_start = process_cpu_seconds();
   const std::vector<bool> finished = store.finished();
-  std::deque<std::uint64_t> queue;
-  for (std::size_t id = 0; id < finished.size(); ++id) {
-    if (!finished[id]) queue.push_back(id);
-  }
+  std::deque<std::uint64_t> queue = unfinished_tasks(finished);
   MpiRunSummary out;
   out.run.total = finished.size();
   out.run.stored_before = finished.size() - queue.size();
   Progress progress(spec.name, task_weights(spec), finished, options.progress, options.progress_period);
-  std::string first_failure;  // the first failed task reported, and how many failed
-  std::size_t failures = 0;
+  ReportedFailures failures;
   int active = mpi.size() - 1;
   Backoff backoff;
   while (active > 0) {
@@ -105,18 +144,9 @@ MpiRunSummary coordinate(const MpiSession& mpi, const ExperimentSpec& spec, Stor
     const int from = status.MPI_SOURCE;
     const std::string bytes = receive_bytes(status);
     switch (status.MPI_TAG) {
-      case request: {
-        int wanted = 0;
-        if (bytes.size() == sizeof wanted) std::memcpy(&wanted, bytes.data(), sizeof wanted);
-        std::vector<std::uint64_t> ids;
-        while (!stop.load() && !queue.empty() && static_cast<int>(ids.size()) < wanted) {
-          ids.push_back(queue.front());
-          queue.pop_front();
-        }
-        // An empty list: no more work for this worker.
-        MPI_Send(ids.data(), static_cast<int>(ids.size()), MPI_UINT64_T, from, tasks, MPI_COMM_WORLD);
+      case request:
+        hand_out_tasks(bytes, from, queue, stop);
         break;
-      }
       case result: {
         TaskResult r = decode_task_result(bytes);
         r.plugin = find_algorithm(spec.variant_algorithm(r.task.variant)).plugin;  // loaded here as on the workers
@@ -125,18 +155,9 @@ MpiRunSummary coordinate(const MpiSession& mpi, const ExperimentSpec& spec, Stor
         progress.tick(r.task.id, r.wall_seconds);
         break;
       }
-      case failure: {
-        const std::vector<std::string> f = split(bytes, 3);  // id, host, message
-        const std::size_t id = std::stoull(f[0]);
-        store.save_failure(id, f[2], f[1]);
-        if (failures++ == 0) {
-          const Task t = spec.task(id);
-          first_failure = fmt::format("task {} ({}, {}, run {}) on rank {} ({}): {}", t.id,
-                                      spec.condition(t.condition).label, spec.variant(t.variant).label, t.run, from,
-                                      f[1], f[2]);
-        }
+      case failure:
+        store_reported_failure(spec, store, bytes, from, failures);
         break;
-      }
       case done: {
         const std::vector<std::string> f = split(bytes, 4);  // tasks, cpu, wall, host
         out.workers.push_back({from, f[3], std::stoull(f[0]), std::stod(f[1]), std::stod(f[2])});
@@ -152,7 +173,7 @@ MpiRunSummary coordinate(const MpiSession& mpi, const ExperimentSpec& spec, Stor
   out.coordinator_cpu_seconds = process_cpu_seconds() - cpu_start;
   out.run.interrupted = out.run.stored_before + out.run.completed < out.run.total;
   out.run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (failures > 0) throw Error(failed_tasks_message(first_failure, failures));
+  if (failures.count > 0) throw Error(failed_tasks_message(failures.first, failures.count));
   return out;
 }
 
@@ -163,11 +184,59 @@ struct Outcome {
   std::string bytes;  // the encoded result, or the failure's message
 };
 
+// --threads, else this node's cores over its workers.
+int worker_threads(const MpiSession& mpi, const RunOptions& options) {
+  const int hardware = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
+  return options.threads > 0 ? options.threads : std::max(1, hardware / std::max(1, mpi.workers_on_node()));
+}
+
+// When rank 0's list of task ids has arrived: each id enqueued on the arena, and their
+// count (0: no more work). Nothing yet: nullopt.
+std::optional<std::size_t> receive_tasks(tbb::task_arena& arena, const ExperimentSpec& spec, const RunOptions& options,
+                                         tbb::concurrent_queue<Outcome>& outcomes) {
+  int flag = 0;
+  MPI_Status status;
+  MPI_Iprobe(0, tasks, MPI_COMM_WORLD, &flag, &status);
+  if (!flag) return std::nullopt;
+  int count = 0;
+  MPI_Get_count(&status, MPI_UINT64_T, &count);
+  std::vector<std::uint64_t> ids(static_cast<std::size_t>(count));
+  MPI_Recv(ids.data(), count, MPI_UINT64_T, 0, tasks, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+  for (const std::uint64_t id : ids) {
+    arena.enqueue([&spec, &options, &outcomes, id] {
+      Outcome o;
+      o.id = static_cast<std::size_t>(id);
+      try {
+        o.bytes = encode_task_result(run_task(spec, o.id, options.trajectories));
+        o.ok = true;
+      } catch (const std::exception& e) {
+        o.bytes = e.what();
+      }
+      outcomes.push(std::move(o));
+    });
+  }
+  return ids.size();
+}
+
+// Every finished task's result or failure to rank 0; how many were sent.
+std::size_t send_outcomes(tbb::concurrent_queue<Outcome>& outcomes, const std::string& host) {
+  std::size_t sent = 0;
+  Outcome o;
+  while (outcomes.try_pop(o)) {
+    ++sent;
+    if (o.ok) {
+      send_bytes(o.bytes, 0, result);
+    } else {
+      send_bytes(joined({std::to_string(o.id), host, o.bytes}), 0, failure);
+    }
+  }
+  return sent;
+}
+
 void work(const MpiSession& mpi, const ExperimentSpec& spec, const RunOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   const double cpu_start = process_cpu_seconds();
-  const int hardware = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
-  const int threads = options.threads > 0 ? options.threads : std::max(1, hardware / std::max(1, mpi.workers_on_node()));
+  const int threads = worker_threads(mpi, options);
   const std::string host = host_name();
   tbb::task_arena arena(threads);
   // One task more than threads: the next one waits in the arena while a request
@@ -186,43 +255,16 @@ void work(const MpiSession& mpi, const ExperimentSpec& spec, const RunOptions& o
       MPI_Send(&wanted, sizeof wanted, MPI_CHAR, 0, request, MPI_COMM_WORLD);
       asked = true;
     }
-    int flag = 0;
-    MPI_Status status;
-    MPI_Iprobe(0, tasks, MPI_COMM_WORLD, &flag, &status);
-    if (flag) {
-      int count = 0;
-      MPI_Get_count(&status, MPI_UINT64_T, &count);
-      std::vector<std::uint64_t> ids(static_cast<std::size_t>(count));
-      MPI_Recv(ids.data(), count, MPI_UINT64_T, 0, tasks, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    if (const std::optional<std::size_t> got = receive_tasks(arena, spec, options, outcomes)) {
+      in_flight += static_cast<int>(*got);
       asked = false;
-      no_more = ids.empty();
-      for (const std::uint64_t id : ids) {
-        ++in_flight;
-        arena.enqueue([&spec, &options, &outcomes, id] {
-          Outcome o;
-          o.id = static_cast<std::size_t>(id);
-          try {
-            o.bytes = encode_task_result(run_task(spec, o.id, options.trajectories));
-            o.ok = true;
-          } catch (const std::exception& e) {
-            o.bytes = e.what();
-          }
-          outcomes.push(std::move(o));
-        });
-      }
+      no_more = *got == 0;
       busy = true;
     }
-    Outcome o;
-    while (outcomes.try_pop(o)) {
-      --in_flight;
-      ++ran;
-      if (o.ok) {
-        send_bytes(o.bytes, 0, result);
-      } else {
-        send_bytes(joined({std::to_string(o.id), host, o.bytes}), 0, failure);
-      }
-      busy = true;
-    }
+    const std::size_t sent = send_outcomes(outcomes, host);
+    in_flight -= static_cast<int>(sent);
+    ran += sent;
+    busy = busy || sent > 0;
     if (no_more && in_flight == 0) break;
     if (busy) {
       backoff.busy();
