@@ -16,6 +16,59 @@ void AcoOptimizer::check_budget(std::size_t budget) const {
   require_within_budget(settings_.name, "archive", settings_.archive, 2, budget);
 }
 
+namespace {
+
+// The archive's rank weights, a Gaussian in the rank l with spread q * k, as running
+// sums: a guide is drawn by where a uniform number in [0, back()) falls.
+std::vector<double> cumulative_rank_weights(Eigen::Index filled, double q) {
+  std::vector<double> cumulative(static_cast<std::size_t>(filled));
+  double total = 0.0;
+  const double qk = q * static_cast<double>(filled);
+  for (Eigen::Index l = 0; l < filled; ++l) {
+    total += std::exp(-static_cast<double>(l * l) / (2.0 * qk * qk));
+    cumulative[static_cast<std::size_t>(l)] = total;
+  }
+  return cumulative;
+}
+
+// `order`: the first `count` indices of `by`, by value, ties in index order.
+void rank_by(std::vector<Eigen::Index>& order, const Eigen::VectorXd& by, Eigen::Index count) {
+  order.resize(static_cast<std::size_t>(count));
+  std::iota(order.begin(), order.end(), Eigen::Index{0});
+  std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return by(a) < by(b); });
+}
+
+// The new archive is the best `filled` of archive and ants, ties to the archive (a
+// stable sort of the two, archive first). Counts the ants that enter, then merges from
+// the back, where no archive column is overwritten before it is moved. `order` ranks
+// the `got` evaluated ants.
+void merge_ants(Eigen::MatrixXd& X, Eigen::VectorXd& f, const Eigen::MatrixXd& ants, const Eigen::VectorXd& ant_f,
+                const std::vector<Eigen::Index>& order, Eigen::Index got) {
+  const Eigen::Index filled = X.cols();
+  Eigen::Index enter = 0;
+  for (Eigen::Index a = 0, l = 0; a < got && a + l < filled;) {
+    if (ant_f(order[static_cast<std::size_t>(a)]) < f(l)) {
+      ++a;
+      ++enter;
+    } else {
+      ++l;
+    }
+  }
+  for (Eigen::Index pos = filled - 1, l = filled - enter - 1, a = enter - 1; a >= 0; --pos) {
+    const Eigen::Index ant = order[static_cast<std::size_t>(a)];
+    if (l >= 0 && f(l) > ant_f(ant)) {
+      X.col(pos) = X.col(l);
+      f(pos) = f(l--);
+    } else {
+      X.col(pos) = ants.col(ant);
+      f(pos) = ant_f(ant);
+      --a;
+    }
+  }
+}
+
+}  // namespace
+
 void AcoOptimizer::minimize(Evaluator& ev, const Eigen::MatrixXd& warm_start, Rng& rng) {
   const Eigen::Index d = ev.dimension();
   const auto k = static_cast<Eigen::Index>(settings_.archive);
@@ -26,24 +79,13 @@ void AcoOptimizer::minimize(Evaluator& ev, const Eigen::MatrixXd& warm_start, Rn
   const Eigen::Index filled = initial_population(ev, screen, rng, warm_start, X, f);
   if (filled < 2) return;
   X.conservativeResize(d, filled);
-
-  std::vector<double> cumulative(static_cast<std::size_t>(filled));
-  double total = 0.0;
-  const double qk = settings_.q * static_cast<double>(filled);
-  for (Eigen::Index l = 0; l < filled; ++l) {
-    total += std::exp(-static_cast<double>(l * l) / (2.0 * qk * qk));
-    cumulative[static_cast<std::size_t>(l)] = total;
-  }
+  const std::vector<double> cumulative = cumulative_rank_weights(filled, settings_.q);
+  const double total = cumulative.back();
 
   // First ranking of the archive; afterwards ranked ants are merged into it in place.
-  std::vector<Eigen::Index> order(static_cast<std::size_t>(filled));
-  auto rank_by = [&order](const Eigen::VectorXd& by, Eigen::Index count) {
-    order.resize(static_cast<std::size_t>(count));
-    std::iota(order.begin(), order.end(), Eigen::Index{0});
-    std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return by(a) < by(b); });
-  };
+  std::vector<Eigen::Index> order;
   {
-    rank_by(f, filled);
+    rank_by(order, f, filled);
     const Eigen::MatrixXd first = X;
     const Eigen::VectorXd first_f = f;
     for (Eigen::Index l = 0; l < filled; ++l) {
@@ -76,30 +118,8 @@ void AcoOptimizer::minimize(Evaluator& ev, const Eigen::MatrixXd& warm_start, Rn
     }
     const Eigen::Index admitted = screen.admit_columns(ants, kept);
     const auto got = static_cast<Eigen::Index>(ev.evaluate(ants.leftCols(admitted), ant_f));
-    // The new archive is the best `filled` of archive and ants, ties to the archive (a
-    // stable sort of the two, archive first). Count the ants that enter, then merge from
-    // the back, where no archive column is overwritten before it is moved.
-    rank_by(ant_f, got);
-    Eigen::Index enter = 0;
-    for (Eigen::Index a = 0, l = 0; a < got && a + l < filled;) {
-      if (ant_f(order[static_cast<std::size_t>(a)]) < f(l)) {
-        ++a;
-        ++enter;
-      } else {
-        ++l;
-      }
-    }
-    for (Eigen::Index pos = filled - 1, l = filled - enter - 1, a = enter - 1; a >= 0; --pos) {
-      const Eigen::Index ant = order[static_cast<std::size_t>(a)];
-      if (l >= 0 && f(l) > ant_f(ant)) {
-        X.col(pos) = X.col(l);
-        f(pos) = f(l--);
-      } else {
-        X.col(pos) = ants.col(ant);
-        f(pos) = ant_f(ant);
-        --a;
-      }
-    }
+    rank_by(order, ant_f, got);
+    merge_ants(X, f, ants, ant_f, order, got);
   }
 }
 
