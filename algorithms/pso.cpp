@@ -14,6 +14,8 @@ void PsoOptimizer::check_budget(std::size_t budget) const {
   require_within_budget(settings_.name, "particles", settings_.particles, 2, budget);
 }
 
+// Kept whole: the move, the memory and both update orders (the whole swarm, or one
+// particle at a time) share the swarm's state (X, V, P, pf), which each part would take.
 void PsoOptimizer::minimize(Evaluator& ev, const Eigen::MatrixXd& warm_start, Rng& rng) {
   const Eigen::Index d = ev.dimension();
   const Eigen::Index n = settings_.particles;
