@@ -1,6 +1,7 @@
 // `run`, `reproduce`, `table` and `export` as a user meets them (kills, refusals and
 // damaged inputs: test_cli_reliability.cpp).
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -359,6 +360,24 @@ TEST_F(CliExperiments, ReplayComparesStoredTrajectoriesAndNamesWhatDiffers) {
   const Result all = run("replay " + db + " --all");
   EXPECT_EQ(all.code, 1) << all.out << all.err;
   EXPECT_NE(all.out.find("1 values DIFFER"), std::string::npos) << all.out;
+  {
+    // Robot 0 of task 2 captured where it was not, or not where it was: its NULL side
+    // prints as NULL, never as a number.
+    Database d(db, Database::Mode::read_write_create);
+    Statement(d, "UPDATE robots SET capture_step = CASE WHEN capture_step IS NULL THEN 5 END WHERE task_id = 2 AND "
+                 "robot = 0")
+        .run();
+  }
+  const Result capture = run("replay " + db + " 2");
+  EXPECT_EQ(capture.code, 1) << capture.out << capture.err;
+  const auto robot = capture.out.find("  robots[0].capture_step ");
+  ASSERT_NE(robot, std::string::npos) << capture.out;
+  const std::string shown = capture.out.substr(robot, capture.out.find('\n', robot) - robot);
+  EXPECT_NE(shown.find(" NULL "), std::string::npos) << shown;
+  std::string lower = shown;
+  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
+  EXPECT_EQ(lower.find("nan"), std::string::npos) << shown;
+  EXPECT_TRUE(shown.ends_with("DIFFERS")) << shown;
 }
 
 // spec.toml with one more run and one more obstacle count: 3 x 2 x 6 tasks.
