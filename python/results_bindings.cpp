@@ -10,6 +10,7 @@
 #include <sstream>
 #include <string>
 #include <utility>
+#include <variant>
 #include <vector>
 
 #include <fmt/format.h>
@@ -43,33 +44,72 @@ std::pair<int, std::string> command_line(const std::vector<std::string>& args) {
   return {code, error};
 }
 
+// A cell as stored: NULL, an integer, a real or text.
+using Cell = std::variant<std::monostate, std::int64_t, double, std::string>;
+
+// A cell read once, by its kind; a seed column's cells, and blobs, as text, as export
+// writes them.
+Cell read_cell(const sql::Statement& q, int c, bool seed) {
+  switch (q.kind(c)) {
+    case sql::Statement::Kind::null: return {};
+    case sql::Statement::Kind::integer: return seed ? Cell(q.text(c)) : Cell(q.integer(c));
+    case sql::Statement::Kind::real: return seed ? Cell(q.text(c)) : Cell(q.real(c));
+    default: return q.text(c);
+  }
+}
+
 // One column of an export table, typed by what it holds: integers (int64), numbers
 // (float64, NaN for a missing value), or text (str; a seed is always text).
 struct Column {
   std::string name;
-  bool text = false;
-  bool real = false;
-  std::vector<std::int64_t> integers;
-  std::vector<double> reals;
-  std::vector<std::string> texts;
-  std::vector<bool> null;
+  bool seed = false;
+  bool text = false;  // a text cell or a seed column: every cell as str
+  bool real = false;  // a real cell: every number as float64
+  bool null = false;
+  std::vector<Cell> cells;
+
+  void add(Cell cell) {
+    text = text || seed || std::holds_alternative<std::string>(cell);
+    real = real || std::holds_alternative<double>(cell);
+    null = null || std::holds_alternative<std::monostate>(cell);
+    cells.push_back(std::move(cell));
+  }
 };
 
+// A number in a text column as export's CSV writes it (the shortest text that reads back
+// to the same bits; nan, inf, -inf); NULL as "".
+std::string cell_text(const Cell& cell) {
+  if (const auto* t = std::get_if<std::string>(&cell)) return *t;
+  if (const auto* i = std::get_if<std::int64_t>(&cell)) return std::to_string(*i);
+  if (const auto* d = std::get_if<double>(&cell)) {
+    if (std::isfinite(*d)) return fmt::format("{}", *d);
+    return std::isnan(*d) ? "nan" : *d > 0 ? "inf" : "-inf";
+  }
+  return {};
+}
+
+double cell_number(const Cell& cell) {
+  if (const auto* i = std::get_if<std::int64_t>(&cell)) return static_cast<double>(*i);
+  if (const auto* d = std::get_if<double>(&cell)) return *d;
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
 py::object column_array(const Column& c) {
-  const std::size_t n = c.null.size();
+  const auto n = static_cast<py::ssize_t>(c.cells.size());
   if (c.text) {
     py::list values;
-    for (std::size_t i = 0; i < n; ++i) values.append(c.texts[i]);
+    for (const Cell& cell : c.cells) values.append(cell_text(cell));
     return py::module_::import("numpy").attr("array")(values, py::arg("dtype") = "str");
   }
-  bool any_null = false;
-  for (const bool b : c.null) any_null = any_null || b;
-  if (!c.real && !any_null) return py::array_t<std::int64_t>(static_cast<py::ssize_t>(n), c.integers.data());
-  py::array_t<double> out(static_cast<py::ssize_t>(n));
-  double* d = out.mutable_data();
-  for (std::size_t i = 0; i < n; ++i) {
-    d[i] = c.null[i] ? std::numeric_limits<double>::quiet_NaN() : c.real ? c.reals[i] : static_cast<double>(c.integers[i]);
+  if (!c.real && !c.null) {
+    py::array_t<std::int64_t> out(n);
+    std::int64_t* v = out.mutable_data();
+    for (const Cell& cell : c.cells) *v++ = std::get<std::int64_t>(cell);
+    return out;
   }
+  py::array_t<double> out(n);
+  double* d = out.mutable_data();
+  for (const Cell& cell : c.cells) *d++ = cell_number(cell);
   return out;
 }
 
@@ -81,21 +121,14 @@ std::pair<std::vector<std::string>, py::list> read_table(const std::string& path
     sql::Database db = open_results(path);
     sql::Statement q(db, export_query(db, table));
     for (int c = 0; c < q.columns(); ++c) {
-      columns.emplace_back();
-      columns.back().name = q.column_name(c);
+      Column& col = columns.emplace_back();
+      col.name = q.column_name(c);
+      col.seed = is_seed_column(col.name);
     }
     while (q.step()) {
       for (int c = 0; c < q.columns(); ++c) {
         Column& col = columns[static_cast<std::size_t>(c)];
-        const sql::Statement::Kind kind = q.kind(c);
-        const bool null = kind == sql::Statement::Kind::null;
-        col.null.push_back(null);
-        const bool text = is_seed_column(col.name) || kind == sql::Statement::Kind::text;
-        col.text = col.text || text;
-        col.real = col.real || kind == sql::Statement::Kind::real;
-        col.texts.push_back(null ? std::string() : q.text(c));
-        col.integers.push_back(!null && kind == sql::Statement::Kind::integer ? q.integer(c) : 0);
-        col.reals.push_back(null || text ? 0.0 : q.real(c));
+        col.add(read_cell(q, c, col.seed));
       }
     }
   }
