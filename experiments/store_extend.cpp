@@ -132,30 +132,31 @@ std::vector<std::string> tables_with_task_ids(sql::Database& db) {
   return out;
 }
 
-}  // namespace
-
-ExtensionPlan plan_extension(sql::Database& db, const ExperimentSpec& spec) {
-  ExtensionPlan plan;
+// What the stored experiment and `spec` must share for one to grow into the other: the
+// master seed, the canonical form, the defaults; and runs that only grow. The refusal, or "".
+std::string experiment_refusal(sql::Database& db, const ExperimentSpec& spec, ExtensionPlan& plan) {
   sql::Statement e(db, "SELECT master_seed, runs, spec_canonical, (SELECT count(*) FROM tasks) FROM experiment");
-  if (!e.step()) {
-    plan.refusal = "it holds no experiment";
-    return plan;
-  }
+  if (!e.step()) return "it holds no experiment";
   const std::string seed = e.text(0);
   const std::int64_t runs = e.integer(1);
   const std::string canonical = e.text(2);
   plan.stored_tasks = static_cast<std::size_t>(e.integer(3));
   if (seed != std::to_string(spec.master_seed)) {
-    plan.refusal = fmt::format("the master seed differs ({}, this spec {})", seed, spec.master_seed);
-  } else if (canonical_line(canonical, "swarmbench-spec") != canonical_line(spec.canonical, "swarmbench-spec")) {
-    plan.refusal = "its spec is in another canonical form";
-  } else if (canonical_line(canonical, "conditions:") != canonical_line(spec.canonical, "conditions:")) {
-    plan.refusal = "its world and planner defaults differ from this build's";
-  } else if (spec.runs < runs) {
-    plan.refusal = fmt::format("it has {} runs and this spec {} (runs may grow, never shrink)", runs, spec.runs);
+    return fmt::format("the master seed differs ({}, this spec {})", seed, spec.master_seed);
   }
-  if (!plan.refusal.empty()) return plan;
+  if (canonical_line(canonical, "swarmbench-spec") != canonical_line(spec.canonical, "swarmbench-spec")) {
+    return "its spec is in another canonical form";
+  }
+  if (canonical_line(canonical, "conditions:") != canonical_line(spec.canonical, "conditions:")) {
+    return "its world and planner defaults differ from this build's";
+  }
+  if (spec.runs < runs) return fmt::format("it has {} runs and this spec {} (runs may grow, never shrink)", runs, spec.runs);
+  return "";
+}
 
+// Each stored condition paired with the spec's of the same canonical text; the refusal
+// naming the first that has none, or "".
+std::string pair_conditions(sql::Database& db, const ExperimentSpec& spec, ExtensionPlan& plan) {
   std::vector<std::size_t> condition_hashes;
   for (sql::Statement c(db, "SELECT canonical FROM conditions ORDER BY condition"); c.step();) {
     condition_hashes.push_back(std::hash<std::string>{}(c.text(0)));
@@ -171,12 +172,14 @@ ExtensionPlan plan_extension(sql::Database& db, const ExperimentSpec& spec) {
       condition_hashes, [&](std::size_t i) { return stored_text(i, 0); }, spec.condition_count(),
       [&](std::size_t i) { return spec.condition(i).canonical; });
   for (std::size_t i = 0; i < condition_hashes.size(); ++i) {
-    if (plan.condition[i] == unpaired) {
-      plan.refusal = gone_condition(spec, stored_text(i, 1), stored_text(i, 0));
-      return plan;
-    }
+    if (plan.condition[i] == unpaired) return gone_condition(spec, stored_text(i, 1), stored_text(i, 0));
   }
+  return "";
+}
 
+// Each stored variant paired with the spec's of the same algorithm and resolved
+// parameters; the refusal naming the first that has none, or "".
+std::string pair_variants(sql::Database& db, const ExperimentSpec& spec, ExtensionPlan& plan) {
   std::vector<std::string> algorithms;
   std::vector<std::string> variant_labels;
   std::vector<ParamValues> params;
@@ -201,11 +204,18 @@ ExtensionPlan plan_extension(sql::Database& db, const ExperimentSpec& spec) {
         return variant_identity(algorithm, resolved_params(algorithm, spec.variant(v).params));
       });
   for (std::size_t v = 0; v < identities.size(); ++v) {
-    if (plan.variant[v] == unpaired) {
-      plan.refusal = gone_variant(spec, algorithms[v], variant_labels[v], params[v]);
-      return plan;
-    }
+    if (plan.variant[v] == unpaired) return gone_variant(spec, algorithms[v], variant_labels[v], params[v]);
   }
+  return "";
+}
+
+}  // namespace
+
+ExtensionPlan plan_extension(sql::Database& db, const ExperimentSpec& spec) {
+  ExtensionPlan plan;
+  plan.refusal = experiment_refusal(db, spec, plan);
+  if (plan.refusal.empty()) plan.refusal = pair_conditions(db, spec, plan);
+  if (plan.refusal.empty()) plan.refusal = pair_variants(db, spec, plan);
   return plan;
 }
 
