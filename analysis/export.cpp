@@ -47,6 +47,17 @@ std::string exported_columns(const RunTable& table) {
   return out;
 }
 
+// "trajectories.t AS t, ...": every column of a table the store writes out whole
+// (trajectories, collisions) but task_id, in the database's order.
+std::string stored_columns(sql::Database& db, const std::string& table) {
+  std::string out;
+  for (sql::Statement q(db, fmt::format("SELECT name FROM pragma_table_info('{}')", table)); q.step();) {
+    const std::string name = q.text(0);
+    if (name != "task_id") out += fmt::format("{}{}.{} AS {}", out.empty() ? "" : ", ", table, name, name);
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string export_query(sql::Database& db, const std::string& table) {
@@ -65,7 +76,13 @@ std::string export_query(sql::Database& db, const std::string& table) {
     return fmt::format("SELECT {}, {} FROM {} {} ORDER BY task_id, {}", keys, exported_columns(rows), table, joins,
                        rows.row_key);
   }
-  if (table != "runs") throw Error(fmt::format("--table: '{}' is not allowed; allowed runs, steps, robots", table));
+  if (table == "trajectories" || table == "collisions") {
+    return fmt::format("SELECT {}, {} FROM {} {} ORDER BY task_id, {}", keys, stored_columns(db, table), table, joins,
+                       table == "trajectories" ? "t, kind, id" : "step, robot, kind, other");
+  }
+  if (table != "runs") {
+    throw Error(fmt::format("--table: '{}' is not allowed; allowed runs, steps, robots, trajectories, collisions", table));
+  }
   std::string params;
   sql::Statement names(db, "SELECT DISTINCT name FROM variant_params ORDER BY name");
   while (names.step()) {
@@ -111,6 +128,14 @@ std::string cell(const sql::Statement& q, int c, ExportFormat format) {
 bool is_seed_column(const std::string& column) { return column == "world_seed" || column == "optimizer_seed"; }
 
 void export_table(sql::Database& db, const std::string& table, ExportFormat format, std::ostream& out) {
+  if (table == "trajectories" || table == "collisions") {
+    sql::Statement any(db, "SELECT count(*) FROM trajectories");
+    if (any.step() && any.integer(0) == 0) {
+      throw Error(fmt::format("--table {}: {} stores no trajectories; `run --trajectories` stores them, and "
+                              "`replay DB TASK --trajectory FILE` writes one run's",
+                              table, db.path()));
+    }
+  }
   sql::Statement q(db, export_query(db, table));
   const int n = q.columns();
   std::vector<std::string> names;

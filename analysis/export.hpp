@@ -5,8 +5,11 @@
 //   runs:   every parameter (param_<name>, defaults resolved), the seeds, and every
 //           column of `runs` but task_id: each metric, cost and provenance column;
 //   robots: one row per (run, robot) with every column of `robots` but task_id;
-//   steps:  one row per (run, t) with every column of `steps` but task_id.
-// The columns of the three tables are the ones run_columns.hpp declares, in its order.
+//   steps:  one row per (run, t) with every column of `steps` but task_id;
+//   trajectories, collisions (runs stored with --trajectories): one row per frame
+//           object or collision event, every stored column but task_id, in key order.
+// The columns of runs, robots and steps are the ones run_columns.hpp declares, in its
+// order. A database with no trajectories refuses the last two (Error naming --table).
 // CSV has a header row; JSON is an array of objects with the same names.
 #include <ostream>
 #include <string>
@@ -17,7 +20,8 @@ namespace swarmbench {
 
 enum class ExportFormat { csv, json };
 
-// The query behind a table (runs, steps or robots), whose column names are the export's:
+// The query behind a table (runs, steps, robots, trajectories, collisions), whose column
+// names are the export's:
 // runs has one param_<name> column per parameter name in the database. Throws Error
 // naming --table for another table.
 std::string export_query(sql::Database& db, const std::string& table);

@@ -348,8 +348,9 @@ void add_export_command(CLI::App& app) {
   exp->add_option("db", ex->db, "Results database")->required();
   exp->add_option("--format", ex->format, "Output format")->check(CLI::IsMember({"csv", "json"}))->capture_default_str();
   exp->add_option("--table", ex->table,
-                  "runs: one row per run; steps: one row per run and step; robots: one row per run and robot")
-      ->check(CLI::IsMember({"runs", "steps", "robots"}))
+                  "runs: one row per run; steps: one row per run and step; robots: one row per run and robot; "
+                  "trajectories, collisions: every frame object and collision event (runs stored with --trajectories)")
+      ->check(CLI::IsMember({"runs", "steps", "robots", "trajectories", "collisions"}))
       ->capture_default_str();
   exp->add_option("--output", ex->output, "Write to a file (atomically) instead of stdout");
   exp->callback([ex] {

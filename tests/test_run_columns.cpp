@@ -7,6 +7,7 @@
 // text, escapes and UTF-8 among it, exports as stored.
 #include "experiments/run_columns.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <filesystem>
 #include <fstream>
@@ -299,6 +300,48 @@ TEST_F(RunColumnsTest, MigratingTheFixtureKeepsEveryValueAndFillsTheAddedColumns
   const auto data = [](const std::string& rows) { return rows.substr(rows.find("\n== ")); };
   EXPECT_EQ(testing_rows::first_difference(data(after), data(before)), "");
   EXPECT_EQ(migrate_results(db), results_schema_version);  // a second time: nothing to do
+}
+
+// trajectories and collisions export every stored row, in key order, each value as the
+// other tables' are (shortest round-trip numbers, NULL empty); a database without them
+// is refused with the way to store them.
+TEST_F(RunColumnsTest, TrajectoriesAndCollisionsExportEveryStoredRow) {
+  sql::Database db = open_results(fixture_copy());
+  for (const char* table : {"trajectories", "collisions"}) {
+    std::ostringstream out;
+    export_table(db, table, ExportFormat::csv, out);
+    const auto rows = exported_csv_rows(out.str());
+    const std::string key = std::string(table) == "trajectories" ? "t, kind, id" : "step, robot, kind, other";
+    sql::Statement q(db, fmt::format("SELECT * FROM {} ORDER BY task_id, {}", table, key));
+    std::size_t n = 0;
+    for (; q.step(); ++n) {
+      ASSERT_LT(n, rows.size()) << table;
+      for (int c = 0; c < q.columns(); ++c) {
+        const std::string stored = q.is_null(c) ? "" : q.kind(c) == sql::Statement::Kind::real ? fmt::format("{}", q.real(c))
+                                                                                              : q.text(c);
+        EXPECT_EQ(rows[n].at(q.column_name(c)), stored) << table << " row " << n << " " << q.column_name(c);
+      }
+    }
+    EXPECT_EQ(rows.size(), n) << table;
+    EXPECT_GT(n, 10u) << table;
+    std::ostringstream json;
+    export_table(db, table, ExportFormat::json, json);
+    const std::string text = json.str();
+    EXPECT_EQ(std::count(text.begin(), text.end(), '{'), static_cast<std::ptrdiff_t>(n)) << table;
+  }
+  const ExperimentSpec spec = parse_spec(small_spec, "columns.toml");
+  { Store store(path("plain.db"), spec); }
+  sql::Database plain = open_results(path("plain.db"));
+  std::ostringstream out;
+  try {
+    export_table(plain, "trajectories", ExportFormat::csv, out);
+    ADD_FAILURE() << "a database without trajectories exported them";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("--table trajectories: " + path("plain.db") + " stores no trajectories"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(out.str(), "");
 }
 
 TEST_F(RunColumnsTest, TheFixtureLoadsTheValuesItsExportHolds) {
