@@ -6,9 +6,12 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <fmt/format.h>
 
+#include "analysis/episode_html.hpp"
 #include "analysis/episode_svg.hpp"
 #include "analysis/trajectory_csv.hpp"
 #include "cli/commands.hpp"
@@ -27,20 +30,95 @@ struct ReplayFlags {
   bool all = false;
   std::string trajectory;
   std::string svg;
+  std::string html;
+  std::vector<std::string> compare_text;  // --compare, as given
 };
 
 // NaN stands for NULL, or for a row one side lacks.
 std::string shown_value(double v) { return std::isnan(v) ? "NULL" : fmt::format("{}", v); }
 
+std::size_t task_id(sql::Database& db, const std::string& text);
+
+// A task's world: tasks of one condition and run share it (and its world seed).
+std::string world_of(sql::Database& db, std::size_t task) {
+  sql::Statement q(db, "SELECT condition, run, world_seed FROM tasks WHERE task_id = ?");
+  q.bind(1, static_cast<std::int64_t>(task));
+  if (!q.step()) throw Error(fmt::format("replay: task {} is not stored", task));
+  return fmt::format("condition {}, run {}, world seed {}", q.integer(0), q.integer(1), q.text(2));
+}
+
+// --compare's task ids, checked before anything runs: each of the first task's world,
+// none shown twice.
+std::vector<std::size_t> compared_tasks(sql::Database& db, const ReplayFlags& f) {
+  if (f.compare_text.empty()) return {};
+  const std::string world = world_of(db, f.task);
+  std::vector<std::size_t> shown{f.task};
+  for (const std::string& text : f.compare_text) {
+    const std::size_t id = task_id(db, text);
+    if (std::find(shown.begin(), shown.end(), id) != shown.end()) {
+      throw Error(fmt::format("--compare: task {} is already shown; give each task once", id));
+    }
+    const std::string other = world_of(db, id);
+    if (other != world) {
+      throw Error(fmt::format("--compare: task {} is of another world ({}) than task {} ({}); give tasks of the "
+                              "same condition and run", id, other, f.task, world));
+    }
+    shown.push_back(id);
+  }
+  return {shown.begin() + 1, shown.end()};
+}
+
+std::vector<ReplayReport> replay_compared(sql::Database& db, const std::vector<std::size_t>& ids) {
+  std::vector<ReplayReport> reports;
+  for (const std::size_t id : ids) {
+    reports.push_back(replay_task(db, id));
+    const ReplayReport& rep = reports.back();
+    fmt::print("  compared: task {} ({}): {} of {} values bitwise equal\n", rep.task_id, rep.label,
+               rep.values.size() - rep.differing(), rep.values.size());
+  }
+  return reports;
+}
+
+// The files one task writes, each refused when it is another's path or the database's.
+struct ReplayOutputs {
+  std::unique_ptr<AtomicFile> trajectory;
+  std::unique_ptr<AtomicFile> svg;
+  std::unique_ptr<AtomicFile> html;
+};
+
+ReplayOutputs open_replay_outputs(const ReplayFlags& f) {
+  ReplayOutputs out;
+  std::vector<std::pair<std::string, std::string>> taken;  // flag, path
+  auto open = [&](const std::string& path, const char* flag) -> std::unique_ptr<AtomicFile> {
+    if (path.empty()) return nullptr;
+    for (const auto& [other, used] : taken) {
+      if (used == path) throw Error(fmt::format("{}: {} is already another output of this run ({})", flag, path, other));
+    }
+    taken.emplace_back(flag, path);
+    return std::make_unique<AtomicFile>(path, flag, database_files(f.db));
+  };
+  out.trajectory = open(f.trajectory, "--trajectory");
+  out.svg = open(f.svg, "--svg");
+  out.html = open(f.html, "--html");
+  return out;
+}
+
+void write_replay_html(const ReplayReport& rep, const std::vector<ReplayReport>& compared, const std::string& title,
+                       AtomicFile& file) {
+  std::vector<EpisodeView> views;
+  const auto view = [](const ReplayReport& r) {
+    return EpisodeView{&*r.result.recording, &r.result.metrics, fmt::format("task {} ({})", r.task_id, r.label)};
+  };
+  views.push_back(view(rep));
+  for (const ReplayReport& c : compared) views.push_back(view(c));
+  write_episode_html(views, title, file.stream());
+  file.commit();
+}
+
 // One task: every run value, and any other value that differs.
 std::size_t replay_one(sql::Database& db, const ReplayFlags& f) {
-  std::unique_ptr<AtomicFile> trajectory_out;
-  std::unique_ptr<AtomicFile> svg_out;
-  if (!f.trajectory.empty()) trajectory_out = std::make_unique<AtomicFile>(f.trajectory, "--trajectory", database_files(f.db));
-  if (!f.svg.empty()) {
-    if (f.svg == f.trajectory) throw Error(fmt::format("--svg: {} is already another output of this run", f.svg));
-    svg_out = std::make_unique<AtomicFile>(f.svg, "--svg", database_files(f.db));
-  }
+  const std::vector<std::size_t> compare = compared_tasks(db, f);
+  ReplayOutputs outputs = open_replay_outputs(f);
   const ReplayReport rep = replay_task(db, f.task);
   fmt::print("swarmbench replay: task {} of {} ({})\n", rep.task_id, db.path(), rep.label);
   const auto shown = [](const ReplayedValue& v) { return v.name.rfind("runs.", 0) == 0 || v.text || !v.equal; };
@@ -56,16 +134,20 @@ std::size_t replay_one(sql::Database& db, const ReplayFlags& f) {
   fmt::print("  {} of {} values bitwise equal (runs, every robot, every step{})\n", rep.values.size() - differ,
              rep.values.size(), rep.trajectories ? ", every trajectory value and collision" : "");
   const Recording& rec = *rep.result.recording;
-  if (trajectory_out) {
-    write_trajectory_csv(rec, trajectory_out->stream());
-    trajectory_out->commit();
+  const std::string title = fmt::format("swarmbench replay: task {} ({})", rep.task_id, rep.label);
+  if (outputs.trajectory) {
+    write_trajectory_csv(rec, outputs.trajectory->stream());
+    outputs.trajectory->commit();
   }
-  if (svg_out) {
-    write_episode_svg(rec, rep.result.metrics, fmt::format("swarmbench replay: task {} ({})", rep.task_id, rep.label),
-                      svg_out->stream());
-    svg_out->commit();
+  if (outputs.svg) {
+    write_episode_svg(rec, rep.result.metrics, title, outputs.svg->stream());
+    outputs.svg->commit();
   }
-  return differ;
+  const std::vector<ReplayReport> compared = replay_compared(db, compare);
+  if (outputs.html) write_replay_html(rep, compared, title, *outputs.html);
+  std::size_t differ_compared = 0;
+  for (const ReplayReport& c : compared) differ_compared += c.differing();
+  return differ + differ_compared;
 }
 
 // Every stored task: one line each.
@@ -125,6 +207,11 @@ void add_replay(CLI::App& app, int& exit_code) {
   task->excludes(all);
   sub->add_option("--trajectory", f->trajectory, "Write the replayed run's frames as CSV (one task)")->excludes(all);
   sub->add_option("--svg", f->svg, "Draw the replayed run (one task)")->excludes(all);
+  auto* html = sub->add_option("--html", f->html, "Write an animated, offline HTML viewer of the replayed run (one task)")
+                   ->excludes(all);
+  sub->add_option("--compare", f->compare_text, "With --html: other tasks of the same world, played beside it in sync")
+      ->needs(html)
+      ->excludes(all);
   sub->callback([f, task, &exit_code] {
     if (!f->all && task->count() == 0) throw Error("replay: give a task id or --all");
     sql::Database db = open_results(f->db);
