@@ -104,6 +104,12 @@ add_test(NAME browser_report
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/browser_report.py $<TARGET_FILE:swarmbench>
                  ${CMAKE_CURRENT_BINARY_DIR}/browser)
 set_tests_properties(browser_report PROPERTIES LABELS long)
+# The episode viewer (replay --html) in headless chromium: frame 20's robots equal the
+# trajectory CSV's; the screenshot stays as the artefact, viewer/viewer-frame20.png.
+add_test(NAME browser_viewer
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/browser_viewer.py $<TARGET_FILE:swarmbench>
+                 ${CMAKE_CURRENT_BINARY_DIR}/viewer)
+set_tests_properties(browser_viewer PROPERTIES LABELS long)
 # An optimizer of one's own: the staged install, examples/custom-optimizer built against
 # it and run, replayed and checked; plugins that break a rule caught. Label "long".
 add_subdirectory(plugins)
@@ -160,7 +166,7 @@ endif()
 
 # A fresh build has no timing data: ctest would start these last and wait on them alone.
 # Their COST (about their seconds in release) starts them first, beside the short tests.
-foreach(t audit_trajectory installed_plugin mpi_sweep python_examples browser_report check_all_algorithms)
+foreach(t audit_trajectory installed_plugin mpi_sweep python_examples browser_report browser_viewer check_all_algorithms)
   if(TEST ${t})
     set_tests_properties(${t} PROPERTIES COST 50)
   endif()

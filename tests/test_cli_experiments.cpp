@@ -508,3 +508,27 @@ TEST_F(CliExperiments, BadDatabasesAreRefusedUntouched) {
 }
 
 }  // namespace
+
+// replay --html: one self-contained page of the replayed frames; --compare takes only
+// the same world's tasks (tasks 0 and 1: condition 0, run 1, the two algorithms).
+TEST_F(CliExperiments, ReplayHtmlIsOneOfflinePageAndComparesOneWorld) {
+  const std::string db = complete_db();
+  const std::string page = path("t0.html").string();
+  const Result one = run("replay " + db + " 0 --html " + page + " --compare 1");
+  ASSERT_EQ(one.code, 0) << one.err;
+  EXPECT_NE(one.out.find("compared: task 1 ("), std::string::npos) << one.out;
+  const std::string html = slurp(page);
+  for (const char* text : {"<!DOCTYPE html>", "id=\"episode-data\">[{\"title\":\"task 0 (", "\"title\":\"task 1 (",
+                           "id=\"play\"", "id=\"scrub\"", "id=\"speed\"", "id=\"frame\"", "frame="}) {
+    EXPECT_NE(html.find(text), std::string::npos) << text;
+  }
+  // Nothing is fetched (the SVG namespace's http:// is a name, not a link).
+  for (const char* text : {"https://", " src=", " href=", "url("}) EXPECT_EQ(html.find(text), std::string::npos) << text;
+  expect_refused_keeping("replay " + db + " 0 --html " + path("x.html").string() + " --compare 2",
+                         "--compare: task 2 is of another world (condition 0, run 2");
+  expect_refused_keeping("replay " + db + " 0 --html " + path("x.html").string() + " --compare 1 0",
+                         "--compare: task 0 is already shown");
+  expect_refused_keeping("replay " + db + " 0 --compare 1", "--compare requires --html");
+  expect_refused_keeping("replay " + db + " 0 --html " + page + " --svg " + page, "--html: ");
+  EXPECT_FALSE(fs::exists(path("x.html")));
+}

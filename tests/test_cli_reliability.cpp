@@ -58,6 +58,7 @@ TEST_F(CliReliability, NoOutputMayBeTheDatabaseItReads) {
     expect_refused_untouched("export " + db + " --format json --table steps --output " + out, "--output");
     expect_refused_untouched("replay " + db + " 3 --svg " + out, "--svg");
     expect_refused_untouched("replay " + db + " 3 --trajectory " + out, "--trajectory");
+    expect_refused_untouched("replay " + db + " 3 --html " + out, "--html");
   }
   // Relative to the working folder too.
   const auto before = snapshot();

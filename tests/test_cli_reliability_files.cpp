@@ -75,7 +75,7 @@ class CliFiles : public CliExperiments {
   // The commands that write one file, each writing `out` from the database `db`.
   static std::vector<std::string> writers(const std::string& db, const std::string& out) {
     return {"export " + db + " --output " + out, "replay " + db + " 3 --svg " + out,
-            "replay " + db + " 3 --trajectory " + out, "simulate --svg " + out, "simulate --trajectory " + out};
+            "replay " + db + " 3 --trajectory " + out, "replay " + db + " 3 --html " + out, "simulate --svg " + out, "simulate --trajectory " + out};
   }
 };
 
