@@ -1,16 +1,17 @@
 #!/usr/bin/env python3
 """The episode viewer (`replay --html`) in a real browser (Debian's chromium, headless).
 
-Runs a small experiment, replays its first task with --html, --trajectory and an SVG,
-and loads the page in chromium with a checking script appended to a copy of it:
+Runs the shipped spec fig6 (seconds), replays its first task with --html and
+--trajectory, and loads the page in chromium with a checking script appended to a copy of it:
 - at #frame=20 the page is paused at frame 20 and every robot's cx, cy equal the
   trajectory CSV's x, y at t = 20 to 1e-9; one press of "step" shows frame 21, whose
   positions equal t = 21's, and some robot moved between them; hovering a robot shows
   its TPD so far and its distance to its goal;
 - opened without a hash it plays: after a while the frame shown is past 0;
 - the page loads nothing: no src or href attribute at all;
-- a --compare page of the same world shows one panel per task, each matching its own
-  CSV at frame 20, and a task of another world is refused with a one-line error.
+- a --compare page of the same world (tasks 0, 1, 2: hbmo-tabu, aco, pso on run 1 at
+  speed 4) shows one panel per task, each matching its own CSV at frame 20, and a task
+  of another world (task 3: run 2) is refused with a one-line error.
 A screenshot of frame 20 is kept as the test's artefact: WORK_DIR/viewer-frame20.png.
 
     browser_viewer.py SWARMBENCH_BINARY WORK_DIR
@@ -24,19 +25,6 @@ import subprocess
 import sys
 
 from browser_report import browse, chromium
-
-SPEC = """name = "viewer"
-runs = 2
-master_seed = 3
-[world]
-robots = 5
-obstacles = 4
-horizon = 40
-[[algorithms]]
-name = "hbmo-tabu"
-[[algorithms]]
-name = "pso"
-"""
 
 CHECK = """
 <script>
@@ -106,11 +94,8 @@ def main():
     binary, work = sys.argv[1], sys.argv[2]
     shutil.rmtree(work, ignore_errors=True)
     os.makedirs(work)
-    spec, db = os.path.join(work, "viewer.toml"), os.path.join(work, "viewer.db")
-    with open(spec, "w") as f:
-        f.write(SPEC)
-    swarmbench(binary, "run", spec, "--db", db, "--quiet")
-    # Tasks 0 and 1 are one world's (condition 0, run 1) under the two algorithms; 2 is run 2.
+    db = os.path.join(work, "fig6.db")
+    swarmbench(binary, "reproduce", "fig6", "--db", db, "--threads", "2", "--quiet")
     page, trajectory = os.path.join(work, "task0.html"), os.path.join(work, "task0.csv")
     swarmbench(binary, "replay", db, "0", "--html", page, "--trajectory", trajectory)
     expected = csv_robots(trajectory)
@@ -135,17 +120,19 @@ def main():
         failures.append(f"opened without #frame it did not play (frame {playing['hash_frame']} after 2 s)")
 
     side = os.path.join(work, "compare.html")
-    swarmbench(binary, "replay", db, "0", "--html", side, "--compare", "1")
-    swarmbench(binary, "replay", db, "1", "--trajectory", os.path.join(work, "task1.csv"))
+    swarmbench(binary, "replay", db, "0", "--html", side, "--compare", "1", "2")
     both = load(browser, work, side, "#frame=20")
-    if sorted({r["episode"] for r in both["at"]}) != [0, 1]:
-        failures.append(f"the compare page shows episodes {sorted({r['episode'] for r in both['at']})}, not [0, 1]")
+    if sorted({r["episode"] for r in both["at"]}) != [0, 1, 2]:
+        failures.append(f"the compare page shows episodes {sorted({r['episode'] for r in both['at']})}, not [0, 1, 2]")
     compare_positions(both["at"], 0, expected, 20, failures)
-    compare_positions(both["at"], 1, csv_robots(os.path.join(work, "task1.csv")), 20, failures)
+    for episode in (1, 2):
+        other_csv = os.path.join(work, f"task{episode}.csv")
+        swarmbench(binary, "replay", db, str(episode), "--trajectory", other_csv)
+        compare_positions(both["at"], episode, csv_robots(other_csv), 20, failures)
     other = os.path.join(work, "other.html")
-    refused = swarmbench(binary, "replay", db, "0", "--html", other, "--compare", "2", ok=False)
+    refused = swarmbench(binary, "replay", db, "0", "--html", other, "--compare", "3", ok=False)
     message = refused.stderr.strip()
-    if refused.returncode == 0 or "--compare: task 2" not in message or "\n" in message or os.path.exists(other):
+    if refused.returncode == 0 or "--compare: task 3" not in message or "\n" in message or os.path.exists(other):
         failures.append(f"--compare of another world was not refused in one line naming the task: {message!r}")
 
     screenshot = os.path.join(work, "viewer-frame20.png")
