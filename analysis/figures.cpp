@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "analysis/comparison_figures.hpp"
+#include "analysis/episode_html.hpp"
 #include "analysis/episode_svg.hpp"
 #include "analysis/paper_figures.hpp"
 #include "analysis/statistics.hpp"
@@ -129,6 +130,34 @@ Figure capture_curves(const RunSet& s, sql::Database& db, const FigureWriter& w)
           gp_terminals("capture", plot)};
 }
 
+// The viewer (episode.html) of the shown run's world: every algorithm's run of it (same
+// condition and run), side by side; a run that does not replay bit for bit is left out.
+void episode_viewer(const RunSet& s, sql::Database& db, const FigureWriter& w, const ReplayReport& shown,
+                    const RunRecord& median, std::vector<std::string>& warnings) {
+  std::vector<ReplayReport> others;
+  for (const RunRecord& r : s.runs) {
+    if (r.condition != median.condition || r.run != median.run || r.task == median.task) continue;
+    try {
+      ReplayReport rep = replay_task(db, static_cast<std::size_t>(r.task));
+      if (rep.differing() == 0 && rep.result.recording) {
+        others.push_back(std::move(rep));
+        continue;
+      }
+    } catch (const Error&) {
+    }
+    warnings.push_back(fmt::format("{}: the episode viewer leaves out task {}: it does not replay here", s.experiment,
+                                   r.task));
+  }
+  const auto view = [](const ReplayReport& r) {
+    return EpisodeView{&*r.result.recording, &r.result.metrics, fmt::format("task {} ({})", r.task_id, r.label)};
+  };
+  std::vector<EpisodeView> views{view(shown)};
+  for (const ReplayReport& r : others) views.push_back(view(r));
+  std::ostringstream html;
+  write_episode_html(views, fmt::format("{}: one world, every algorithm ({})", s.experiment, shown.label), html);
+  w.write("episode.html", html.str());
+}
+
 // The paper's Figure 5, one episode's picture: hbmo-tabu's (or the first algorithm's)
 // run of median TPD, replayed from the database's own spec (a task is a pure function
 // of spec and id, and the replay is checked bit for bit against what was stored).
@@ -161,9 +190,11 @@ std::vector<FigureFile> episode_figure(const RunSet& s, sql::Database& db, const
   write_episode_svg(*rep.result.recording, rep.result.metrics,
                     fmt::format("Figure 5 of the paper: task {} ({})", rep.task_id, rep.label), svg);
   w.write("episode.svg", svg.str());
+  episode_viewer(s, db, w, rep, median, warnings);
   return {{"episode", fmt::format("Figure 5 of the paper: one episode, {}'s run of median TPD (task {}: {}), "
                                   "replayed bit for bit from the database; boxes dashed where they started, robots' "
-                                  "paths from squares, goals' tracks dashed, collisions as red crosses",
+                                  "paths from squares, goals' tracks dashed, collisions as red crosses; "
+                                  "the viewer plays it beside the other algorithms' runs of its world",
                                   s.variants[shown], rep.task_id, rep.label)}};
 }
 

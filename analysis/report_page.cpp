@@ -15,7 +15,7 @@ const char* const style =
     "padding:0.2em 0.5em}td.n{text-align:right;font-variant-numeric:tabular-nums}th{background:#eee}"
     ".figures{display:grid;grid-template-columns:repeat(2,minmax(0,1fr));gap:1.5em}figure{margin:0}"
     "img{max-width:100%;border:1px solid #ddd}p.files{font-size:0.85em;margin:0.2em 0 1.5em}"
-    "nav li{margin:0.1em 0}";
+    "nav li{margin:0.1em 0}iframe.viewer{width:100%;height:46em;border:1px solid #ddd;margin:1em 0}";
 
 // The table written by one of TextTable's writers.
 template <typename Writer>
@@ -106,12 +106,14 @@ void ExperimentPage::table(const PageTable& t) {
   links({t.stem + ".md", t.stem + ".csv", t.stem + ".tex"});
 }
 
-// Each figure linked to every file of it that was written (the episode has only its SVG).
+// Each figure linked to every file of it that was written (the episode has its SVG and
+// its viewer, .html).
 void ExperimentPage::figures(const std::vector<FigureFile>& figures) {
   html_ << "<div class=\"figures\">\n";
+  std::string viewers;  // below the figures, full width: a viewer plays its episodes side by side
   for (const FigureFile& f : figures) {
     std::vector<std::string> files;
-    for (const char* ext : {".svg", ".png", ".dat", ".gp"}) {
+    for (const char* ext : {".svg", ".png", ".dat", ".gp", ".html"}) {
       if (fs::is_regular_file(folder_ / (f.stem + ext))) files.push_back(f.stem + ext);
     }
     const Links l = file_links(name_, files);
@@ -119,8 +121,12 @@ void ExperimentPage::figures(const std::vector<FigureFile>& figures) {
           << html_escape(name_ + "/" + f.stem) << ".svg\" alt=\"" << html_escape(f.caption) << "\"><figcaption>"
           << html_escape(f.caption) << l.html << "</figcaption></figure>\n";
     md_ << "![" << f.caption << "](" << f.stem << ".svg)\n\n" << f.caption << "; " << l.markdown << "\n";
+    if (fs::is_regular_file(folder_ / (f.stem + ".html"))) {
+      viewers += fmt::format("<iframe class=\"viewer\" src=\"{}\" title=\"{}\"></iframe>\n",
+                             html_escape(name_ + "/" + f.stem + ".html"), html_escape("episode viewer: " + f.caption));
+    }
   }
-  html_ << "</div>\n";
+  html_ << "</div>\n" << viewers;
 }
 
 void ExperimentPage::links(const std::vector<std::string>& names) {
