@@ -5,6 +5,8 @@ const NS = 'http://www.w3.org/2000/svg';
 const palette = ['#1f77b4', '#ff7f0e', '#2ca02c', '#d62728', '#9467bd', '#8c564b', '#e377c2', '#7f7f7f',
                  '#bcbd22', '#17becf'];
 const kindColor = {box_blocked: '#e00000', box_swept: '#ff8c00', robot: '#c000c0', wall: '#5050ff'};
+// Three or more episodes at a smaller size, so that three fit a row.
+document.documentElement.style.setProperty('--panel', episodes.length > 2 ? '430px' : '560px');
 const last = Math.max(...episodes.map(e => e.frames.length - 1));
 const el = (parent, name, attrs) => {
   const e = document.createElementNS(NS, name);
