@@ -54,7 +54,13 @@ std::vector<std::size_t> compared_tasks(sql::Database& db, const ReplayFlags& f)
   const std::string world = world_of(db, f.task);
   std::vector<std::size_t> shown{f.task};
   for (const std::string& text : f.compare_text) {
-    const std::size_t id = task_id(db, text);
+    std::size_t id = 0;
+    try {
+      id = task_id(db, text);
+    } catch (const Error& e) {  // named for the flag: "--compare: task 'x' is not a task id; ..."
+      const std::string what = e.what();
+      throw Error("--compare: " + (what.rfind("replay: ", 0) == 0 ? what.substr(8) : what));
+    }
     if (std::find(shown.begin(), shown.end(), id) != shown.end()) {
       throw Error(fmt::format("--compare: task {} is already shown; give each task once", id));
     }

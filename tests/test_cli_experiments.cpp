@@ -529,6 +529,8 @@ TEST_F(CliExperiments, ReplayHtmlIsOneOfflinePageAndComparesOneWorld) {
   expect_refused_keeping("replay " + db + " 0 --html " + path("x.html").string() + " --compare 1 0",
                          "--compare: task 0 is already shown");
   expect_refused_keeping("replay " + db + " 0 --compare 1", "--compare requires --html");
+  expect_refused_keeping("replay " + db + " 0 --html " + path("x.html").string() + " --compare one",
+                         "--compare: task 'one' is not a task id (a whole number); allowed [0, 19]");
   expect_refused_keeping("replay " + db + " 0 --html " + page + " --svg " + page, "--html: ");
   EXPECT_FALSE(fs::exists(path("x.html")));
 }
