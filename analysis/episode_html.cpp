@@ -98,7 +98,9 @@ std::vector<std::vector<double>> tpd_so_far(const Recording& rec) {
     const std::vector<double>& so_far = last ? ideal.back() : ideal[std::min(t, ideal.size() - 1)];
     std::vector<double> row(n);
     for (std::size_t i = 0; i < n; ++i) {
-      if (t > 0 && rec.frames[t - 1].captured[i] == 0) path[i] += (rec.frames[t].robots[i] - rec.frames[t - 1].robots[i]).norm();
+      if (t > 0 && rec.frames[t - 1].captured[i] == 0) {
+        path[i] += (rec.frames[t].robots[i] - rec.frames[t - 1].robots[i]).norm();
+      }
       row[i] = std::abs(path[i] - so_far[i]);
     }
     tpd.push_back(std::move(row));
