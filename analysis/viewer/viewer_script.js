@@ -85,6 +85,7 @@ function draw(view) {
     c.setAttribute('cy', y);
     view.ranges[i].setAttribute('cx', x);
     view.ranges[i].setAttribute('cy', y);
+    view.ranges[i].style.visibility = f.c[i] ? 'hidden' : '';  // a docked robot senses nothing
     view.goals[i].setAttribute('d', `M${gx - a},${gy}L${gx + a},${gy}M${gx},${gy - a}L${gx},${gy + a}`);
     view.rings[i].setAttribute('cx', gx);
     view.rings[i].setAttribute('cy', gy);
