@@ -97,6 +97,24 @@ def browse(browser, work, *args):
     return subprocess.run(command, capture_output=True, text=True, timeout=120)
 
 
+def screenshot(browser, work, size, url, path, failures):
+    """A screenshot of url in a window of size ("W,H") at path, the test's artefact."""
+    shot = browse(browser, work, "--window-size=" + size, "--screenshot=" + path, url)
+    if not os.path.isfile(path) or os.path.getsize(path) < 10000:
+        failures.append(f"no screenshot (exit {shot.returncode}): {shot.stderr[-1000:]}")
+    return path
+
+
+def verdict(work, summary, failures):
+    """Prints the summary and each failure; returns the exit code."""
+    shutil.rmtree(os.path.join(work, "profile"), ignore_errors=True)
+    print(summary)
+    if failures:
+        print("\n".join("FAIL " + f for f in failures))
+        return 1
+    return 0
+
+
 def check(browser, work, report, page):
     """Loads `page` (the text of DIR/index.html) in chromium; the DOM's facts and the failures."""
     checked = os.path.join(report, "checked.html")
@@ -193,19 +211,11 @@ def main():
         else:
             failures.append(f"the checks missed {what} (they said: {caught})")
 
-    screenshot = os.path.join(work, "report-screenshot.png")
-    shot = browse(browser, work, "--window-size=1400,3000", "--screenshot=" + screenshot,
-                  "file://" + os.path.join(report, "index.html"))
-    if not os.path.isfile(screenshot) or os.path.getsize(screenshot) < 10000:
-        failures.append(f"no screenshot (exit {shot.returncode}): {shot.stderr[-1000:]}")
-
-    shutil.rmtree(os.path.join(work, "profile"), ignore_errors=True)
-    print(f"browser_report: {len(result['tables'])} tables, {len(result['images'])} figures, "
-          f"{len(result['links'])} links checked, {caught_breaks} of {len(breaks)} broken pages caught; screenshot {screenshot}")
-    if failures:
-        print("\n".join("FAIL " + f for f in failures))
-        return 1
-    return 0
+    shot = screenshot(browser, work, "1400,3000", "file://" + os.path.join(report, "index.html"),
+                      os.path.join(work, "report-screenshot.png"), failures)
+    return verdict(work, f"browser_report: {len(result['tables'])} tables, {len(result['images'])} figures, "
+                         f"{len(result['links'])} links checked, {caught_breaks} of {len(breaks)} broken pages caught; "
+                         f"screenshot {shot}", failures)
 
 
 if __name__ == "__main__":

@@ -24,7 +24,7 @@ import shutil
 import subprocess
 import sys
 
-from browser_report import browse, chromium
+from browser_report import browse, chromium, screenshot, verdict
 
 CHECK = """
 <script>
@@ -135,17 +135,10 @@ def main():
     if refused.returncode == 0 or "--compare: task 3" not in message or "\n" in message or os.path.exists(other):
         failures.append(f"--compare of another world was not refused in one line naming the task: {message!r}")
 
-    screenshot = os.path.join(work, "viewer-frame20.png")
-    shot = browse(browser, work, "--window-size=1200,800", "--screenshot=" + screenshot, "file://" + page + "#frame=20")
-    if not os.path.isfile(screenshot) or os.path.getsize(screenshot) < 10000:
-        failures.append(f"no screenshot (exit {shot.returncode}): {shot.stderr[-1000:]}")
-    shutil.rmtree(os.path.join(work, "profile"), ignore_errors=True)
-    print(f"browser_viewer: {len(paused['at'])} robots checked at frames 20 and 21, compare page with "
-          f"{len(both['at'])} robots; screenshot {screenshot}")
-    if failures:
-        print("\n".join("FAIL " + f for f in failures))
-        return 1
-    return 0
+    shot = screenshot(browser, work, "1200,800", "file://" + page + "#frame=20",
+                      os.path.join(work, "viewer-frame20.png"), failures)
+    return verdict(work, f"browser_viewer: {len(paused['at'])} robots checked at frames 20 and 21, compare page with "
+                         f"{len(both['at'])} robots; screenshot {shot}", failures)
 
 
 if __name__ == "__main__":
