@@ -54,6 +54,13 @@ endif()
 find_package(TBB REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(cereal REQUIRED)
+find_package(Boost 1.74 REQUIRED)  # header-only parts: Boost.Random's ziggurat, Boost.Math
+# SLEEF (libsleef-dev): Debian 12 ships no CMake package file for it.
+find_path(SLEEF_INCLUDE_DIR sleef.h REQUIRED)
+find_library(SLEEF_LIBRARY sleef REQUIRED)
+add_library(swarmbench_sleef INTERFACE)
+target_include_directories(swarmbench_sleef SYSTEM INTERFACE ${SLEEF_INCLUDE_DIR})
+target_link_libraries(swarmbench_sleef INTERFACE ${SLEEF_LIBRARY})
 
 add_library(swarmbench_options INTERFACE)
 target_compile_options(swarmbench_options INTERFACE

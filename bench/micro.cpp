@@ -51,7 +51,7 @@ struct Fixture {
 
   explicit Fixture(int code) : walk(world_named(code)) {
     for (int t = 0; t < (code == 0 ? 10 : 5); ++t) walk.advance();
-    const StepProblem p = walk.problem(walk.active());
+    const StepProblem p = walk.problem(walk.active(), {}, bench_numerics);
     robots = p.dimension();
     X.resize(robots, 64);
     for (Eigen::Index j = 0; j < X.cols(); ++j) uniform_in_box(walk.rng(), p.lower_bounds(), p.upper_bounds(), X.col(j));
@@ -73,15 +73,23 @@ void per_robot_candidate(benchmark::State& state, const Fixture& s) {
   state.SetLabel(fmt::format("{}, {} robots", world_label(static_cast<int>(state.range(0))), s.robots));
 }
 
+// The reference as it first ran: numerics v1 (libm's sine, one robot at a time).
+StepProblemInput as_first_run(const StepProblem& p) {
+  StepProblemInput in = p.input();
+  in.numerics = Numerics::v1;
+  return in;
+}
+
 void Fitness(benchmark::State& state, bool culled) {
   const Fixture& s = fixture(static_cast<int>(state.range(0)));
-  const StepProblem p = s.walk.problem(s.walk.active());
+  const StepProblem p = s.walk.problem(s.walk.active(), {}, bench_numerics);
+  const StepProblemInput first = as_first_run(p);
   Eigen::VectorXd f(s.X.cols());
   for (auto _ : state) {
     if (culled) {
       p.evaluate(s.X, f);
     } else {
-      for (Eigen::Index j = 0; j < s.X.cols(); ++j) f(j) = reference::terms(p.input(), s.X.col(j)).fitness;
+      for (Eigen::Index j = 0; j < s.X.cols(); ++j) f(j) = reference::terms(first, s.X.col(j)).fitness;
     }
     benchmark::DoNotOptimize(f.data());
   }
@@ -93,12 +101,13 @@ BENCHMARK_CAPTURE(Fitness, culled, true)->Arg(0)->Arg(5)->Arg(25)->Arg(100)->Arg
 // The screen with culprits, as the tabu operator asks it.
 void Screen(benchmark::State& state, bool culled) {
   const Fixture& s = fixture(static_cast<int>(state.range(0)));
-  const StepProblem p = s.walk.problem(s.walk.active());
+  const StepProblem p = s.walk.problem(s.walk.active(), {}, bench_numerics);
+  const StepProblemInput first = as_first_run(p);
   std::vector<std::uint8_t> culprits;
   for (auto _ : state) {
     for (Eigen::Index j = 0; j < s.X.cols(); ++j) {
       benchmark::DoNotOptimize(culled ? p.is_tabu(s.X.col(j), &culprits, ScreenScope::hard)
-                                      : reference::is_tabu(p.input(), s.X.col(j), &culprits, ScreenScope::hard));
+                                      : reference::is_tabu(first, s.X.col(j), &culprits, ScreenScope::hard));
     }
   }
   per_robot_candidate(state, s);
@@ -110,14 +119,14 @@ BENCHMARK_CAPTURE(Screen, culled, true)->Arg(0)->Arg(25)->Arg(100)->Arg(400);
 void plan_on(const Objective& objective, Optimizer& opt, std::uint64_t seed) {
   const StepProblemParams params;
   Evaluator ev(objective, static_cast<std::size_t>(params.budget_per_robot) * objective.dimension(), params.screen_cost);
-  Rng rng(seed);
+  Rng rng(seed, bench_numerics);
   opt.minimize(ev, Eigen::MatrixXd::Zero(objective.dimension(), 2), rng);
   benchmark::DoNotOptimize(ev.best_f());
 }
 
 // One planning step as the planner runs it: the problem built, the budget metered.
 void plan_once(const Fixture& s, Optimizer& opt, std::uint64_t seed) {
-  plan_on(s.walk.problem(s.walk.active()), opt, seed);
+  plan_on(s.walk.problem(s.walk.active(), {}, bench_numerics), opt, seed);
 }
 
 void Step(benchmark::State& state, const char* algorithm) {
@@ -135,7 +144,7 @@ BENCHMARK_CAPTURE(Step, pso, "pso")->STEP_SIZES;
 // Step on p25 with the Evaluator appending each improvement to a trace.
 void StepTraced(benchmark::State& state, const char* algorithm) {
   const Fixture& s = fixture(0);
-  const StepProblem objective = s.walk.problem(s.walk.active());
+  const StepProblem objective = s.walk.problem(s.walk.active(), {}, bench_numerics);
   OptimizerPtr opt = make_optimizer(algorithm);
   const StepProblemParams params;
   std::vector<ConvergencePoint> trace;
@@ -144,7 +153,7 @@ void StepTraced(benchmark::State& state, const char* algorithm) {
     Evaluator ev(objective, static_cast<std::size_t>(params.budget_per_robot) * objective.dimension(), params.screen_cost);
     trace.clear();
     ev.record_into(&trace);
-    Rng rng(seed++);
+    Rng rng(seed++, bench_numerics);
     opt->minimize(ev, Eigen::MatrixXd::Zero(objective.dimension(), 2), rng);
     ev.finish_trace();
     benchmark::DoNotOptimize(trace.data());
@@ -168,12 +177,12 @@ void StepOverhead(benchmark::State& state, const char* algorithm) {
     const auto t1 = clock::now();
     // The same step again, recorded (untimed), then its calls alone.
     state.PauseTiming();
-    const StepProblem p = s.walk.problem(s.walk.active());
+    const StepProblem p = s.walk.problem(s.walk.active(), {}, bench_numerics);
     Recorder rec(p);
     plan_on(rec, *opt, seed++);
     state.ResumeTiming();
     const auto t2 = clock::now();  // the problem built, as the step built its own
-    const StepProblem again = s.walk.problem(s.walk.active());
+    const StepProblem again = s.walk.problem(s.walk.active(), {}, bench_numerics);
     calls_s += std::chrono::duration<double>(clock::now() - t2).count() + replay_seconds(again, rec);
     step_s += std::chrono::duration<double>(t1 - t0).count();
   }
@@ -207,9 +216,11 @@ void Episode(benchmark::State& state, const char* algorithm) {
   const World world = seeded_world(paper_problem(25), 1, 25, 1);
   OptimizerPtr opt = make_optimizer(algorithm);
   std::uint64_t seed = 1;
+  EpisodeOptions options;
+  options.numerics = bench_numerics;
   for (auto _ : state) {
-    Rng rng(seed++);
-    benchmark::DoNotOptimize(run_episode(world, *opt, EpisodeOptions{}, rng).steps());
+    Rng rng(seed++, bench_numerics);
+    benchmark::DoNotOptimize(run_episode(world, *opt, options, rng).steps());
   }
 }
 BENCHMARK_CAPTURE(Episode, hbmo_tabu, "hbmo-tabu")->Unit(benchmark::kMillisecond);

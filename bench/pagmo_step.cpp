@@ -66,7 +66,7 @@ pagmo::algorithm pagmo_algorithm(const std::string& name, unsigned seed) {
 
 // One pagmo run on a freshly built step problem; returns its evaluation count.
 std::size_t run_pagmo(const std::string& name, unsigned seed, std::vector<Eigen::VectorXd>* asked = nullptr) {
-  const StepProblem p = walked().problem(walked().active());
+  const StepProblem p = walked().problem(walked().active(), {}, bench_numerics);
   pagmo::problem prob{StepUdp{&p, asked}};
   pagmo::population pop{prob, population, seed};
   pop = pagmo_algorithm(name, seed).evolve(pop);
@@ -87,9 +87,9 @@ void Ours(benchmark::State& state, const char* ours, const char* theirs) {
   std::uint64_t seed = 1;
   std::size_t used = 0;
   for (auto _ : state) {
-    const StepProblem p = walked().problem(walked().active());
+    const StepProblem p = walked().problem(walked().active(), {}, bench_numerics);
     Evaluator ev(p, budget);
-    Rng rng(seed++);
+    Rng rng(seed++, bench_numerics);
     opt->minimize(ev, Eigen::MatrixXd::Zero(p.dimension(), 2), rng);
     benchmark::DoNotOptimize(ev.best_f());
     used = ev.used();
@@ -116,7 +116,7 @@ void PagmoOverhead(benchmark::State& state, const char* name) {
     run_pagmo(name, seed++, &asked);
     state.ResumeTiming();
     const auto t1 = bench_clock::now();
-    const StepProblem p = walked().problem(walked().active());
+    const StepProblem p = walked().problem(walked().active(), {}, bench_numerics);
     Eigen::VectorXd f(1);
     for (const Eigen::VectorXd& x : asked) p.evaluate(x, f);
     benchmark::DoNotOptimize(f.data());
@@ -130,7 +130,7 @@ void PagmoOverhead(benchmark::State& state, const char* name) {
 std::size_t run_ours(Optimizer& opt, std::size_t budget, std::uint64_t seed, const Objective& objective,
                      std::size_t* evaluated = nullptr) {
   Evaluator ev(objective, budget);
-  Rng rng(seed);
+  Rng rng(seed, bench_numerics);
   opt.minimize(ev, Eigen::MatrixXd::Zero(objective.dimension(), 2), rng);
   if (evaluated != nullptr) *evaluated += ev.used();
   return ev.used() + ev.screened();
@@ -149,17 +149,17 @@ void OursOverhead(benchmark::State& state, const char* ours, const char* theirs)
   for (auto _ : state) {
     const auto t0 = bench_clock::now();  // the problem built inside, as run_pagmo builds its own
     {
-      const StepProblem p = walked().problem(walked().active());
+      const StepProblem p = walked().problem(walked().active(), {}, bench_numerics);
       evaluations += static_cast<double>(run_ours(*opt, budget, seed, p, &of_f));
     }
     run_s += since(t0);
     state.PauseTiming();
-    const StepProblem p = walked().problem(walked().active());
+    const StepProblem p = walked().problem(walked().active(), {}, bench_numerics);
     Recorder rec(p);
     run_ours(*opt, budget, seed++, rec);
     state.ResumeTiming();
     const auto t1 = bench_clock::now();
-    const StepProblem again = walked().problem(walked().active());
+    const StepProblem again = walked().problem(walked().active(), {}, bench_numerics);
     calls_s += since(t1) + replay_seconds(again, rec);
   }
   state.counters["overhead_ns_per_call"] = 1e9 * (run_s - calls_s) / evaluations;

@@ -15,8 +15,9 @@ add_library(swarmbench_core
   scratch_folder.cpp
   step_problem.cpp
   tabu.cpp
+  trig.cpp
   world.cpp)
 target_include_directories(swarmbench_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
                            $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>
                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/swarmbench>)
-target_link_libraries(swarmbench_core PUBLIC Eigen3::Eigen fmt::fmt PRIVATE swarmbench_options)
+target_link_libraries(swarmbench_core PUBLIC Eigen3::Eigen fmt::fmt PRIVATE Boost::headers swarmbench_sleef swarmbench_options)

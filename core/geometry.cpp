@@ -70,11 +70,26 @@ bool segment_intersects_box(const Vec2& a, const Vec2& b, const Box& box) {
 double segment_box_distance(const Vec2& a, const Vec2& b, const Box& box) {
   if (segment_intersects_box(a, b, box)) return 0.0;
   // Disjoint convex sets in the plane: the closest pair has a vertex of one of them.
-  double best = std::min(point_box_distance(a, box), point_box_distance(b, box));
+  // Squared distances, one root at the end: sqrt is monotone and correctly rounded, so
+  // this is the minimum of the distances to the last bit.
+  const auto box_sq = [&box](const Vec2& p) { return (p - p.cwiseMax(box.lo).cwiseMin(box.hi)).squaredNorm(); };
+  double best = std::min(box_sq(a), box_sq(b));
+  const Vec2 ab = b - a;
+  const double len2 = ab.squaredNorm();
   const std::array<Vec2, 4> corners{box.lo, Vec2(box.hi.x(), box.lo.y()), box.hi,
                                     Vec2(box.lo.x(), box.hi.y())};
-  for (const Vec2& c : corners) best = std::min(best, point_segment_distance(c, a, b));
-  return best;
+  if (len2 == 0.0) return std::sqrt(best);  // a point: its distance to the box is all
+  const Vec2 n(-ab.y(), ab.x());
+  for (const Vec2& c : corners) {
+    // A corner whose distance to the segment's line already reaches `best` (with a
+    // margin far above rounding) cannot lower it: its division is skipped.
+    const double across = n.dot(c - a);
+    if (across * across >= best * len2 * (1.0 + 1e-9)) continue;
+    // point_segment_distance(c, a, b), squared
+    const double s = std::clamp((c - a).dot(ab) / len2, 0.0, 1.0);
+    best = std::min(best, (c - (a + s * ab)).squaredNorm());
+  }
+  return std::sqrt(best);
 }
 
 double segment_disc_distance(const Vec2& a, const Vec2& b, const Disc& disc) {

@@ -46,7 +46,7 @@ void probe(const StepProblemInput& input, const Posed& posed, const ConvergenceO
     Evaluator evaluator(problem, posed.budget, posed.screen_cost);
     ConvergenceTrace trace{step, part, p.solver, static_cast<int>(posed.decision.size()), {}};
     evaluator.record_into(&trace.points);
-    Rng rng(probe_seed(c.seed, step, part, p.stream));
+    Rng rng(probe_seed(c.seed, step, part, p.stream), input.numerics);
     p.optimizer->minimize(evaluator, posed.warm, rng);
     if (!evaluator.has_best()) throw std::logic_error("optimizer " + p.optimizer->name() + " evaluated no candidate");
     evaluator.finish_trace();
@@ -168,7 +168,7 @@ StepPlan Planner::plan(const World& world, Optimizer& optimizer, Rng& rng) {
   const Knowledge k = observe(world);
   const std::vector<LocalTabuList> local = build_local_tabu(k);
   StepPlan plan = empty_plan(k);
-  StepProblemInput base{&world.config(), &options_.problem, &k, &local, &global_, {}, k.robots};
+  StepProblemInput base{&world.config(), &options_.problem, &k, &local, &global_, {}, k.robots, options_.numerics};
   std::vector<int> active;
   for (int i = 0; i < world.robot_count(); ++i) {
     if (k.active[i] != 0) active.push_back(i);

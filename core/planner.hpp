@@ -39,6 +39,7 @@ struct EpisodeOptions {
   // The oracle's ghost episode: true goal positions at t+1 and no blocking. With the
   // greedy optimizer it is the ideal pursuer of protocol §5.
   bool oracle = false;
+  Numerics numerics = default_numerics;  // F's positions (the engine's sampler is the Rng's)
 };
 
 // Another optimizer that solves the sampled steps' problems aside. Its engine derives

@@ -1,7 +1,10 @@
 #include "core/random.hpp"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
+
+#include <boost/random/normal_distribution.hpp>
 
 namespace swarmbench {
 namespace {
@@ -17,7 +20,7 @@ std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); 
 
 }  // namespace
 
-Rng::Rng(std::uint64_t seed) {
+Rng::Rng(std::uint64_t seed, Numerics numerics) : numerics_(numerics) {
   std::uint64_t state = seed;
   for (auto& word : s_) word = splitmix64(state);
 }
@@ -38,7 +41,26 @@ double Rng::uniform() { return static_cast<double>(next_u64() >> 11U) * 0x1.0p-5
 
 double Rng::uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
 
+namespace {
+
+// The engine as Boost.Random's distributions take one.
+struct BoostEngine {
+  using result_type = std::uint64_t;
+  static constexpr result_type min() { return 0; }
+  static constexpr result_type max() { return std::numeric_limits<result_type>::max(); }
+  result_type operator()() { return rng->next_u64(); }
+  Rng* rng;
+};
+
+}  // namespace
+
 double Rng::normal() {
+  if (numerics_ == Numerics::v1) return box_muller();
+  BoostEngine engine{this};
+  return boost::random::normal_distribution<double>()(engine);
+}
+
+double Rng::box_muller() {
   if (has_spare_) {
     has_spare_ = false;
     return spare_normal_;

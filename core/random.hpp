@@ -7,24 +7,32 @@
 #include <cstdint>
 #include <string_view>
 
+#include "core/numerics.hpp"
+
 namespace swarmbench {
 
 class Rng {
  public:
-  explicit Rng(std::uint64_t seed);
+  // `numerics` chooses normal()'s sampler (core/numerics.hpp); the uniforms are the same.
+  explicit Rng(std::uint64_t seed, Numerics numerics = default_numerics);
 
   std::uint64_t next_u64();
   // Uniform in [0, 1) with 53 random bits.
   double uniform();
   // Uniform in [lo, hi).
   double uniform(double lo, double hi);
-  // Standard normal (Box–Muller; both values of a pair are used).
+  // Standard normal: numerics v2, the ziggurat (Boost.Random's, 128 layers, one draw of
+  // the engine for about 99% of values); v1, Box–Muller (both values of a pair used).
   double normal();
+  Numerics numerics() const { return numerics_; }
   // Uniform integer in [0, n), n > 0, without modulo bias.
   std::uint64_t below(std::uint64_t n);
 
  private:
+  double box_muller();
+
   std::array<std::uint64_t, 4> s_{};
+  Numerics numerics_ = default_numerics;
   double spare_normal_ = 0.0;
   bool has_spare_ = false;
 };

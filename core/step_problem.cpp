@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
 
 #include "core/error.hpp"
+#include "core/trig.hpp"
 
 namespace swarmbench {
 
@@ -34,12 +36,59 @@ std::span<const Setting<StepProblemParams>> step_problem_settings() {
 
 void StepProblemParams::validate() const { validate_settings(*this, step_problem_settings(), "problem."); }
 
-StepProblem::StepProblem(StepProblemInput input) : input_(std::move(input)) {
+namespace {
+
+std::atomic<std::uint64_t> problems_made{0};
+
+// One thread's scratch for the step problems it evaluates: the screen's positions per
+// robot and offset (direct-mapped, `ways` per robot, keyed by the offset's bits), and
+// the buffers of one evaluation. One table serves one problem at a time: a problem that
+// finds another's there starts it afresh.
+}  // namespace
+
+struct StepProblem::Scratch {
+  static constexpr std::size_t ways = 64;
+  static constexpr std::uint64_t empty = ~std::uint64_t{0};  // a NaN's bits: never a finite offset's
+  std::uint64_t owner = 0;
+  std::vector<std::uint64_t> keys;
+  std::vector<Vec2> moves;
+  std::vector<Vec2> next;
+  std::vector<std::uint32_t> wanted;
+  std::vector<Vec2> computed;
+  std::vector<double> angle, cos, sin;
+
+  static std::size_t way(std::uint64_t bits) { return static_cast<std::size_t>((bits * 0x9E3779B97F4A7C15ULL) >> 58U); }
+  void bind(std::uint64_t id, std::size_t slots) {
+    if (owner == id) return;
+    owner = id;
+    keys.assign(slots * ways, empty);
+    moves.resize(slots * ways);
+  }
+};
+StepProblem::Scratch& StepProblem::scratch() {
+  static_assert(Scratch::ways == 64, "way() keeps the top 6 bits");
+  thread_local Scratch s;
+  return s;
+}
+
+namespace {
+
+std::uint64_t bits_of(double v) {
+  std::uint64_t b = 0;
+  std::memcpy(&b, &v, sizeof b);
+  return b;
+}
+
+}  // namespace
+
+StepProblem::StepProblem(StepProblemInput input) : input_(std::move(input)), id_(++problems_made) {
   const Knowledge& k = *input_.knowledge;
   const WorldConfig& w = *input_.world;
   clearance_ = w.robot_radius + input_.params->margin;
   spacing_ = 2.0 * w.robot_radius + input_.params->margin;
   rho_ = input_.params->revisit_radius_per_v * w.robot_speed;
+  rho_sq_low_ = rho_ * rho_ * (1.0 - 1e-12);
+  rho_sq_high_ = rho_ * rho_ * (1.0 + 1e-12);
   double scale = w.width;
   for (const Vec2& p : k.robots) scale = std::max(scale, p.cwiseAbs().maxCoeff());
   slack_ = 1e-9 * (1.0 + scale);
@@ -64,11 +113,34 @@ double origin_gap(const Vec2& a, const Vec2& b) {
   return std::max({lo.x(), lo.y(), -hi.x(), -hi.y()});
 }
 
-// The exact distances, or infinity when the bound already puts them at `cut` or beyond
-// (so no test below cut can hold): the segment p-q (extent [lo, hi]) to a box, and the
-// closest approach of p-q to the path a-b.
-double near_box_distance(const Vec2& p, const Vec2& q, const Vec2& lo, const Vec2& hi, const Box& box, double cut) {
-  return axis_gap(lo, hi, box) >= cut ? std::numeric_limits<double>::infinity() : segment_box_distance(p, q, box);
+// A move p -> q as the box tests cull it: its extent [lo, hi], and its normal n = (q - p)
+// rotated a quarter turn, by which the line through p and q is at least
+// (|n.(c - p)| - |n.x| h.x - |n.y| h.y) / |n| from a box of centre c and half-size h (the
+// separating axis of a segment and a box). Both bounds are lower bounds on the exact
+// distance; the normal's is kept only when the move is long enough (|n| >= 1e-3) that
+// its rounding, about 1e-13 here, stays far below the slack in every cut.
+struct MoveBounds {
+  Vec2 p, q, lo, hi, n;
+  double twice_cut_len = std::numeric_limits<double>::infinity();  // 2 cut |n| (rounded up), or off
+
+  MoveBounds(const Vec2& from, const Vec2& to, double speed, double cut)
+      : p(from), q(to), lo(from.cwiseMin(to)), hi(from.cwiseMax(to)), n(from.y() - to.y(), to.x() - from.x()) {
+    if (speed >= 1e-3) twice_cut_len = 2.0 * cut * speed * (1.0 + 1e-9);
+  }
+  // With c and h doubled (lo + hi, hi - lo), so no halving rounds.
+  bool normal_separates(const Box& box) const {
+    const Vec2 c2 = box.lo + box.hi - 2.0 * p;
+    const Vec2 h2 = box.hi - box.lo;
+    return std::abs(n.dot(c2)) - std::abs(n.x()) * h2.x() - std::abs(n.y()) * h2.y() >= twice_cut_len;
+  }
+};
+
+// The exact distances, or infinity when a bound already puts them at `cut` or beyond
+// (so no test below cut can hold): the move to a box, and the closest approach of p-q
+// to the path a-b.
+double near_box_distance(const MoveBounds& m, const Box& box, double cut) {
+  if (axis_gap(m.lo, m.hi, box) >= cut || m.normal_separates(box)) return std::numeric_limits<double>::infinity();
+  return segment_box_distance(m.p, m.q, box);
 }
 double near_approach(const Vec2& p, const Vec2& q, const Vec2& a, const Vec2& b, double cut) {
   return origin_gap(p - a, q - b) >= cut ? std::numeric_limits<double>::infinity() : closest_approach(p, q, a, b);
@@ -126,8 +198,64 @@ void StepProblem::cull() {
   }
 }
 
+bool StepProblem::within_rho(const Vec2& q, const Vec2& v) const {
+  // (q - v).norm() < rho, its root taken only in the band where rounding could decide.
+  const double d2 = (q - v).squaredNorm();
+  if (d2 < rho_sq_low_) return true;
+  if (d2 > rho_sq_high_) return false;
+  return std::sqrt(d2) < rho_;
+}
+
 Vec2 StepProblem::move_of(std::size_t s, double delta) const {
-  return step_along(slots_[s].p, slots_[s].heading + delta, slots_[s].speed);
+  return step_along(slots_[s].p, slots_[s].heading + delta, slots_[s].speed, input_.numerics);
+}
+
+void StepProblem::moves_into(const Eigen::Ref<const Eigen::VectorXd>& x, const std::uint32_t* slots, std::size_t n,
+                             Vec2* out, Scratch& t) const {
+  const auto slot_at = [slots](std::size_t k) { return slots == nullptr ? k : slots[k]; };
+  if (input_.numerics == Numerics::v1) {
+    for (std::size_t k = 0; k < n; ++k) out[k] = move_of(slot_at(k), x(static_cast<Eigen::Index>(slot_at(k))));
+    return;
+  }
+  // A pair (the screen's) on the stack, more in the thread's buffers.
+  double angle2[2];
+  double cos2[2];
+  double sin2[2];
+  if (n > 2) {
+    t.angle.resize(n);
+    t.cos.resize(n);
+    t.sin.resize(n);
+  }
+  double* angle = n > 2 ? t.angle.data() : angle2;
+  double* c = n > 2 ? t.cos.data() : cos2;
+  double* sn = n > 2 ? t.sin.data() : sin2;
+  for (std::size_t k = 0; k < n; ++k) angle[k] = slots_[slot_at(k)].heading + x(static_cast<Eigen::Index>(slot_at(k)));
+  sincos_n(angle, n, c, sn, input_.numerics);
+  for (std::size_t k = 0; k < n; ++k) {
+    const Slot& slot = slots_[slot_at(k)];
+    out[k] = slot.p + slot.speed * Vec2(c[k], sn[k]);
+  }
+}
+
+void StepProblem::positions(const Eigen::Ref<const Eigen::VectorXd>& x, Vec2* out, Scratch& t) const {
+  if (t.owner != id_) {  // nothing screened on this thread: every move computed
+    moves_into(x, nullptr, slots_.size(), out, t);
+    return;
+  }
+  t.wanted.clear();
+  for (std::size_t s = 0; s < slots_.size(); ++s) {
+    const std::uint64_t b = bits_of(x(static_cast<Eigen::Index>(s)));
+    const std::size_t at = s * Scratch::ways + Scratch::way(b);
+    if (t.keys[at] == b) {
+      out[s] = t.moves[at];
+    } else {
+      t.wanted.push_back(static_cast<std::uint32_t>(s));
+    }
+  }
+  if (t.wanted.empty()) return;
+  t.computed.resize(t.wanted.size());
+  moves_into(x, t.wanted.data(), t.wanted.size(), t.computed.data(), t);
+  for (std::size_t k = 0; k < t.wanted.size(); ++k) out[t.wanted[k]] = t.computed[k];
 }
 
 Eigen::VectorXd StepProblem::lower_bounds() const {
@@ -152,15 +280,17 @@ std::vector<double> StepProblem::headings(const Eigen::Ref<const Eigen::VectorXd
   return out;
 }
 
-FitnessTerms StepProblem::terms(const Eigen::Ref<const Eigen::VectorXd>& x) const {
+FitnessTerms StepProblem::terms(const Eigen::Ref<const Eigen::VectorXd>& x) const { return terms(x, scratch()); }
+
+FitnessTerms StepProblem::terms(const Eigen::Ref<const Eigen::VectorXd>& x, Scratch& scratch) const {
   const WorldConfig& w = *input_.world;
   const StepProblemParams& prm = *input_.params;
   const double r = w.robot_radius;
   const double inner = w.width - r;
   // Grown once per thread, so an evaluation allocates nothing.
-  thread_local std::vector<Vec2> next;
+  std::vector<Vec2>& next = scratch.next;
   next.resize(slots_.size());
-  for (std::size_t s = 0; s < slots_.size(); ++s) next[s] = move_of(s, x(static_cast<Eigen::Index>(s)));
+  positions(x, next.data(), scratch);
 
   FitnessTerms t;
   auto violate = [&t](double depth) {
@@ -174,10 +304,9 @@ FitnessTerms StepProblem::terms(const Eigen::Ref<const Eigen::VectorXd>& x) cons
     const Vec2& p = slot.p;
     const Vec2& q = next[s];
     t.distance += slot.speed + (q - slot.goal).norm();
-    const Vec2 lo = p.cwiseMin(q);
-    const Vec2 hi = p.cwiseMax(q);
+    const MoveBounds move(p, q, slot.speed, box_cut);
     for (std::uint32_t b = slot.regions.begin; b < slot.regions.end; ++b) {
-      const double d = near_box_distance(p, q, lo, hi, regions_[b], box_cut);
+      const double d = near_box_distance(move, regions_[b], box_cut);
       if (d < clearance_) violate(clearance_ - d);
     }
     // Teammates by the world's swept test: the closest approach of the two paths.
@@ -194,7 +323,7 @@ FitnessTerms StepProblem::terms(const Eigen::Ref<const Eigen::VectorXd>& x) cons
       if (outside > 0.0) violate(outside);
     }
     for (std::uint32_t v = slot.visited.begin; v < slot.visited.end; ++v) {
-      if ((q - visited_[v]).norm() < rho_) ++t.soft_hits;
+      if (within_rho(q, visited_[v])) ++t.soft_hits;
     }
   }
   const double mu = prm.soft_penalty_per_v * w.robot_speed;
@@ -203,15 +332,14 @@ FitnessTerms StepProblem::terms(const Eigen::Ref<const Eigen::VectorXd>& x) cons
 }
 
 bool StepProblem::slot_is_tabu(const Slot& slot, const Vec2& q, ScreenScope scope) const {
-  const Vec2 lo = slot.p.cwiseMin(q);
-  const Vec2 hi = slot.p.cwiseMax(q);
   const double box_cut = clearance_ + slack_;
+  const MoveBounds move(slot.p, q, slot.speed, box_cut);
   for (std::uint32_t b = slot.screened.begin; b < slot.screened.end; ++b) {
-    if (near_box_distance(slot.p, q, lo, hi, screened_[b], box_cut) < clearance_) return true;
+    if (near_box_distance(move, screened_[b], box_cut) < clearance_) return true;
   }
   if (scope == ScreenScope::hard_and_soft) {
     for (std::uint32_t v = slot.revisits.begin; v < slot.revisits.end; ++v) {
-      if ((q - revisits_[v]).norm() < rho_) return true;
+      if (within_rho(q, revisits_[v])) return true;
     }
   }
   return false;
@@ -223,13 +351,28 @@ bool StepProblem::slot_is_tabu(const Slot& slot, const Vec2& q, ScreenScope scop
 bool StepProblem::screen(const Eigen::Ref<const Eigen::VectorXd>& x, const std::vector<std::uint8_t>* recheck,
                          std::vector<std::uint8_t>* culprits, ScreenScope scope) const {
   if (culprits != nullptr) culprits->assign(slots_.size(), 0);
-  bool any = false;
+  Scratch& t = scratch();
+  t.bind(id_, slots_.size());
+  // Every screened robot's move first (independent, so the sines overlap), each kept
+  // in the table for F; then the tests.
+  t.wanted.clear();
   for (std::size_t s = 0; s < slots_.size(); ++s) {
-    if (recheck != nullptr && (*recheck)[s] == 0) continue;
-    if (!slot_is_tabu(slots_[s], move_of(s, x(static_cast<Eigen::Index>(s))), scope)) continue;
+    if (recheck == nullptr || (*recheck)[s] != 0) t.wanted.push_back(static_cast<std::uint32_t>(s));
+  }
+  t.computed.resize(t.wanted.size());
+  moves_into(x, t.wanted.data(), t.wanted.size(), t.computed.data(), t);
+  for (std::size_t k = 0; k < t.wanted.size(); ++k) {
+    const std::uint64_t b = bits_of(x(static_cast<Eigen::Index>(t.wanted[k])));
+    const std::size_t at = t.wanted[k] * Scratch::ways + Scratch::way(b);
+    t.keys[at] = b;
+    t.moves[at] = t.computed[k];
+  }
+  bool any = false;
+  for (std::size_t k = 0; k < t.wanted.size(); ++k) {
+    if (!slot_is_tabu(slots_[t.wanted[k]], t.computed[k], scope)) continue;
     any = true;
     if (culprits == nullptr) return true;  // the caller only asks whether
-    (*culprits)[s] = 1;
+    (*culprits)[t.wanted[k]] = 1;
   }
   return any;
 }
@@ -248,7 +391,8 @@ bool StepProblem::is_tabu_after_redraw(const Eigen::Ref<const Eigen::VectorXd>& 
 
 void StepProblem::evaluate(const Eigen::Ref<const Eigen::MatrixXd>& X,
                            Eigen::Ref<Eigen::VectorXd> f) const {
-  for (Eigen::Index j = 0; j < X.cols(); ++j) f(j) = terms(X.col(j)).fitness;
+  Scratch& t = scratch();
+  for (Eigen::Index j = 0; j < X.cols(); ++j) f(j) = terms(X.col(j), t).fitness;
   evaluations_ += static_cast<std::size_t>(X.cols());
 }
 

@@ -26,16 +26,25 @@
 // could not have violated, and what is kept is computed by the same expressions in the
 // same order, so F and the screen are bit for bit those of the unculled evaluator
 // (tests/reference/, asserted in tests/test_step_problem_culling.cpp). An evaluation
-// allocates nothing (after the first on a thread). The problem reads what `input` points
+// allocates nothing (after the first on a thread).
+//
+// Positions: F turns every robot's heading into a position, two robots at a time
+// (core/trig.hpp). The screen keeps, per thread, the positions it computed for each robot
+// and offset (a small table per robot, keyed by the offset's bits), and F takes a
+// position from there when the screen computed it already: a candidate screened and
+// then evaluated turns its headings into positions once. Either way the position is the
+// same function of the offset, so the table changes no bit, only the time. The problem reads what `input` points
 // to when it is constructed; later changes to those lists are not seen.
 #include <atomic>
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "core/geometry.hpp"
+#include "core/numerics.hpp"
 #include "core/objective.hpp"
 #include "core/perception.hpp"
 #include "core/settings.hpp"
@@ -77,6 +86,7 @@ struct StepProblemInput {
   const GlobalTabuList* global_tabu = nullptr;
   std::vector<int> decision;     // robots whose delta is decided, in order
   std::vector<Vec2> fixed_next;  // per robot: where a robot outside the decision will be
+  Numerics numerics = default_numerics;  // how headings become positions (core/trig.hpp)
 };
 
 class StepProblem final : public Objective {
@@ -137,12 +147,25 @@ class StepProblem final : public Objective {
   bool screen(const Eigen::Ref<const Eigen::VectorXd>& x, const std::vector<std::uint8_t>* recheck,
               std::vector<std::uint8_t>* culprits, ScreenScope scope) const;
   bool slot_is_tabu(const Slot& slot, const Vec2& q, ScreenScope scope) const;
+  struct Scratch;  // one thread's buffers and position table (step_problem.cpp)
+  static Scratch& scratch();  // this thread's
   Vec2 move_of(std::size_t s, double delta) const;
+  bool within_rho(const Vec2& q, const Vec2& v) const;
+  // out[k] = the move of slot slots[k] (of slot k when slots is null) for x, k < n, two
+  // at a time.
+  void moves_into(const Eigen::Ref<const Eigen::VectorXd>& x, const std::uint32_t* slots, std::size_t n,
+                  Vec2* out, Scratch& t) const;
+  // out[s] for every slot: from the screen's table where it has one, else computed.
+  void positions(const Eigen::Ref<const Eigen::VectorXd>& x, Vec2* out, Scratch& t) const;
+  FitnessTerms terms(const Eigen::Ref<const Eigen::VectorXd>& x, Scratch& t) const;
 
   StepProblemInput input_;
+  std::uint64_t id_ = 0;    // unique per problem: the key of the per-thread position table
   double clearance_ = 0.0;  // r + margin
   double spacing_ = 0.0;    // 2r + margin
   double rho_ = 0.0;
+  double rho_sq_low_ = 0.0;   // below: within rho for sure; above rho_sq_high_: not
+  double rho_sq_high_ = 0.0;
   double slack_ = 0.0;      // added to every culling bound, far above rounding
   std::vector<Slot> slots_;
   std::vector<Box> regions_;

@@ -55,6 +55,7 @@ TaskResult run_task(const ExperimentSpec& spec, std::size_t id, bool trajectorie
   rq.algorithm_params = v.params;
   rq.scenario = c.scenario;
   rq.episode = c.episode;
+  rq.episode.numerics = spec.numerics;
   rq.convergence = convergence_request(spec, task.variant);
   SimulateResult r = simulate(rq);
   TaskResult out;

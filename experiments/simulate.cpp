@@ -60,7 +60,7 @@ SimulateResult simulate(const SimulateRequest& rq) {
                                             static_cast<std::uint64_t>(rq.run), planning.algorithm->name);
   EpisodeOptions options = rq.episode;
   options.oracle = planning.algorithm->kind == AlgorithmKind::ideal_pursuer;
-  Rng rng(seed);
+  Rng rng(seed, options.numerics);
   const ConvergenceSetup traced = convergence_setup(rq, seed);
   Recording recording = planning.searcher ? run_episode(world, *planning.searcher, options, rng, &traced.options)
                                           : run_episode(world, *planning.policy, options);

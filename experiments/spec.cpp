@@ -106,7 +106,7 @@ void check_name(const SpecReader& in, const toml::table& root, const std::string
   }
 }
 
-// The keys of the spec itself: name, description, table, runs and master_seed.
+// The keys of the spec itself: name, description, table, runs, master_seed, numerics.
 void read_top_keys(const SpecReader& in, const toml::table& root, ExperimentSpec& spec) {
   const toml::node* nn = root.get("name");
   if (nn == nullptr) in.fail(root.source(), "name", "missing; every spec has a name");
@@ -137,6 +137,14 @@ void read_top_keys(const SpecReader& in, const toml::table& root, ExperimentSpec
     const auto seed = s->value<std::int64_t>();
     if (!seed || *seed < 0) in.fail(*s, "master_seed", "out of range; allowed [0, 9223372036854775807], integer");
     spec.master_seed = static_cast<std::uint64_t>(*seed);
+  }
+  if (const toml::node* n = root.get("numerics")) {
+    const auto version = n->value<std::int64_t>();
+    if (!n->is_integer()) in.wrong_type(*n, "numerics", "an integer in [1, 2]");
+    if (!version || *version < numerics_min || *version > numerics_max) {
+      in.fail(*n, "numerics", "out of range; allowed [1, 2], integer (1: libm and Box-Muller; 2: SLEEF and ziggurat)");
+    }
+    spec.numerics = static_cast<Numerics>(*version);
   }
 }
 

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "algorithms/params.hpp"
+#include "core/numerics.hpp"
 #include "core/planner.hpp"
 #include "scenarios/generator.hpp"
 
@@ -70,6 +71,9 @@ struct ExperimentSpec {
   // every searcher's episode, solved by it and by each other searcher of the spec
   // (docs/protocol.md, "Anytime traces"); 0, the default: off.
   int convergence_every = 0;
+  // `numerics = N`: the core's arithmetic version (core/numerics.hpp), in the hash when
+  // not 1, so a database always replays under the numerics it was made with.
+  Numerics numerics = default_numerics;
   std::string canonical;  // what the hash covers: defaults resolved, then the axes
   std::string hash;       // 16 hex digits of FNV-1a 64 over `canonical`
   std::shared_ptr<const SpecExpansion> expansion;

@@ -107,6 +107,7 @@ std::string spec_canonical(const ExperimentSpec& spec, const SpecExpansion& e) {
   }
   // After everything form 2 had, and only when on: a spec without it keeps its hash.
   if (spec.convergence_every > 0) s += fmt::format("record convergence_every={}\n", spec.convergence_every);
+  if (spec.numerics != Numerics::v1) s += fmt::format("numerics {}\n", static_cast<int>(spec.numerics));
   return s;
 }
 

@@ -109,7 +109,7 @@ namespace {
 
 const std::vector<std::string> spec_top_keys{"name",        "description", "plugins", "runs",      "master_seed",
                                              "table",       "world",       "planner", "algorithms",
-                                             "record"};
+                                             "record",      "numerics"};
 const std::vector<std::string> record_keys{"convergence_every"};
 const std::vector<std::string> range_keys{"from", "to", "step"};
 const std::vector<std::string> algorithm_keys{"name", "params", "zip"};

@@ -55,7 +55,8 @@ add_executable(swarmbench_tests
   test_world_order.cpp
   test_anytime.cpp
   test_world_broad_phase.cpp
-  test_broad_phase.cpp)
+  test_broad_phase.cpp
+  test_trig.cpp)
 target_link_libraries(swarmbench_tests PRIVATE swarmbench_experiments swarmbench_analysis swarmbench_reference swarmbench_test_options)
 # The culling's equivalence on 400-robot worlds: 2 s in release, 27 s under ASan, over
 # the code the smaller worlds of its suite run under the sanitizers. Label "long".

@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include "core/random.hpp"
+#include "tests/reference/reference_geometry.hpp"
+
 namespace swarmbench {
 namespace {
 
@@ -106,6 +109,26 @@ TEST(Geometry, ReflectionHandlesSpeedsAboveTheCorridor) {
   EXPECT_EQ(v, Vec2(25, 0));
   EXPECT_GE(p.x(), 0.0);
   EXPECT_LE(p.x(), 10.0);
+}
+
+// The one-root segment-to-box distance against the distance as first written
+// (tests/reference/): equal to the bit on random segments near, across, inside and far
+// from boxes, zero-length ones included.
+TEST(Geometry, SegmentBoxDistanceEqualsTheFirstOneToTheBit) {
+  Rng rng(20);
+  int touching = 0;
+  for (int i = 0; i < 200000; ++i) {
+    const Vec2 lo(rng.uniform(-50, 50), rng.uniform(-50, 50));
+    const Box box{lo, lo + Vec2(rng.uniform(0, 30), rng.uniform(0, 30))};
+    const Vec2 a(rng.uniform(-80, 80), rng.uniform(-80, 80));
+    const double len = i % 50 == 0 ? 0.0 : rng.uniform(0, 20);
+    const double h = rng.uniform(-std::numbers::pi, std::numbers::pi);
+    const Vec2 b = a + len * Vec2(std::cos(h), std::sin(h));
+    const double got = segment_box_distance(a, b, box);
+    ASSERT_EQ(got, reference::segment_box_distance(a, b, box)) << i;
+    touching += got == 0.0 ? 1 : 0;
+  }
+  EXPECT_GT(touching, 1000);
 }
 
 }  // namespace

@@ -129,6 +129,20 @@ TEST(Spec, HashIgnoresFormattingButNotContent) {
   EXPECT_EQ(a.hash.size(), 16U);
 }
 
+// `numerics` reaches the hash only when not 1, so every experiment stored before the
+// setting existed keeps its hash; a run of one is never a run of the other.
+TEST(Spec, NumericsChangeTheHashOnlyWhenNotOne) {
+  const ExperimentSpec plain = parse_spec(minimal, "a");
+  const ExperimentSpec one = parse_spec("numerics = 1\n" + std::string(minimal), "b");
+  const ExperimentSpec two = parse_spec("numerics = 2\n" + std::string(minimal), "c");
+  EXPECT_EQ(plain.numerics, Numerics::v1);
+  EXPECT_EQ(one.hash, plain.hash);
+  EXPECT_EQ(two.numerics, Numerics::v2);
+  EXPECT_NE(two.hash, plain.hash);
+  EXPECT_NE(two.canonical.find("\nnumerics 2\n"), std::string::npos) << two.canonical;
+  EXPECT_EQ(plain.canonical.find("numerics"), std::string::npos) << plain.canonical;
+}
+
 // [record] convergence_every reaches the hash only when on: an experiment that records
 // no traces keeps the hash it had before the setting existed.
 TEST(Spec, RecordingConvergenceChangesTheHashOnlyWhenOn) {
@@ -177,6 +191,9 @@ TEST(Spec, ErrorsNameTheLineColumnAndField) {
       {std::string(minimal) + "[record]\nconvergence_every = \"10\"\n", "record.convergence_every: expected an integer"},
       {std::string(minimal) + "[record]\nconvergence = 10\n",
        "record.convergence: unknown key; did you mean 'convergence_every'?"},
+      {"numerics = 3\n" + std::string(minimal), "t.toml:1:12: numerics: out of range; allowed [1, 2], integer"},
+      {"numerics = \"2\"\n" + std::string(minimal), "numerics: expected an integer in [1, 2]"},
+      {"numeric = 2\n" + std::string(minimal), "numeric: unknown key; did you mean 'numerics'?"},
   };
   for (const auto& c : cases) {
     const std::string e = error_of(c.text);

@@ -1,11 +1,14 @@
 // The culled StepProblem against the unculled reference (tests/reference/): F's terms and
 // the screen's culprits must be equal bit for bit on random candidates, on paper problems
 // 1 to 25 and on constant-density worlds up to n = 400, centralized and decentralized,
-// several steps into an episode (moving predictions, filled global lists, captures).
+// several steps into an episode (moving predictions, filled global lists, captures), at
+// numerics 1 and 2; and F after the screen (positions from the screen's table) equals F
+// before it.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -72,18 +75,23 @@ void expect_same(const StepProblem& p, const Eigen::VectorXd& x, Seen& seen) {
     const bool full_tabu = reference::is_tabu(p.input(), y, &full, scope);
     ASSERT_EQ(p.is_tabu_after_redraw(y, want_c, &partial, scope), full_tabu);
     ASSERT_EQ(partial, full);
+    // y's redrawn robots were screened last, its others with x: F takes them all from
+    // the table now.
+    ASSERT_EQ(p.terms(y).fitness, reference::terms(p.input(), y).fitness);
   }
+  ASSERT_EQ(p.terms(x).fitness, want.fitness);  // x screened: its positions from the table
 }
 
 // Walks a world for `steps` steps and checks `candidates` random candidates at every
 // `every`-th step: centralized, then one robot at a time with the earlier ones decided.
-Seen check_world(World world, int steps, int every, int candidates, int decentralized_robots) {
+Seen check_world(World world, int steps, int every, int candidates, int decentralized_robots,
+                 Numerics numerics) {
   Seen seen;
   reference::WalkedStep walk(std::move(world));
   for (int t = 0; t < steps && !walk.world().finished(); ++t, walk.advance()) {
     if (t % every != 0) continue;
     const std::vector<int> active = walk.active();
-    const StepProblem central = walk.problem(active);
+    const StepProblem central = walk.problem(active, {}, numerics);
     for (int c = 0; c < candidates; ++c) {
       expect_same(central, candidate(walk.rng(), central.dimension()), seen);
       if (::testing::Test::HasFatalFailure()) return seen;
@@ -91,7 +99,7 @@ Seen check_world(World world, int steps, int every, int candidates, int decentra
     for (int r = 0; r < std::min<int>(decentralized_robots, static_cast<int>(active.size())); ++r) {
       std::vector<Vec2> fixed = walk.knowledge().robots;
       for (int j = 0; j < r; ++j) fixed[active[j]] = walk.planned()[active[j]];
-      const StepProblem one = walk.problem({active[r]}, fixed);
+      const StepProblem one = walk.problem({active[r]}, fixed, numerics);
       for (int c = 0; c < candidates; ++c) {
         expect_same(one, candidate(walk.rng(), 1), seen);
         if (::testing::Test::HasFatalFailure()) return seen;
@@ -108,10 +116,12 @@ void expect_informative(const Seen& seen) {
   EXPECT_GT(seen.tabu, seen.candidates / 50) << seen.candidates;
 }
 
-TEST(StepProblemCulling, EqualsTheReferenceOnThePaperProblems) {
+class StepProblemCulling : public ::testing::TestWithParam<Numerics> {};
+
+TEST_P(StepProblemCulling, EqualsTheReferenceOnThePaperProblems) {
   Seen all;
   for (int problem = 1; problem <= paper_problem_count; ++problem) {
-    const Seen s = check_world(seeded_world(paper_problem(problem), 3, problem, 1), 40, 4, 12, 5);
+    const Seen s = check_world(seeded_world(paper_problem(problem), 3, problem, 1), 40, 4, 12, 5, GetParam());
     ASSERT_FALSE(HasFatalFailure()) << "problem " << problem;
     all.candidates += s.candidates;
     all.hard += s.hard;
@@ -122,14 +132,17 @@ TEST(StepProblemCulling, EqualsTheReferenceOnThePaperProblems) {
   std::printf("paper: %ld candidates, %ld hard, %ld soft, %ld tabu\n", all.candidates, all.hard, all.soft, all.tabu);
 }
 
-TEST(StepProblemCulling, EqualsTheReferenceOnDenseWorldsUpTo400Robots) {
+TEST_P(StepProblemCulling, EqualsTheReferenceOnDenseWorldsUpTo400Robots) {
   for (const int n : {100, 400}) {
-    const Seen s = check_world(reference::dense_world(n, 5), n == 400 ? 9 : 20, n == 400 ? 4 : 5, 3, 8);
+    const Seen s = check_world(reference::dense_world(n, 5), n == 400 ? 9 : 20, n == 400 ? 4 : 5, 3, 8, GetParam());
     ASSERT_FALSE(HasFatalFailure()) << n << " robots";
     expect_informative(s);
     std::printf("%d robots: %ld candidates, %ld hard, %ld soft, %ld tabu\n", n, s.candidates, s.hard, s.soft, s.tabu);
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Numerics, StepProblemCulling, ::testing::Values(Numerics::v1, Numerics::v2),
+                         [](const auto& tested) { return "v" + std::to_string(static_cast<int>(tested.param)); });
 
 }  // namespace
 }  // namespace swarmbench

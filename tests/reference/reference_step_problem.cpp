@@ -2,6 +2,9 @@
 
 #include <algorithm>
 
+#include "core/trig.hpp"
+#include "tests/reference/reference_geometry.hpp"
+
 namespace swarmbench::reference {
 namespace {
 
@@ -17,7 +20,7 @@ Moves moves(const StepProblemInput& in, const Eigen::Ref<const Eigen::VectorXd>&
     const Vec2& p = k.robots[in.decision[s]];
     const Vec2& g = k.goals_next[in.decision[s]];
     m.speed.push_back(std::min(in.world->robot_speed, (p - g).norm()));
-    m.next.push_back(step_along(p, bearing(p, g) + x(static_cast<Eigen::Index>(s)), m.speed.back()));
+    m.next.push_back(step_along(p, bearing(p, g) + x(static_cast<Eigen::Index>(s)), m.speed.back(), in.numerics));
   }
   return m;
 }
@@ -51,7 +54,7 @@ FitnessTerms terms(const StepProblemInput& in, const Eigen::Ref<const Eigen::Vec
     const Vec2& q = next[s];
     t.distance += m.speed[s] + (q - k.goals_next[i]).norm();
     for (const Box& region : (*in.local_tabu)[i].regions) {
-      const double d = segment_box_distance(p, q, region);
+      const double d = reference::segment_box_distance(p, q, region);
       if (d < clearance) violate(clearance - d);
     }
     for (std::size_t s2 = s + 1; s2 < next.size(); ++s2) {
@@ -87,7 +90,7 @@ bool is_tabu(const StepProblemInput& in, const Eigen::Ref<const Eigen::VectorXd>
     bool tabu = false;
     for (const Box& region : (*in.local_tabu)[i].regions) {
       if (point_box_distance(p, region) < clearance) continue;
-      tabu = tabu || segment_box_distance(p, next[s], region) < clearance;
+      tabu = tabu || reference::segment_box_distance(p, next[s], region) < clearance;
     }
     if (scope == ScreenScope::hard_and_soft) {
       for (const Vec2& seen : in.global_tabu->visited(i)) {

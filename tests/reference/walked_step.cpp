@@ -44,9 +44,10 @@ std::vector<int> WalkedStep::active() const {
   return out;
 }
 
-StepProblem WalkedStep::problem(std::vector<int> decision, std::vector<Vec2> fixed_next) const {
+StepProblem WalkedStep::problem(std::vector<int> decision, std::vector<Vec2> fixed_next, Numerics numerics) const {
   if (fixed_next.empty()) fixed_next = k_.robots;
-  return StepProblem({&world_.config(), &params_, &k_, &local_, &global_, std::move(decision), std::move(fixed_next)});
+  return StepProblem(
+      {&world_.config(), &params_, &k_, &local_, &global_, std::move(decision), std::move(fixed_next), numerics});
 }
 
 }  // namespace swarmbench::reference

@@ -29,8 +29,9 @@ class WalkedStep {
   const Knowledge& knowledge() const { return k_; }
   std::vector<int> active() const;
   // The step problem over `decision`, teammates outside it fixed at `fixed_next`
-  // (default: where they stand).
-  StepProblem problem(std::vector<int> decision, std::vector<Vec2> fixed_next = {}) const;
+  // (default: where they stand), its positions by `numerics`.
+  StepProblem problem(std::vector<int> decision, std::vector<Vec2> fixed_next = {},
+                      Numerics numerics = default_numerics) const;
   // The stand-in planner's move for each robot at the observed step.
   const std::vector<Vec2>& planned() const { return next_; }
   Rng& rng() { return rng_; }
