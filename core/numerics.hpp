@@ -7,7 +7,7 @@
 //   v1: Box–Muller normal draws; positions by libm's sincos, one robot at a time
 //       (everything stored before 2026-12-22).
 //   v2: Boost.Random's ziggurat normal on the same engine; positions by SLEEF's
-//       vectorized sincos (Sleef_cinz_sincosd2_u10sse2, at most 1.0 ulp), two robots at a time.
+//       vectorized sincos (Sleef_cinz_sincosd2_u35sse2, within 3.5 ulp), two robots at a time.
 // Both are deterministic: the same seed gives the same bits on every run and thread
 // count; v2 pins SLEEF's SSE2 code path on x86-64, so the bits do not depend on which
 // vector extensions a machine has.
