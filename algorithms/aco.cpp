@@ -108,9 +108,13 @@ void AcoOptimizer::minimize(Evaluator& ev, const Eigen::MatrixXd& warm_start, Rn
       const auto guide = static_cast<Eigen::Index>(
           std::upper_bound(cumulative.begin(), cumulative.end() - 1, pick) - cumulative.begin());
       if (has_sigma[static_cast<std::size_t>(guide)] == 0) {
-        for (Eigen::Index i = 0; i < d; ++i) {
-          sigma(i, guide) = settings_.xi * (X.row(i).array() - X(i, guide)).abs().sum() / static_cast<double>(filled - 1);
-        }
+        // sigma(i, guide) = xi * sum_l |X(i, l) - X(i, guide)| / (k - 1), the sum taken
+        // over l in order, a whole column at a time (contiguous, so it vectorizes across
+        // i; each i's sum is still the same additions in the same order).
+        auto spread = sigma.col(guide);
+        spread = (X.col(0) - X.col(guide)).cwiseAbs();
+        for (Eigen::Index l = 1; l < filled; ++l) spread += (X.col(l) - X.col(guide)).cwiseAbs();
+        spread = settings_.xi * spread.array() / static_cast<double>(filled - 1);
         has_sigma[static_cast<std::size_t>(guide)] = 1;
       }
       for (Eigen::Index i = 0; i < d; ++i) ants(i, a) = X(i, guide) + sigma(i, guide) * rng.normal();

@@ -5,7 +5,7 @@
 // vectorized sine changes the last bits of every result; an experiment names the
 // version it ran with, so a database stays replayable by the build that reads it.
 //   v1: Box–Muller normal draws; positions by libm's sincos, one robot at a time
-//       (everything stored before 2026-12-22).
+//       (everything stored before 2026-12-22; a spec asks for it with numerics = 1).
 //   v2: Boost.Random's ziggurat normal on the same engine; positions by SLEEF's
 //       vectorized sincos (Sleef_cinz_sincosd2_u35sse2, within 3.5 ulp), two robots at a time.
 // Both are deterministic: the same seed gives the same bits on every run and thread
@@ -15,9 +15,7 @@ namespace swarmbench {
 
 enum class Numerics : int { v1 = 1, v2 = 2 };
 
-// v1 stays the default until every shipped table and figure is regenerated under v2
-// (issue 26); a spec asks for v2 with `numerics = 2`.
-inline constexpr Numerics default_numerics = Numerics::v1;
+inline constexpr Numerics default_numerics = Numerics::v2;
 inline constexpr int numerics_min = 1;
 inline constexpr int numerics_max = 2;
 

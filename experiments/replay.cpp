@@ -163,11 +163,18 @@ std::vector<PluginId> recorded_plugins(sql::Database& db, const std::string& alg
   return out;
 }
 
+}  // namespace
+
 ExperimentSpec stored_spec(sql::Database& db) {
   require_algorithms(db, "replay");
   sql::Statement q(db, "SELECT spec_text, spec_hash, name FROM experiment WHERE id = 1");
   if (!q.step()) throw Error(fmt::format("replay: {} holds no experiment", db.path()));
-  const ExperimentSpec spec = parse_spec(q.text(0), fmt::format("{} (its stored spec)", db.path()));
+  ExperimentSpec spec = parse_spec(q.text(0), fmt::format("{} (its stored spec)", db.path()));
+  // Stored before numerics 2 became the default, a spec naming no numerics ran at 1.
+  if (spec.hash != q.text(1) && !spec.numerics_given) {
+    ExperimentSpec legacy = at_numerics(spec, Numerics::v1);
+    if (legacy.hash == q.text(1)) spec = std::move(legacy);
+  }
   if (spec.hash != q.text(1)) {
     throw Error(fmt::format("replay: {} was made by spec '{}' with hash {}; this build expands it to hash {} (code or "
                             "defaults changed since), so its runs are not this build's to reproduce",
@@ -175,8 +182,6 @@ ExperimentSpec stored_spec(sql::Database& db) {
   }
   return spec;
 }
-
-}  // namespace
 
 void require_algorithms(sql::Database& db, const std::string& command) {
   std::vector<std::string> missing;

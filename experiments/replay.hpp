@@ -45,6 +45,12 @@ struct ReplayReport {
 // changed since the run, so its values are not this build's to reproduce).
 ReplayReport replay_task(sql::Database& db, std::size_t task_id);
 
+// The database's spec as this build reads it: its stored text, at numerics 1 when it
+// names none and was stored before numerics 2 became the default (docs/protocol.md
+// §8.1). Throws Error when this build expands it to another hash, or when its
+// algorithms are not registered here (require_algorithms).
+ExperimentSpec stored_spec(sql::Database& db);
+
 // Throws Error("<command>: DB needs plugin 'p' 1.0 (sha256 ...) for algorithm 'a'; load
 // it with --plugin PATH") when an algorithm of the database is not registered here;
 // notes on stderr a plugin loaded here that is another build than the one recorded.

@@ -145,6 +145,7 @@ void read_top_keys(const SpecReader& in, const toml::table& root, ExperimentSpec
       in.fail(*n, "numerics", "out of range; allowed [1, 2], integer (1: libm and Box-Muller; 2: SLEEF and ziggurat)");
     }
     spec.numerics = static_cast<Numerics>(*version);
+    spec.numerics_given = true;
   }
 }
 
@@ -186,6 +187,13 @@ ExperimentSpec parse_spec(const std::string& text, const std::string& source, st
                                                max_tasks));
   }
   spec.canonical = spec_detail::spec_canonical(spec, *e);
+  spec.hash = fmt::format("{:016x}", hash_name(spec.canonical));
+  return spec;
+}
+
+ExperimentSpec at_numerics(ExperimentSpec spec, Numerics n) {
+  spec.numerics = n;
+  spec.canonical = spec_detail::spec_canonical(spec, *spec.expansion);
   spec.hash = fmt::format("{:016x}", hash_name(spec.canonical));
   return spec;
 }

@@ -72,8 +72,10 @@ struct ExperimentSpec {
   // (docs/protocol.md, "Anytime traces"); 0, the default: off.
   int convergence_every = 0;
   // `numerics = N`: the core's arithmetic version (core/numerics.hpp), in the hash when
-  // not 1, so a database always replays under the numerics it was made with.
+  // not 1, so a database always replays under the numerics it was made with. A spec
+  // stored before the key existed (numerics 1) names none: see at_numerics.
   Numerics numerics = default_numerics;
+  bool numerics_given = false;  // the key was written
   std::string canonical;  // what the hash covers: defaults resolved, then the axes
   std::string hash;       // 16 hex digits of FNV-1a 64 over `canonical`
   std::shared_ptr<const SpecExpansion> expansion;
@@ -103,6 +105,9 @@ ExperimentSpec parse_spec(const std::string& text, const std::string& source,
                           const std::filesystem::path* plugin_base = nullptr);
 // A spec file; its plugins are loaded relative to its folder.
 ExperimentSpec load_spec(const std::string& path);
+// `spec` at numerics `n`, its canonical form and hash recomputed: how a database stored
+// before numerics 2 became the default (its spec names no numerics) is read back.
+ExperimentSpec at_numerics(ExperimentSpec spec, Numerics n);
 
 // One setting a spec's [world] or [planner] table takes, for `swarmbench settings` and
 // docs/settings.md.

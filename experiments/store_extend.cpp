@@ -154,6 +154,15 @@ std::string experiment_refusal(sql::Database& db, const ExperimentSpec& spec, Ex
   if (canonical_line(canonical, "record") != canonical_line(spec.canonical, "record")) {
     return "its [record] settings differ (stored runs would lack what this spec records)";
   }
+  const std::string stored_numerics = canonical_line(canonical, "numerics ");
+  if (stored_numerics != canonical_line(spec.canonical, "numerics ")) {
+    const std::string at = stored_numerics.empty() ? "numerics 1" : stored_numerics;
+    return fmt::format("it ran at {} and this spec at numerics {} (docs/protocol.md §8.1){}", at,
+                       static_cast<int>(spec.numerics),
+                       stored_numerics.empty() && !spec.numerics_given
+                           ? "; numerics 2 is the default since 2026-12-22: add `numerics = 1` to the spec to grow it"
+                           : "");
+  }
   return "";
 }
 

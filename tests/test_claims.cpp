@@ -40,7 +40,7 @@ RunSet grid(double hbmo_shift, double noise = 4.0, std::uint64_t seed = 1, bool 
         r.run = run;
         r.world_seed = shared_worlds ? static_cast<std::uint64_t>(run) : 1000 * seed + 100 * c + run;
         r.robots = s.conditions[c].robots;
-        const double per_robot = 100.0 + r.robots + 2.0 * s.conditions[c].obstacles + world +
+        const double per_robot = 100.0 + 3.0 * r.robots + 2.0 * s.conditions[c].obstacles + world +
                                  (v == 0 ? hbmo_shift : 0.0) + noise * rng.normal();
         r.tpd = per_robot * r.robots;
         r.autd = per_robot;
@@ -154,6 +154,17 @@ TEST(Claims, PairsThatShareAWorldAreOneUnit) {
   EXPECT_LT(independent.paired->p, 1e-10);
   EXPECT_NEAR(shared.paired->p, 0.00506, 5e-5);
   EXPECT_NE(shared.unit.find("10 worlds"), std::string::npos);
+}
+
+// Over ten constructed data sets (per robot, +3 per robot and +2 per box, a world's
+// difficulty of sd 10 and noise of sd 4), the trends are found in every one: at +1 per
+// robot, C3 was found in 12 of 20, so one seed's verdict said little.
+TEST(Claims, TrendsAreFoundWhateverTheSeed) {
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    const std::vector<ClaimResult> claims = judge_claims(grid(0.0, 4.0, seed));
+    EXPECT_EQ(find(claims, "C3").verdict, Verdict::supported) << seed;
+    EXPECT_EQ(find(claims, "C4").verdict, Verdict::supported) << seed;
+  }
 }
 
 TEST(Claims, TrendsInNAndMAreFoundOnPerRobotValues) {

@@ -39,7 +39,9 @@ TEST(Episode, GreedyReachesStaticGoalsInAnEmptyWorld) {
   for (const auto e : rec.evaluations) EXPECT_EQ(e, 0U);
 }
 
-// Greedy, the policy, moves bit for bit as the searcher that evaluates x = 0 once did.
+// Greedy, the policy, moves bit for bit as the searcher that evaluates x = 0 once did at
+// numerics 1 (both use libm's sine); at numerics 2 the searcher's positions come from
+// SLEEF's (docs/protocol.md §8.1) and agree to within rounding (1e-9 over 40 steps).
 class ZeroMove final : public Optimizer {
  public:
   std::string name() const override { return "zero"; }
@@ -55,15 +57,26 @@ TEST(Episode, GreedyMovesAsTheSearcherOfXZero) {
   for (int run = 1; run <= 3; ++run) {
     const World w = seeded_world(params, 1, 13, run);
     for (const PlanningMode mode : {PlanningMode::centralized, PlanningMode::decentralized}) {
-      EpisodeOptions options;
-      options.mode = mode;
-      GreedyPolicy greedy({});
-      ZeroMove zero;
-      Rng rng(1);
-      const Recording a = run_episode(w, greedy, options);
-      const Recording b = run_episode(w, zero, options, rng);
-      ASSERT_EQ(a.steps(), b.steps()) << run;
-      for (int t = 0; t <= a.steps(); ++t) EXPECT_EQ(a.frames[t].robots, b.frames[t].robots) << run << " t " << t;
+      for (const Numerics numerics : {Numerics::v1, Numerics::v2}) {
+        EpisodeOptions options;
+        options.mode = mode;
+        options.numerics = numerics;
+        GreedyPolicy greedy({});
+        ZeroMove zero;
+        Rng rng(1, numerics);
+        const Recording a = run_episode(w, greedy, options);
+        const Recording b = run_episode(w, zero, options, rng);
+        ASSERT_EQ(a.steps(), b.steps()) << run;
+        for (int t = 0; t <= a.steps(); ++t) {
+          if (numerics == Numerics::v1) {
+            EXPECT_EQ(a.frames[t].robots, b.frames[t].robots) << run << " t " << t;
+            continue;
+          }
+          for (std::size_t i = 0; i < a.frames[t].robots.size(); ++i) {
+            EXPECT_LT((a.frames[t].robots[i] - b.frames[t].robots[i]).norm(), 1e-9) << run << " t " << t;
+          }
+        }
+      }
     }
   }
 }

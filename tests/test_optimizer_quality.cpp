@@ -3,9 +3,9 @@
 // each screen call charged one evaluation (the default, equal accounting), the median
 // best over 21 seeds reaches a stated target; on the plain functions of dimension 10 and
 // 30 hbmo, aco and pso also beat random search at the same budget by at least a factor
-// of 2 (in two dimensions 2000 random samples are a strong baseline: hbmo's median on
-// Rastrigin-2 is a local level, 0.995, against random's 1.22). Targets are the medians measured by bench/optimizer_targets
-// (BENCHMARKS.md) times 1.5, rounded up to two digits, and at least 1e-6; the seeds are
+// of 2 (in two dimensions 2000 random samples are a strong baseline). Targets are the
+// medians measured by bench/optimizer_targets at numerics 2 (BENCHMARKS.md) times 1.5,
+// rounded up to two digits, and at least 1e-6; the seeds are
 // fixed, so the test cannot flake, and the margin keeps it honest across compilers.
 // On a plain function a -tabu searcher is its plain self (no screen to ask), so only
 // the fenced functions list both; there hbmo-tabu and hbmo have targets of their own.
@@ -56,21 +56,21 @@ const std::vector<Target> targets{
     {Kind::sphere, 2, false, {{"hbmo", 1e-06}, {"aco", 1e-06}, {"pso", 1e-06}, {"es", 1e-06}}},
     {Kind::sphere, 10, false, {{"hbmo", 1e-06}, {"aco", 1e-06}, {"pso", 1e-06}, {"es", 1e-06}}},
     {Kind::sphere, 30, false, {{"hbmo", 1e-06}, {"aco", 1e-06}, {"pso", 1e-06}, {"es", 1e-06}}},
-    {Kind::rastrigin, 2, false, {{"hbmo", 1.5}, {"aco", 1e-06}, {"pso", 0.00032}, {"es", 6.0}}},
-    {Kind::rastrigin, 10, false, {{"hbmo", 33.0}, {"aco", 14.0}, {"pso", 12.0}, {"es", 89.0}}},
-    {Kind::rastrigin, 30, false, {{"hbmo", 140.0}, {"aco", 66.0}, {"pso", 47.0}, {"es", 280.0}}},
-    {Kind::rosenbrock, 2, false, {{"hbmo", 0.028}, {"aco", 4.6e-05}, {"pso", 0.00027}, {"es", 3.1}}},
-    {Kind::rosenbrock, 10, false, {{"hbmo", 8.8}, {"aco", 7.1}, {"pso", 7.7}, {"es", 3.2}}},
-    {Kind::rosenbrock, 30, false, {{"hbmo", 120.0}, {"aco", 37.0}, {"pso", 38.0}, {"es", 30.0}}},
+    {Kind::rastrigin, 2, false, {{"hbmo", 1e-06}, {"aco", 1e-06}, {"pso", 0.00032}, {"es", 6.0}}},
+    {Kind::rastrigin, 10, false, {{"hbmo", 30.0}, {"aco", 11.0}, {"pso", 12.0}, {"es", 93.0}}},
+    {Kind::rastrigin, 30, false, {{"hbmo", 130.0}, {"aco", 63.0}, {"pso", 47.0}, {"es", 310.0}}},
+    {Kind::rosenbrock, 2, false, {{"hbmo", 0.037}, {"aco", 9.4e-06}, {"pso", 0.00027}, {"es", 0.035}}},
+    {Kind::rosenbrock, 10, false, {{"hbmo", 9.3}, {"aco", 6.8}, {"pso", 7.7}, {"es", 3.7}}},
+    {Kind::rosenbrock, 30, false, {{"hbmo", 120.0}, {"aco", 36.0}, {"pso", 38.0}, {"es", 29.0}}},
     {Kind::sphere, 2, true, {{"hbmo-tabu", 1e-06}, {"hbmo", 1e-06}, {"aco", 1e-06}, {"aco-tabu", 1e-06}, {"pso", 1.3e-06}, {"pso-tabu", 0.0098}, {"es", 4.7}, {"es-tabu", 1e-06}}},
-    {Kind::sphere, 10, true, {{"hbmo-tabu", 1e-06}, {"hbmo", 64.0}, {"aco", 62.0}, {"aco-tabu", 11.0}, {"pso", 5.3}, {"pso-tabu", 26.0}, {"es", 130.0}, {"es-tabu", 1e-06}}},
-    {Kind::sphere, 30, true, {{"hbmo-tabu", 1e-06}, {"hbmo", 240.0}, {"aco", 68000.0}, {"aco-tabu", 130.0}, {"pso", 110.0}, {"pso-tabu", 190.0}, {"es", 370.0}, {"es-tabu", 1e-06}}},
-    {Kind::rastrigin, 2, true, {{"hbmo-tabu", 1e-06}, {"hbmo", 1e-06}, {"aco", 1e-06}, {"aco-tabu", 0.13}, {"pso", 0.00057}, {"pso-tabu", 1.8}, {"es", 20.0}, {"es-tabu", 3.0}}},
-    {Kind::rastrigin, 10, true, {{"hbmo-tabu", 21.0}, {"hbmo", 74.0}, {"aco", 120.0}, {"aco-tabu", 50.0}, {"pso", 29.0}, {"pso-tabu", 69.0}, {"es", 150.0}, {"es-tabu", 36.0}}},
-    {Kind::rastrigin, 30, true, {{"hbmo-tabu", 74.0}, {"hbmo", 260.0}, {"aco", 66000.0}, {"aco-tabu", 280.0}, {"pso", 140.0}, {"pso-tabu", 330.0}, {"es", 390.0}, {"es-tabu", 170.0}}},
-    {Kind::rosenbrock, 2, true, {{"hbmo-tabu", 0.76}, {"hbmo", 0.85}, {"aco", 0.0008}, {"aco-tabu", 0.29}, {"pso", 0.00098}, {"pso-tabu", 1.7}, {"es", 20.0}, {"es-tabu", 4.9}}},
-    {Kind::rosenbrock, 10, true, {{"hbmo-tabu", 130.0}, {"hbmo", 11000.0}, {"aco", 1300.0}, {"aco-tabu", 4900.0}, {"pso", 860.0}, {"pso-tabu", 26000.0}, {"es", 24000.0}, {"es-tabu", 130.0}}},
-    {Kind::rosenbrock, 30, true, {{"hbmo-tabu", 520.0}, {"hbmo", 180000.0}, {"aco", 41000.0}, {"aco-tabu", 410000.0}, {"pso", 35000.0}, {"pso-tabu", 690000.0}, {"es", 170000.0}, {"es-tabu", 390.0}}},
+    {Kind::sphere, 10, true, {{"hbmo-tabu", 1e-06}, {"hbmo", 74.0}, {"aco", 78.0}, {"aco-tabu", 8.7}, {"pso", 5.3}, {"pso-tabu", 26.0}, {"es", 130.0}, {"es-tabu", 1e-06}}},
+    {Kind::sphere, 30, true, {{"hbmo-tabu", 1e-06}, {"hbmo", 280.0}, {"aco", 67000.0}, {"aco-tabu", 120.0}, {"pso", 110.0}, {"pso-tabu", 190.0}, {"es", 370.0}, {"es-tabu", 1e-06}}},
+    {Kind::rastrigin, 2, true, {{"hbmo-tabu", 1.3}, {"hbmo", 1.5}, {"aco", 1e-06}, {"aco-tabu", 0.27}, {"pso", 0.00057}, {"pso-tabu", 1.8}, {"es", 12.0}, {"es-tabu", 1.5}}},
+    {Kind::rastrigin, 10, true, {{"hbmo-tabu", 17.0}, {"hbmo", 80.0}, {"aco", 130.0}, {"aco-tabu", 48.0}, {"pso", 29.0}, {"pso-tabu", 69.0}, {"es", 140.0}, {"es-tabu", 35.0}}},
+    {Kind::rastrigin, 30, true, {{"hbmo-tabu", 93.0}, {"hbmo", 300.0}, {"aco", 67000.0}, {"aco-tabu", 280.0}, {"pso", 140.0}, {"pso-tabu", 330.0}, {"es", 400.0}, {"es-tabu", 160.0}}},
+    {Kind::rosenbrock, 2, true, {{"hbmo-tabu", 0.008}, {"hbmo", 0.85}, {"aco", 0.0042}, {"aco-tabu", 0.26}, {"pso", 0.00098}, {"pso-tabu", 1.7}, {"es", 16.0}, {"es-tabu", 5.3}}},
+    {Kind::rosenbrock, 10, true, {{"hbmo-tabu", 160.0}, {"hbmo", 12000.0}, {"aco", 1700.0}, {"aco-tabu", 3800.0}, {"pso", 860.0}, {"pso-tabu", 26000.0}, {"es", 17000.0}, {"es-tabu", 160.0}}},
+    {Kind::rosenbrock, 30, true, {{"hbmo-tabu", 470.0}, {"hbmo", 130000.0}, {"aco", 35000.0}, {"aco-tabu", 400000.0}, {"pso", 35000.0}, {"pso-tabu", 690000.0}, {"es", 160000.0}, {"es-tabu", 440.0}}},
 };
 
 std::string name_of(const Target& t) {

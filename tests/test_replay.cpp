@@ -121,21 +121,22 @@ TEST_F(Replay, EveryStoredTaskReproducesBitForBit) {
   }
 }
 
-// An experiment at numerics 2 replays bit for bit (the replay runs at the numerics its
-// spec names), and its episodes are not numerics 1's.
-TEST(ReplayNumerics, ARunAtNumerics2ReplaysBitForBitAndIsNotANumerics1Run) {
+// An experiment at numerics 1 replays bit for bit (the replay runs at the numerics its
+// spec names; the fixture `Replay` holds numerics 2's), and its episodes are not
+// numerics 2's.
+TEST(ReplayNumerics, ARunAtNumerics1ReplaysBitForBitAndIsNotANumerics2Run) {
   const fs::path dir = fresh_scratch_dir("swarmbench-replay-");
-  const std::string db = (dir / "v2.db").string();
-  const std::string v2 = std::string("numerics = 2\n") + spec_text;
-  ASSERT_EQ(run_spec_into(v2, db, 2, false).completed, 8U);
+  const std::string db = (dir / "v1.db").string();
+  const std::string v1 = std::string("numerics = 1\n") + spec_text;
+  ASSERT_EQ(run_spec_into(v1, db, 2, false).completed, 8U);
   {
     sql::Database d(db, sql::Database::Mode::read_only);
     for (std::size_t id = 0; id < 8; ++id) EXPECT_EQ(replay_task(d, id).differing(), 0U) << id;
   }
   int differ = 0;
   for (std::size_t id = 0; id < 8; ++id) {
-    const TaskResult a = run_task(parse_spec(spec_text, "a.toml"), id, false);
-    const TaskResult b = run_task(parse_spec(v2, "b.toml"), id, false);
+    const TaskResult a = run_task(parse_spec(v1, "a.toml"), id, false);
+    const TaskResult b = run_task(parse_spec(spec_text, "b.toml"), id, false);
     differ += a.metrics.path_length != b.metrics.path_length ? 1 : 0;
   }
   EXPECT_GE(differ, 6);

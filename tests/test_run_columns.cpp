@@ -145,9 +145,7 @@ class RunColumnsTest : public ::testing::Test {
   }
   static ExperimentSpec stored_spec_of(const std::string& db_path) {
     sql::Database db = open_results(db_path);
-    sql::Statement q(db, "SELECT spec_text FROM experiment");
-    EXPECT_TRUE(q.step());
-    return parse_spec(q.text(0), db_path);
+    return stored_spec(db);  // made before numerics 2: read at numerics 1
   }
   fs::path dir_;
 };

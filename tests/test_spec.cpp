@@ -130,17 +130,21 @@ TEST(Spec, HashIgnoresFormattingButNotContent) {
 }
 
 // `numerics` reaches the hash only when not 1, so every experiment stored before the
-// setting existed keeps its hash; a run of one is never a run of the other.
+// setting existed keeps its hash (read back at numerics 1, at_numerics); a spec that
+// names none runs at the default, 2.
 TEST(Spec, NumericsChangeTheHashOnlyWhenNotOne) {
   const ExperimentSpec plain = parse_spec(minimal, "a");
   const ExperimentSpec one = parse_spec("numerics = 1\n" + std::string(minimal), "b");
   const ExperimentSpec two = parse_spec("numerics = 2\n" + std::string(minimal), "c");
-  EXPECT_EQ(plain.numerics, Numerics::v1);
-  EXPECT_EQ(one.hash, plain.hash);
-  EXPECT_EQ(two.numerics, Numerics::v2);
-  EXPECT_NE(two.hash, plain.hash);
+  EXPECT_EQ(plain.numerics, Numerics::v2);
+  EXPECT_FALSE(plain.numerics_given);
+  EXPECT_TRUE(one.numerics_given);
+  EXPECT_EQ(plain.hash, two.hash);
+  EXPECT_EQ(one.numerics, Numerics::v1);
+  EXPECT_NE(one.hash, two.hash);
   EXPECT_NE(two.canonical.find("\nnumerics 2\n"), std::string::npos) << two.canonical;
-  EXPECT_EQ(plain.canonical.find("numerics"), std::string::npos) << plain.canonical;
+  EXPECT_EQ(one.canonical.find("numerics"), std::string::npos) << one.canonical;
+  EXPECT_EQ(at_numerics(plain, Numerics::v1).hash, one.hash);
 }
 
 // [record] convergence_every reaches the hash only when on: an experiment that records
@@ -411,35 +415,39 @@ TEST(Spec, UnknownShippedSpecSuggestsTheClosest) {
   }
 }
 
-// Every shipped experiment keeps its hash, so its databases stay valid: a change of a
-// default, a range or a parameter's name that reaches the canonical form shows here
-// (update the pin only on purpose, and say so in the protocol's changes).
+// Every shipped experiment keeps its hashes, so its databases stay valid: at numerics 1
+// (how a database stored before numerics 2 is read back) and at 2, the default. A change
+// of a default, a range or a parameter's name that reaches the canonical form shows here
+// (update a pin only on purpose, and say so in the protocol's changes).
 TEST(Spec, ShippedSpecsKeepTheirHashes) {
-  const std::map<std::string, std::string> pinned{
-      {"ablation", "e4f0307162555537"},
-      {"anytime", "8d7769c83c1c02c9"},
-      {"aco-sweep", "76c8729da653f4a7"},
-      {"baselines", "861aa1e6a62bb0de"},
-      {"fairness", "4da072d964ba8a62"},
-      {"fig10", "43fba735072d1993"},
-      {"fig11", "1250047ab38ed433"},
-      {"fig6", "5146f13968cf79b0"},
-      {"fig7", "bc66ac69487c6c46"},
-      {"fig8", "df8ff15296b62ed3"},
-      {"fig9", "df8ff15296b62ed3"},
-      {"hbmo-sweep", "f797604f04e2abd9"},
-      {"orca-sweep", "c7301e1b4749660c"},
-      {"pagmo-sweep", "17f25c584ab27cfb"},
-      {"pso-sweep", "0e0a6e5b0ff6b986"},
-      {"roster", "55b36c42734b8572"},
-      {"scaling", "473e3e697190f743"},
-      {"stress", "b2b8be996798c65a"},
-      {"table1", "b2cc67ee2ecbab6d"},
-      {"table1-powered", "058c63921f93ff28"},
-      {"velocity-sweep", "bf3ce1489ef41c40"},
+  const std::map<std::string, std::pair<std::string, std::string>> pinned{
+      {"ablation", {"e4f0307162555537", "809ddad08327a059"}},
+      {"anytime", {"8d7769c83c1c02c9", "103b727cfe60e637"}},
+      {"aco-sweep", {"76c8729da653f4a7", "5562f60b060d09a9"}},
+      {"baselines", {"861aa1e6a62bb0de", "b03e69388586892e"}},
+      {"fairness", {"4da072d964ba8a62", "1d467e07355ca71a"}},
+      {"fig10", {"43fba735072d1993", "2c4704d81db2f0fd"}},
+      {"fig11", {"1250047ab38ed433", "189fb58d716c4f5d"}},
+      {"fig6", {"5146f13968cf79b0", "ff9300f1773b9abc"}},
+      {"fig7", {"bc66ac69487c6c46", "0b5f90c2cee12126"}},
+      {"fig8", {"df8ff15296b62ed3", "74beabc44fc163bd"}},
+      {"fig9", {"df8ff15296b62ed3", "74beabc44fc163bd"}},
+      {"hbmo-sweep", {"f797604f04e2abd9", "d8c698c2bb92db67"}},
+      {"orca-sweep", {"c7301e1b4749660c", "6c02639138cd9900"}},
+      {"pagmo-sweep", {"17f25c584ab27cfb", "021426b88a32f7f5"}},
+      {"pso-sweep", {"0e0a6e5b0ff6b986", "029cddf11cb013e6"}},
+      {"roster", {"55b36c42734b8572", "0d485e7bd37fc94a"}},
+      {"scaling", {"473e3e697190f743", "2e7f2cb03b1745cd"}},
+      {"stress", {"b2b8be996798c65a", "c5752b27c296f9e2"}},
+      {"table1", {"b2cc67ee2ecbab6d", "66929de03aabf793"}},
+      {"table1-powered", {"058c63921f93ff28", "187aa4fcfb1dbf84"}},
+      {"velocity-sweep", {"bf3ce1489ef41c40", "bb4d9944e3e0e2ec"}},
   };
   EXPECT_EQ(shipped_spec_names().size(), pinned.size());
-  for (const auto& [name, hash] : pinned) EXPECT_EQ(shipped_spec(name).hash, hash) << name;
+  for (const auto& [name, hashes] : pinned) {
+    EXPECT_EQ(at_numerics(shipped_spec(name), Numerics::v1).hash, hashes.first) << name;
+    EXPECT_EQ(shipped_spec(name).hash, hashes.second) << name;
+  }
 }
 
 }  // namespace
