@@ -143,6 +143,35 @@ TEST(ReplayNumerics, ARunAtNumerics1ReplaysBitForBitAndIsNotANumerics2Run) {
   fs::remove_all(dir);
 }
 
+// A database stored before numerics 2 became the default: its spec text names no
+// numerics and its hash is numerics 1's. It replays bit for bit (read back at 1), and
+// growing it from the same text, now numerics 2, is refused with the way to do it.
+TEST(ReplayNumerics, ADatabaseFromBeforeTheKeyReplaysAtNumerics1AndIsNotGrownAt2) {
+  const fs::path dir = fresh_scratch_dir("swarmbench-replay-");
+  const std::string db = (dir / "old.db").string();
+  const ExperimentSpec old = at_numerics(parse_spec(spec_text, "spec.toml"), Numerics::v1);
+  {
+    Store store(db, old);
+    for (std::size_t id = 0; id < old.task_count(); ++id) store.save(run_task(old, id, false));
+  }
+  {
+    sql::Database d(db, sql::Database::Mode::read_only);
+    EXPECT_EQ(stored_spec(d).numerics, Numerics::v1);
+    for (std::size_t id = 0; id < 8; ++id) EXPECT_EQ(replay_task(d, id).differing(), 0U) << id;
+  }
+  try {
+    Store grown(db, parse_spec(spec_text, "spec.toml"));
+    ADD_FAILURE() << "grown at numerics 2";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("it ran at numerics 1 and this spec at numerics 2"), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("add `numerics = 1` to the spec to grow it"), std::string::npos) << e.what();
+  }
+  // With the key it is the same experiment again.
+  EXPECT_NO_THROW(Store(db, parse_spec(std::string("numerics = 1\n") + spec_text, "spec.toml")));
+  fs::remove_all(dir);
+}
+
 TEST_F(Replay, AValueThatDoesNotReproduceIsReported) {
   execute("UPDATE runs SET tpd = tpd * (1 + 1e-15) WHERE task_id = 3");
   execute("UPDATE steps SET utd = utd + 1 WHERE task_id = 3 AND t = 7");
