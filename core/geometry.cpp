@@ -68,7 +68,9 @@ bool segment_intersects_box(const Vec2& a, const Vec2& b, const Box& box) {
 }
 
 double segment_box_distance(const Vec2& a, const Vec2& b, const Box& box) {
-  if (segment_intersects_box(a, b, box)) return 0.0;
+  // An end inside the (closed) box: the slab test would say they meet, without its
+  // divisions (rounding is monotone, so an end inside keeps its parameter in the slabs).
+  if (box.contains(b) || box.contains(a) || segment_intersects_box(a, b, box)) return 0.0;
   // Disjoint convex sets in the plane: the closest pair has a vertex of one of them.
   // Squared distances, one root at the end: sqrt is monotone and correctly rounded, so
   // this is the minimum of the distances to the last bit.

@@ -16,11 +16,23 @@ class Rng {
   // `numerics` chooses normal()'s sampler (core/numerics.hpp); the uniforms are the same.
   explicit Rng(std::uint64_t seed, Numerics numerics = default_numerics);
 
-  std::uint64_t next_u64();
+  // Inline: the optimizers draw millions per step, and a call across the shared library
+  // costs about as much as the draw.
+  std::uint64_t next_u64() {
+    const std::uint64_t result = rotl(s_[1] * 5, 7) * 9;
+    const std::uint64_t t = s_[1] << 17U;
+    s_[2] ^= s_[0];
+    s_[3] ^= s_[1];
+    s_[1] ^= s_[2];
+    s_[0] ^= s_[3];
+    s_[2] ^= t;
+    s_[3] = rotl(s_[3], 45);
+    return result;
+  }
   // Uniform in [0, 1) with 53 random bits.
-  double uniform();
+  double uniform() { return static_cast<double>(next_u64() >> 11U) * 0x1.0p-53; }
   // Uniform in [lo, hi).
-  double uniform(double lo, double hi);
+  double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
   // Standard normal: numerics v2, the ziggurat (Boost.Random's, 128 layers, one draw of
   // the engine for about 99% of values); v1, Box–Muller (both values of a pair used).
   double normal();
@@ -29,6 +41,7 @@ class Rng {
   std::uint64_t below(std::uint64_t n);
 
  private:
+  static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
   double box_muller();
 
   std::array<std::uint64_t, 4> s_{};
