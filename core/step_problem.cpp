@@ -40,12 +40,12 @@ namespace {
 
 std::atomic<std::uint64_t> problems_made{0};
 
+}  // namespace
+
 // One thread's scratch for the step problems it evaluates: the screen's positions per
 // robot and offset (direct-mapped, `ways` per robot, keyed by the offset's bits), and
 // the buffers of one evaluation. One table serves one problem at a time: a problem that
 // finds another's there starts it afresh.
-}  // namespace
-
 struct StepProblem::Scratch {
   static constexpr std::size_t ways = 64;
   static constexpr std::uint64_t empty = ~std::uint64_t{0};  // a NaN's bits: never a finite offset's
@@ -65,6 +65,7 @@ struct StepProblem::Scratch {
     moves.resize(slots * ways);
   }
 };
+
 StepProblem::Scratch& StepProblem::scratch() {
   static_assert(Scratch::ways == 64, "way() keeps the top 6 bits");
   thread_local Scratch s;
