@@ -16,10 +16,21 @@ bool Box::contains(const Vec2& p) const {
   return p.x() >= lo.x() && p.x() <= hi.x() && p.y() >= lo.y() && p.y() <= hi.y();
 }
 
-double point_box_distance(const Vec2& p, const Box& box) {
-  const Vec2 nearest = p.cwiseMax(box.lo).cwiseMin(box.hi);
-  return (p - nearest).norm();
+namespace {
+
+// Squared distances, so that a minimum over several takes one root (sqrt is monotone and
+// correctly rounded: the root of the least is the least root, to the bit).
+double point_box_squared(const Vec2& p, const Box& box) { return (p - p.cwiseMax(box.lo).cwiseMin(box.hi)).squaredNorm(); }
+
+// From p to the segment a + s ab, s in [0, 1], ab of squared length len2 > 0.
+double point_segment_squared(const Vec2& p, const Vec2& a, const Vec2& ab, double len2) {
+  const double s = std::clamp((p - a).dot(ab) / len2, 0.0, 1.0);
+  return (p - (a + s * ab)).squaredNorm();
 }
+
+}  // namespace
+
+double point_box_distance(const Vec2& p, const Box& box) { return std::sqrt(point_box_squared(p, box)); }
 
 double signed_point_box_distance(const Vec2& p, const Box& box) {
   if (!box.contains(p)) return point_box_distance(p, box);
@@ -32,8 +43,7 @@ double point_segment_distance(const Vec2& p, const Vec2& a, const Vec2& b) {
   const Vec2 ab = b - a;
   const double len2 = ab.squaredNorm();
   if (len2 == 0.0) return (p - a).norm();
-  const double s = std::clamp((p - a).dot(ab) / len2, 0.0, 1.0);
-  return (p - (a + s * ab)).norm();
+  return std::sqrt(point_segment_squared(p, a, ab, len2));
 }
 
 namespace {
@@ -72,10 +82,8 @@ double segment_box_distance(const Vec2& a, const Vec2& b, const Box& box) {
   // divisions (rounding is monotone, so an end inside keeps its parameter in the slabs).
   if (box.contains(b) || box.contains(a) || segment_intersects_box(a, b, box)) return 0.0;
   // Disjoint convex sets in the plane: the closest pair has a vertex of one of them.
-  // Squared distances, one root at the end: sqrt is monotone and correctly rounded, so
-  // this is the minimum of the distances to the last bit.
-  const auto box_sq = [&box](const Vec2& p) { return (p - p.cwiseMax(box.lo).cwiseMin(box.hi)).squaredNorm(); };
-  double best = std::min(box_sq(a), box_sq(b));
+  // Squared distances, one root at the end.
+  double best = std::min(point_box_squared(a, box), point_box_squared(b, box));
   const Vec2 ab = b - a;
   const double len2 = ab.squaredNorm();
   const std::array<Vec2, 4> corners{box.lo, Vec2(box.hi.x(), box.lo.y()), box.hi,
@@ -87,9 +95,7 @@ double segment_box_distance(const Vec2& a, const Vec2& b, const Box& box) {
     // margin far above rounding) cannot lower it: its division is skipped.
     const double across = n.dot(c - a);
     if (across * across >= best * len2 * (1.0 + 1e-9)) continue;
-    // point_segment_distance(c, a, b), squared
-    const double s = std::clamp((c - a).dot(ab) / len2, 0.0, 1.0);
-    best = std::min(best, (c - (a + s * ab)).squaredNorm());
+    best = std::min(best, point_segment_squared(c, a, ab, len2));
   }
   return std::sqrt(best);
 }

@@ -57,7 +57,10 @@ struct StepProblem::Scratch {
   std::vector<Vec2> computed;
   std::vector<double> angle, cos, sin;
 
-  static std::size_t way(std::uint64_t bits) { return static_cast<std::size_t>((bits * 0x9E3779B97F4A7C15ULL) >> 58U); }
+  // Where slot s's position for an offset of these bits is kept.
+  static std::size_t at(std::size_t s, std::uint64_t bits) {
+    return s * ways + static_cast<std::size_t>((bits * 0x9E3779B97F4A7C15ULL) >> 58U);
+  }
   void bind(std::uint64_t id, std::size_t slots) {
     if (owner == id) return;
     owner = id;
@@ -67,7 +70,7 @@ struct StepProblem::Scratch {
 };
 
 StepProblem::Scratch& StepProblem::scratch() {
-  static_assert(Scratch::ways == 64, "way() keeps the top 6 bits");
+  static_assert(Scratch::ways == 64, "at() keeps the hash's top 6 bits");
   thread_local Scratch s;
   return s;
 }
@@ -218,23 +221,14 @@ void StepProblem::moves_into(const Eigen::Ref<const Eigen::VectorXd>& x, const s
     for (std::size_t k = 0; k < n; ++k) out[k] = move_of(slot_at(k), x(static_cast<Eigen::Index>(slot_at(k))));
     return;
   }
-  // A pair (the screen's) on the stack, more in the thread's buffers.
-  double angle2[2];
-  double cos2[2];
-  double sin2[2];
-  if (n > 2) {
-    t.angle.resize(n);
-    t.cos.resize(n);
-    t.sin.resize(n);
-  }
-  double* angle = n > 2 ? t.angle.data() : angle2;
-  double* c = n > 2 ? t.cos.data() : cos2;
-  double* sn = n > 2 ? t.sin.data() : sin2;
-  for (std::size_t k = 0; k < n; ++k) angle[k] = slots_[slot_at(k)].heading + x(static_cast<Eigen::Index>(slot_at(k)));
-  sincos_n(angle, n, c, sn, input_.numerics);
+  t.angle.resize(n);
+  t.cos.resize(n);
+  t.sin.resize(n);
+  for (std::size_t k = 0; k < n; ++k) t.angle[k] = slots_[slot_at(k)].heading + x(static_cast<Eigen::Index>(slot_at(k)));
+  sincos_n(t.angle.data(), n, t.cos.data(), t.sin.data(), input_.numerics);
   for (std::size_t k = 0; k < n; ++k) {
     const Slot& slot = slots_[slot_at(k)];
-    out[k] = slot.p + slot.speed * Vec2(c[k], sn[k]);
+    out[k] = slot.p + slot.speed * Vec2(t.cos[k], t.sin[k]);
   }
 }
 
@@ -246,7 +240,7 @@ void StepProblem::positions(const Eigen::Ref<const Eigen::VectorXd>& x, Vec2* ou
   t.wanted.clear();
   for (std::size_t s = 0; s < slots_.size(); ++s) {
     const std::uint64_t b = bits_of(x(static_cast<Eigen::Index>(s)));
-    const std::size_t at = s * Scratch::ways + Scratch::way(b);
+    const std::size_t at = Scratch::at(s, b);
     if (t.keys[at] == b) {
       out[s] = t.moves[at];
     } else {
@@ -364,7 +358,7 @@ bool StepProblem::screen(const Eigen::Ref<const Eigen::VectorXd>& x, const std::
   moves_into(x, t.wanted.data(), t.wanted.size(), t.computed.data(), t);
   for (std::size_t k = 0; k < t.wanted.size(); ++k) {
     const std::uint64_t b = bits_of(x(static_cast<Eigen::Index>(t.wanted[k])));
-    const std::size_t at = t.wanted[k] * Scratch::ways + Scratch::way(b);
+    const std::size_t at = Scratch::at(t.wanted[k], b);
     t.keys[at] = b;
     t.moves[at] = t.computed[k];
   }

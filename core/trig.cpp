@@ -10,7 +10,8 @@
 namespace swarmbench {
 namespace {
 
-// Two angles at once, SLEEF's deterministic (no FMA) 3.5-ulp code, its SSE2 build (every x86-64 has it).
+// Two angles at once, SLEEF's deterministic (no FMA) 3.5-ulp code: its SSE2 build (every
+// x86-64 has it), elsewhere the same code in plain C.
 void sleef_pair(const double* angle, double* c, double* s) {
 #if defined(__SSE2__)
   const Sleef___m128d_2 r = Sleef_cinz_sincosd2_u35sse2(_mm_loadu_pd(angle));
@@ -18,7 +19,7 @@ void sleef_pair(const double* angle, double* c, double* s) {
   _mm_storeu_pd(c, r.y);
 #else
   for (int k = 0; k < 2; ++k) {
-    const Sleef_double_2 r = Sleef_cinz_sincosd1_u10purec(angle[k]);
+    const Sleef_double_2 r = Sleef_cinz_sincosd1_u35purec(angle[k]);
     s[k] = r.x;
     c[k] = r.y;
   }

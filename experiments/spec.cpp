@@ -140,9 +140,11 @@ void read_top_keys(const SpecReader& in, const toml::table& root, ExperimentSpec
   }
   if (const toml::node* n = root.get("numerics")) {
     const auto version = n->value<std::int64_t>();
-    if (!n->is_integer()) in.wrong_type(*n, "numerics", "an integer in [1, 2]");
+    const std::string range = fmt::format("[{}, {}]", numerics_min, numerics_max);
+    if (!n->is_integer()) in.wrong_type(*n, "numerics", "an integer in " + range);
     if (!version || *version < numerics_min || *version > numerics_max) {
-      in.fail(*n, "numerics", "out of range; allowed [1, 2], integer (1: libm and Box-Muller; 2: SLEEF and ziggurat)");
+      in.fail(*n, "numerics",
+              "out of range; allowed " + range + ", integer (1: libm and Box-Muller; 2: SLEEF and ziggurat)");
     }
     spec.numerics = static_cast<Numerics>(*version);
     spec.numerics_given = true;
@@ -162,6 +164,12 @@ void read_record(const SpecReader& in, const toml::table& root, ExperimentSpec& 
     }
     spec.convergence_every = static_cast<int>(*every);
   }
+}
+
+// The canonical form and the hash that covers it, from everything else the spec holds.
+void seal(ExperimentSpec& spec) {
+  spec.canonical = spec_detail::spec_canonical(spec, *spec.expansion);
+  spec.hash = fmt::format("{:016x}", hash_name(spec.canonical));
 }
 
 }  // namespace
@@ -186,15 +194,13 @@ ExperimentSpec parse_spec(const std::string& text, const std::string& source, st
     in.fail(root.source(), "spec", fmt::format("{} tasks (conditions x variants x runs); at most {}", spec.task_count(),
                                                max_tasks));
   }
-  spec.canonical = spec_detail::spec_canonical(spec, *e);
-  spec.hash = fmt::format("{:016x}", hash_name(spec.canonical));
+  seal(spec);
   return spec;
 }
 
 ExperimentSpec at_numerics(ExperimentSpec spec, Numerics n) {
   spec.numerics = n;
-  spec.canonical = spec_detail::spec_canonical(spec, *spec.expansion);
-  spec.hash = fmt::format("{:016x}", hash_name(spec.canonical));
+  seal(spec);
   return spec;
 }
 
